@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.22)
+project(gengrasp VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GENGRASP_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(GENGRASP_BUILD_TESTS "Build tests and benchmarks" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GengraspOptions)
+include(GengraspDependencies)
+
+# Project sources include each other as "core/...", "render/...", "hardware/...".
+set(GENGRASP_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+set(GENGRASP_SHARED_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../shared)
+
+add_subdirectory(core)
+add_subdirectory(render)
+add_subdirectory(hardware)
+add_subdirectory(app)
+
+if(GENGRASP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

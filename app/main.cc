@@ -1,0 +1,54 @@
+// gengrasp: learn dexterous grasps from demonstration and transfer them to
+// novel objects seen from a single depth view.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "app/commands.h"
+#include "core/common/error.h"
+
+namespace gengrasp::app {
+namespace {
+int g_exit_code = 0;
+}
+void set_exit_code(int code) { g_exit_code = code; }
+int exit_code() { return g_exit_code; }
+
+std::string assets_dir() {
+  if (const char* env = std::getenv("GENGRASP_ASSETS")) return env;
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    // build/app/gengrasp -> ../../assets; installed: ../share/gengrasp/assets
+    for (const fs::path& candidate :
+         {exe.parent_path() / "../../assets", exe.parent_path() / "../share/gengrasp/assets"}) {
+      if (fs::is_directory(candidate)) return fs::weakly_canonical(candidate).string();
+    }
+  }
+  return std::string(GENGRASP_SOURCE_DIR) + "/assets";
+}
+}  // namespace gengrasp::app
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "gengrasp: learns dexterous grasps from demonstration and transfers them to novel\n"
+      "objects seen from a single depth view (after Kopicki, Belter & Wyatt, IJRR 2019)."};
+  app.set_version_flag("--version", std::string("gengrasp ") + GENGRASP_VERSION);
+  app.require_subcommand(1);
+  gengrasp::app::register_demo_command(app);
+  gengrasp::app::register_hand_commands(app);
+  gengrasp::app::register_cloud_commands(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const gengrasp::InputError& e) {
+    std::cerr << "gengrasp: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "gengrasp: error: " << e.what() << "\n";
+    return 1;
+  }
+  return gengrasp::app::exit_code();
+}

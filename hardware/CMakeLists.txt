@@ -1,0 +1,6 @@
+# gengrasp::hardware — hand drivers, cameras, the approval gate and its audit log.
+file(GLOB_RECURSE GENGRASP_HARDWARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_library(gengrasp_hardware STATIC ${GENGRASP_HARDWARE_SOURCES})
+add_library(gengrasp::hardware ALIAS gengrasp_hardware)
+target_link_libraries(gengrasp_hardware PUBLIC gengrasp::core)
+gengrasp_target_defaults(gengrasp_hardware)

@@ -1,0 +1,43 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(GENGRASP_TEST_DEFS
+  GENGRASP_SOURCE_DIR="${GENGRASP_SOURCE_ROOT}"
+  GENGRASP_SHARED_DIR="${GENGRASP_SHARED_DIR}")
+
+# One unit-test program per folder of tests/unit (common, hand, cloud, ...).
+file(GLOB _unit_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)
+foreach(_dir IN LISTS _unit_dirs)
+  if(IS_DIRECTORY ${_dir})
+    get_filename_component(_area ${_dir} NAME)
+    file(GLOB _srcs CONFIGURE_DEPENDS ${_dir}/*.cc)
+    if(_srcs)
+      add_executable(gengrasp_${_area}_tests ${_srcs})
+      target_link_libraries(gengrasp_${_area}_tests PRIVATE gengrasp::core gengrasp::render
+                            gengrasp::hardware GTest::gtest GTest::gtest_main)
+      target_compile_definitions(gengrasp_${_area}_tests PRIVATE ${GENGRASP_TEST_DEFS})
+      gengrasp_target_defaults(gengrasp_${_area}_tests)
+      gtest_discover_tests(gengrasp_${_area}_tests TEST_PREFIX "${_area}." DISCOVERY_TIMEOUT 60
+                           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    endif()
+  endif()
+endforeach()
+
+# core stays free of graphics and simulation: a program linked with core alone
+# must not load VTK, GL, OSMesa, MuJoCo or OpenCV, and core's sources must not include them.
+add_executable(gengrasp_core_only core_only_main.cc)
+target_link_libraries(gengrasp_core_only PRIVATE gengrasp::core)
+add_test(NAME deps.core_links_no_graphics
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_core_deps.sh
+                 $<TARGET_FILE:gengrasp_core_only> ${GENGRASP_SOURCE_ROOT}/core)
+
+# End-to-end tests run the real program.
+file(GLOB _e2e CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*.sh)
+foreach(_script IN LISTS _e2e)
+  get_filename_component(_name ${_script} NAME_WE)
+  add_test(NAME e2e.${_name}
+           COMMAND bash ${_script} $<TARGET_FILE:gengrasp> ${GENGRASP_SOURCE_ROOT} ${GENGRASP_SHARED_DIR})
+  set_tests_properties(e2e.${_name} PROPERTIES TIMEOUT 300)
+endforeach()
+
+add_subdirectory(bench)

@@ -1,0 +1,83 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "core/common/pose.h"
+#include "core/common/random.h"
+
+using namespace gengrasp;
+
+TEST(Rng, SameSeedSameSequence) {
+  Rng a(42), b(42), c(43);
+  for (int i = 0; i < 100; ++i) {
+    const auto x = a.next();
+    EXPECT_EQ(x, b.next());
+    (void)c.next();
+  }
+  EXPECT_NE(Rng(42).next(), Rng(43).next());
+  EXPECT_NE(Rng::stream(1, 0).next(), Rng::stream(1, 1).next());
+  EXPECT_EQ(Rng::stream(1, 5).next(), Rng::stream(1, 5).next());
+}
+
+TEST(Rng, UniformAndNormalMoments) {
+  Rng rng(7);
+  const int n = 200000;
+  double su = 0, sn = 0, sn2 = 0;
+  for (int i = 0; i < n; ++i) {
+    const double u = rng.uniform();
+    ASSERT_GE(u, 0.0);
+    ASSERT_LT(u, 1.0);
+    su += u;
+    const double z = rng.normal();
+    sn += z;
+    sn2 += z * z;
+  }
+  // Standard errors: uniform mean 0.29/sqrt(n) ~ 6.5e-4, normal mean 2.2e-3, variance 3.2e-3.
+  EXPECT_NEAR(su / n, 0.5, 4e-3);
+  EXPECT_NEAR(sn / n, 0.0, 1.2e-2);
+  EXPECT_NEAR(sn2 / n, 1.0, 1.6e-2);
+}
+
+TEST(Rng, IndexInRange) {
+  Rng rng(3);
+  int counts[5] = {0, 0, 0, 0, 0};
+  for (int i = 0; i < 50000; ++i) counts[rng.index(5)]++;
+  for (int c : counts) EXPECT_NEAR(c, 10000, 500);
+}
+
+TEST(Pose, ParseAndRoundTrip) {
+  const Pose X = parse_pose("0.1,0.2,0.3,0,0,0,1", "--wrist");
+  const auto a = pose_to_array(X);
+  EXPECT_NEAR(a[0], 0.1, 1e-12);
+  EXPECT_NEAR(a[6], 1.0, 1e-12);
+  EXPECT_TRUE(is_rigid(X.matrix()));
+  EXPECT_THROW(parse_pose("1,2", "--wrist"), InputError);
+  EXPECT_THROW(parse_pose("1,2,x", "--wrist"), InputError);
+  EXPECT_THROW(parse_pose("1,2,3,0,0,0,0", "--wrist"), InputError);
+  EXPECT_THROW(parse_pose("1,2,nan", "--wrist"), InputError);
+  Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
+  M(0, 0) = 2;
+  EXPECT_FALSE(is_rigid(M));
+}
+
+TEST(Pose, LookAtPointsZAtTarget) {
+  const Pose X = look_at({1, 0, 1}, {0, 0, 0});
+  const Eigen::Vector3d z = X.linear().col(2);
+  EXPECT_NEAR((z - Eigen::Vector3d(-1, 0, -1).normalized()).norm(), 0, 1e-12);
+  EXPECT_TRUE(is_rigid(X.matrix()));
+}
+
+TEST(AtomicFile, WriteReadHash) {
+  const std::string path = (std::filesystem::temp_directory_path() / "gg_atomic_test.bin").string();
+  write_file_atomic(path, "hello");
+  EXPECT_EQ(read_file(path), "hello");
+  EXPECT_EQ(file_hash(path), content_hash("hello"));
+  EXPECT_NE(content_hash("hello"), content_hash("hellp"));
+  std::remove(path.c_str());
+  EXPECT_THROW(read_file("/nonexistent/file"), InputError);
+  EXPECT_THROW(write_file_atomic("/nonexistent/dir/file", "x"), InputError);
+}

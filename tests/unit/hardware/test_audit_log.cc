@@ -1,0 +1,32 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/common/error.h"
+#include "hardware/gate/audit_log.h"
+
+using gengrasp::hardware::AuditLog;
+
+TEST(AuditLog, AppendsOneJsonLinePerEvent) {
+  const std::string path = (std::filesystem::temp_directory_path() / "gg_audit.jsonl").string();
+  std::filesystem::remove(path);
+  AuditLog log(path);
+  log.append("approval", {{"who", "alice"}, {"rank", 1}});
+  log.append("refusal", {{"why", "stale view"}});
+  std::ifstream in(path);
+  std::string line;
+  std::vector<nlohmann::json> records;
+  while (std::getline(in, line)) records.push_back(nlohmann::json::parse(line));
+  ASSERT_EQ(records.size(), 2u);
+  EXPECT_EQ(records[0]["event"], "approval");
+  EXPECT_EQ(records[0]["who"], "alice");
+  EXPECT_EQ(records[1]["why"], "stale view");
+  EXPECT_EQ(records[1]["time"].get<std::string>().size(), 24u);
+}
+
+TEST(AuditLog, UnwritablePathIsAnInputError) {
+  AuditLog log("/nonexistent/dir/audit.jsonl");
+  EXPECT_THROW(log.append("x", nlohmann::json::object()), gengrasp::InputError);
+}
