@@ -1,0 +1,48 @@
+// Binding of parameter-struct members to dotted names ("selection.eta"), so a
+// config file, the command line and the viewer read and write the same
+// structs. Each module lists its fields once.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace gengrasp {
+
+struct ParamField {
+  enum class Type { kDouble, kInt, kBool, kUint64, kString };
+  std::string path;  // dotted, e.g. "selection.eta"
+  Type type;
+  void* ptr;
+  std::string doc;   // one line: meaning and unit
+};
+
+inline ParamField field(std::string path, double& v, std::string doc) {
+  return {std::move(path), ParamField::Type::kDouble, &v, std::move(doc)};
+}
+inline ParamField field(std::string path, int& v, std::string doc) {
+  return {std::move(path), ParamField::Type::kInt, &v, std::move(doc)};
+}
+inline ParamField field(std::string path, bool& v, std::string doc) {
+  return {std::move(path), ParamField::Type::kBool, &v, std::move(doc)};
+}
+inline ParamField field(std::string path, std::uint64_t& v, std::string doc) {
+  return {std::move(path), ParamField::Type::kUint64, &v, std::move(doc)};
+}
+inline ParamField field(std::string path, std::string& v, std::string doc) {
+  return {std::move(path), ParamField::Type::kString, &v, std::move(doc)};
+}
+
+// Nested JSON of the fields' current values.
+nlohmann::json fields_to_json(const std::vector<ParamField>& fields);
+
+// Sets fields from nested JSON. Unknown keys and values of the wrong type
+// throw InputError naming `source` and the dotted key.
+void apply_fields_json(const std::vector<ParamField>& fields, const nlohmann::json& j,
+                       const std::string& source);
+
+// Sets one field from "path=value" text (the command line's --set). Throws InputError.
+void apply_field_assignment(const std::vector<ParamField>& fields, const std::string& assignment);
+
+}  // namespace gengrasp
