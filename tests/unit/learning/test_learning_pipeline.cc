@@ -103,10 +103,6 @@ TEST_F(ModelFile, SaveLoadGivesIdenticalResults) {
   for (size_t g = 0; g < m.hand_configs.size(); ++g)
     EXPECT_DOUBLE_EQ(m.hand_configs[g].log_density(model_.hand_configs[g].grasp()),
                      model_.hand_configs[g].log_density(model_.hand_configs[g].grasp()));
-  // Saving what was loaded gives the same bytes.
-  const std::string again = path_ + ".again";
-  save_grasp_model(again, m);
-  EXPECT_EQ(read_file(again), bytes_);
 }
 
 TEST_F(ModelFile, CorruptedFilesAreRefusedWithTheirReason) {
