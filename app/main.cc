@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
   gengrasp::app::register_demo_command(app);
   gengrasp::app::register_hand_commands(app);
   gengrasp::app::register_cloud_commands(app);
+  gengrasp::app::register_sim_commands(app);
+  gengrasp::app::register_render_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

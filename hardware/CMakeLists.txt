@@ -1,6 +1,8 @@
-# gengrasp::hardware — hand drivers, cameras, the approval gate and its audit log.
+# gengrasp::hardware — hand drivers, cameras, the approval gate and its audit log,
+# and the simulated world (MuJoCo, only here: core never sees it).
 file(GLOB_RECURSE GENGRASP_HARDWARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(gengrasp_hardware STATIC ${GENGRASP_HARDWARE_SOURCES})
 add_library(gengrasp::hardware ALIAS gengrasp_hardware)
-target_link_libraries(gengrasp_hardware PUBLIC gengrasp::core)
+find_package(mujoco REQUIRED)
+target_link_libraries(gengrasp_hardware PUBLIC gengrasp::core PRIVATE mujoco::mujoco assimp::assimp)
 gengrasp_target_defaults(gengrasp_hardware)

@@ -1,0 +1,86 @@
+#include "core/hand/hand_model.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+namespace gengrasp {
+
+const char* joint_type_name(JointType type) {
+  switch (type) {
+    case JointType::kFixed: return "fixed";
+    case JointType::kRevolute: return "revolute";
+    case JointType::kContinuous: return "continuous";
+    case JointType::kPrismatic: return "prismatic";
+  }
+  return "?";
+}
+
+int HandModel::link_index(const std::string& name) const {
+  for (size_t i = 0; i < links_.size(); ++i)
+    if (links_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+int HandModel::joint_index(const std::string& name) const {
+  for (size_t i = 0; i < joints_.size(); ++i)
+    if (joints_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+int HandModel::dof_index(const std::string& joint_name) const {
+  const int j = joint_index(joint_name);
+  return j < 0 ? -1 : joints_[j].dof;
+}
+
+Eigen::VectorXd joint_difference(const HandModel& model, const Eigen::VectorXd& a,
+                                 const Eigen::VectorXd& b) {
+  assert(a.size() == model.num_dof() && b.size() == model.num_dof());
+  Eigen::VectorXd d = a - b;
+  const auto& wraps = model.dof_wraps();
+  for (int i = 0; i < d.size(); ++i)
+    if (wraps[i]) d[i] = d[i] - 2.0 * M_PI * std::floor((d[i] + M_PI) / (2.0 * M_PI));
+  return d;
+}
+
+double joint_distance_squared(const HandModel& model, const Eigen::VectorXd& a,
+                              const Eigen::VectorXd& b) {
+  assert(a.size() == model.num_dof() && b.size() == model.num_dof());
+  const auto& wraps = model.dof_wraps();
+  double sum = 0.0;
+  for (int i = 0; i < a.size(); ++i) {
+    double d = a[i] - b[i];
+    if (wraps[i]) d -= 2.0 * M_PI * std::floor((d + M_PI) / (2.0 * M_PI));
+    sum += d * d;
+  }
+  return sum;
+}
+
+double joint_distance(const HandModel& model, const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return std::sqrt(joint_distance_squared(model, a, b));
+}
+
+Eigen::VectorXd clamp_to_limits(const HandModel& model, const Eigen::VectorXd& q) {
+  assert(q.size() == model.num_dof());
+  Eigen::VectorXd out = q.cwiseMax(model.lower_limits()).cwiseMin(model.upper_limits());
+  // Continuous dofs wrap into [-pi, pi) instead of stopping at a limit.
+  for (int i = 0; i < q.size(); ++i)
+    if (model.dof_wraps()[i]) out[i] = q[i] - 2.0 * M_PI * std::floor((q[i] + M_PI) / (2.0 * M_PI));
+  return out;
+}
+
+bool within_limits(const HandModel& model, const Eigen::VectorXd& q, double tolerance) {
+  assert(q.size() == model.num_dof());
+  for (int i = 0; i < q.size(); ++i) {
+    if (model.dof_wraps()[i]) continue;
+    if (q[i] < model.lower_limits()[i] - tolerance || q[i] > model.upper_limits()[i] + tolerance)
+      return false;
+  }
+  return true;
+}
+
+Eigen::VectorXd reference_configuration(const HandModel& model) {
+  return clamp_to_limits(model, Eigen::VectorXd::Zero(model.num_dof()));
+}
+
+}  // namespace gengrasp

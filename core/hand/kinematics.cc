@@ -1,0 +1,119 @@
+#include "core/hand/kinematics.h"
+
+#include <cassert>
+#include <cmath>
+
+namespace gengrasp {
+
+HandWorkspace make_workspace(const HandModel& model) {
+  HandWorkspace ws;
+  ws.X_WL.assign(model.num_links(), Pose::Identity());
+  ws.joint_position.assign(model.num_joints(), 0.0);
+  return ws;
+}
+
+Pose joint_transform(const HandJoint& joint, double value) {
+  Pose X_PL = joint.X_PJ;
+  switch (joint.type) {
+    case JointType::kRevolute:
+    case JointType::kContinuous:
+      X_PL.linear() = joint.X_PJ.linear() * Eigen::AngleAxisd(value, joint.axis).toRotationMatrix();
+      break;
+    case JointType::kPrismatic:
+      X_PL.translation() += joint.X_PJ.linear() * (value * joint.axis);
+      break;
+    case JointType::kFixed: break;
+  }
+  return X_PL;
+}
+
+void forward_kinematics(const HandModel& model, const Pose& X_W_wrist, const Eigen::VectorXd& q,
+                        HandWorkspace& ws) {
+  assert(q.size() == model.num_dof());
+  assert(static_cast<int>(ws.X_WL.size()) == model.num_links());
+  assert(static_cast<int>(ws.joint_position.size()) == model.num_joints());
+  ws.X_WL[0] = X_W_wrist;
+  const std::vector<HandJoint>& joints = model.joints();
+  for (size_t j = 0; j < joints.size(); ++j) {
+    const HandJoint& joint = joints[j];
+    const double value =
+        joint.q_source >= 0 ? joint.q_multiplier * q[joint.q_source] + joint.q_offset : 0.0;
+    ws.joint_position[j] = value;
+    const Pose& X_WP = ws.X_WL[joint.parent_link];
+    Pose& X_WL = ws.X_WL[joint.child_link];
+    // X_WL = X_WP * X_PJ * X_JL, written out to keep it to two 3x3 products.
+    const Eigen::Matrix3d R_WJ = X_WP.linear() * joint.X_PJ.linear();
+    const Eigen::Vector3d p_WJ = X_WP.linear() * joint.X_PJ.translation() + X_WP.translation();
+    switch (joint.type) {
+      case JointType::kRevolute:
+      case JointType::kContinuous:
+        X_WL.linear() = R_WJ * Eigen::AngleAxisd(value, joint.axis).toRotationMatrix();
+        X_WL.translation() = p_WJ;
+        break;
+      case JointType::kPrismatic:
+        X_WL.linear() = R_WJ;
+        X_WL.translation() = p_WJ + R_WJ * (value * joint.axis);
+        break;
+      case JointType::kFixed:
+        X_WL.linear() = R_WJ;
+        X_WL.translation() = p_WJ;
+        break;
+    }
+  }
+}
+
+Pose wrist_pose_for_link(const HandModel& model, int link, const Pose& X_WL,
+                         const Eigen::VectorXd& q, HandWorkspace& ws) {
+  assert(link >= 0 && link < model.num_links());
+  forward_kinematics(model, Pose::Identity(), q, ws);
+  const Pose& X_wrist_L = ws.X_WL[link];
+  return X_WL * X_wrist_L.inverse(Eigen::Isometry);
+}
+
+namespace {
+
+void extend_by_shape(const Shape& s, const Pose& X_WL, Eigen::AlignedBox3d& box) {
+  const Pose X_WS = X_WL * s.X_LS;
+  const Eigen::Vector3d c = X_WS.translation();
+  switch (s.type) {
+    case ShapeType::kSphere:
+      box.extend(c - Eigen::Vector3d::Constant(s.radius));
+      box.extend(c + Eigen::Vector3d::Constant(s.radius));
+      break;
+    case ShapeType::kCylinder: {
+      // Per axis: |a_i| h + r sqrt(1 - a_i^2), a the unit axis in the world.
+      const Eigen::Vector3d a = X_WS.linear().col(2);
+      const Eigen::Vector3d e =
+          a.cwiseAbs() * (0.5 * s.length) +
+          s.radius * (Eigen::Vector3d::Ones() - a.cwiseAbs2()).cwiseMax(0.0).cwiseSqrt();
+      box.extend(c - e);
+      box.extend(c + e);
+      break;
+    }
+    case ShapeType::kBox: {
+      const Eigen::Vector3d e = X_WS.linear().cwiseAbs() * (0.5 * s.box_size);
+      box.extend(c - e);
+      box.extend(c + e);
+      break;
+    }
+    case ShapeType::kMesh:
+      if (s.mesh)
+        for (const Eigen::Vector3d& v : s.mesh->mesh().vertices) box.extend(X_WS * v);
+      break;
+  }
+}
+
+}  // namespace
+
+Eigen::AlignedBox3d hand_bounds(const HandModel& model, const HandWorkspace& ws,
+                                bool include_visual) {
+  Eigen::AlignedBox3d box;
+  for (int l = 0; l < model.num_links(); ++l) {
+    for (const Shape& s : model.link(l).collision) extend_by_shape(s, ws.X_WL[l], box);
+    if (include_visual)
+      for (const Shape& s : model.link(l).visual) extend_by_shape(s, ws.X_WL[l], box);
+  }
+  return box;
+}
+
+}  // namespace gengrasp

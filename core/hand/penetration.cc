@@ -1,0 +1,125 @@
+#include "core/hand/penetration.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+namespace gengrasp {
+
+PenetrationQuery::PenetrationQuery(const HandModel& model, const std::vector<Eigen::Vector3d>& p_WC,
+                                   const PenetrationParams& params) {
+  for (int link : model.contact_links()) {
+    LinkEntry e;
+    e.link = link;
+    e.surface = model.surface(link);
+    e.center_L = e.surface.bounds().center();
+    e.half_L = 0.5 * e.surface.bounds().sizes();
+    links_.push_back(std::move(e));
+  }
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Vector3d& p : p_WC)
+    if (p.allFinite()) box.extend(p);
+  if (box.isEmpty()) return;
+
+  // Grid over the cloud's bounds, coarsened until it fits max_cells.
+  cell_ = params.cell_size > 0.0 ? params.cell_size : 0.01;
+  const Eigen::Vector3d extent = box.sizes();
+  for (;;) {
+    const Eigen::Array3d d = (extent / cell_).array().floor() + 1.0;
+    if (d.prod() <= std::max(1, params.max_cells)) {
+      dims_ = d.cast<int>().matrix();
+      break;
+    }
+    cell_ *= 1.25;
+  }
+  origin_ = box.min();
+  const int ncells = dims_.x() * dims_.y() * dims_.z();
+  const auto cell_of = [&](const Eigen::Vector3d& p) {
+    Eigen::Vector3i c = ((p - origin_) / cell_).array().floor().cast<int>();
+    c = c.cwiseMax(0).cwiseMin(dims_ - Eigen::Vector3i::Ones());
+    return (c.z() * dims_.y() + c.y()) * dims_.x() + c.x();
+  };
+  // Counting sort of the points by cell.
+  std::vector<int> cell_index;
+  cell_index.reserve(p_WC.size());
+  cell_start_.assign(ncells + 1, 0);
+  for (const Eigen::Vector3d& p : p_WC) {
+    if (!p.allFinite()) continue;
+    const int c = cell_of(p);
+    cell_index.push_back(c);
+    ++cell_start_[c + 1];
+  }
+  for (int c = 0; c < ncells; ++c) cell_start_[c + 1] += cell_start_[c];
+  points_.resize(cell_index.size());
+  std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
+  size_t k = 0;
+  for (const Eigen::Vector3d& p : p_WC) {
+    if (!p.allFinite()) continue;
+    points_[fill[cell_index[k++]]++] = p;
+  }
+}
+
+PenetrationResult PenetrationQuery::make_result() const {
+  PenetrationResult r;
+  r.link_depth.assign(links_.size(), 0.0);
+  r.link_points.assign(links_.size(), 0);
+  return r;
+}
+
+void PenetrationQuery::evaluate(const HandWorkspace& ws, PenetrationResult& out) const {
+  if (out.link_depth.size() != links_.size()) out = make_result();
+  out.max_depth = 0.0;
+  out.deepest_link = -1;
+  out.points_tested = 0;
+  std::fill(out.link_depth.begin(), out.link_depth.end(), 0.0);
+  std::fill(out.link_points.begin(), out.link_points.end(), 0);
+  if (points_.empty()) return;
+  const Eigen::Vector3i last = dims_ - Eigen::Vector3i::Ones();
+  for (size_t li = 0; li < links_.size(); ++li) {
+    const LinkEntry& e = links_[li];
+    if (e.surface.empty()) continue;
+    assert(e.link < static_cast<int>(ws.X_WL.size()));
+    const Pose& X_WL = ws.X_WL[e.link];
+    const Eigen::Matrix3d& R_WL = X_WL.linear();
+    // The link's box in the world: centre and half extents |R| h.
+    const Eigen::Vector3d c_W = X_WL * e.center_L;
+    const Eigen::Vector3d h_W = R_WL.cwiseAbs() * e.half_L;
+    // Clamped in floating point first, so a hand far from the cloud cannot overflow.
+    const Eigen::Array3d top = last.cast<double>().array() + 1.0;
+    const Eigen::Vector3i lo = ((c_W - h_W - origin_) / cell_)
+                                   .array().floor().max(-1.0).min(top).cast<int>().matrix()
+                                   .cwiseMax(0);
+    const Eigen::Vector3i hi = ((c_W + h_W - origin_) / cell_)
+                                   .array().floor().max(-1.0).min(top).cast<int>().matrix()
+                                   .cwiseMin(last);
+    if ((lo.array() > hi.array()).any()) continue;
+    const Eigen::Matrix3d R_LW = R_WL.transpose();
+    const Eigen::Vector3d p_LW = -(R_LW * X_WL.translation());
+    double depth = 0.0;
+    int inside = 0;
+    for (int z = lo.z(); z <= hi.z(); ++z)
+      for (int y = lo.y(); y <= hi.y(); ++y) {
+        // Cells lo.x..hi.x of this row hold one contiguous run of points.
+        const int row = (z * dims_.y() + y) * dims_.x();
+        const int begin = cell_start_[row + lo.x()], end = cell_start_[row + hi.x() + 1];
+        for (int i = begin; i < end; ++i) {
+          const Eigen::Vector3d p_L = R_LW * points_[i] + p_LW;
+          if (((p_L - e.center_L).cwiseAbs() - e.half_L).maxCoeff() > 0.0) continue;
+          ++out.points_tested;
+          const double d = e.surface.penetration_depth(p_L, depth);
+          if (d > 0.0) {
+            ++inside;
+            depth = std::max(depth, d);
+          }
+        }
+      }
+    out.link_depth[li] = depth;
+    out.link_points[li] = inside;
+    if (depth > out.max_depth) {
+      out.max_depth = depth;
+      out.deepest_link = e.link;
+    }
+  }
+}
+
+}  // namespace gengrasp

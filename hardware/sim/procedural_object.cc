@@ -1,0 +1,300 @@
+#include "hardware/sim/procedural_object.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include "core/common/error.h"
+#include "hardware/sim/convex_hull.h"
+
+namespace gengrasp::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kSegments = 64;  // around the axis of revolved surfaces
+
+using Params = std::map<std::string, double>;
+
+// Defaults merged with the user's values; unknown keys and bad sizes throw.
+Params resolve(const Params& defaults, const Params& user, const std::string& name,
+               const std::string& where) {
+  Params p = defaults;
+  for (const auto& [key, value] : user) {
+    if (!p.count(key)) {
+      std::string known;
+      for (const auto& [k, v] : defaults) known += (known.empty() ? "" : ", ") + k;
+      throw InputError(where, "procedural object '" + name + "' has no parameter '" + key +
+                                  "' (known: " + known + ")");
+    }
+    if (!std::isfinite(value) || value <= 0.0)
+      throw InputError(where, "procedural parameter '" + key + "' must be positive, got " +
+                                  std::to_string(value));
+    p[key] = value;
+  }
+  return p;
+}
+
+void require(bool ok, const std::string& where, const std::string& what) {
+  if (!ok) throw InputError(where, what);
+}
+
+Eigen::Vector3d on_circle(double r, double theta, double z) {
+  return {r * std::cos(theta), r * std::sin(theta), z};
+}
+
+// Points of a circle of radius r at height z (polygon with n corners).
+void add_circle(std::vector<Eigen::Vector3d>& pts, double r, double z, int n) {
+  for (int i = 0; i < n; ++i) pts.push_back(on_circle(r, 2 * kPi * i / n, z));
+}
+
+TriMesh hull_of(const std::vector<Eigen::Vector3d>& pts) { return convex_hull(pts); }
+
+// A cylinder piece between heights z0 and z1 (a frustum when r0 != r1).
+TriMesh frustum_piece(double r0, double z0, double r1, double z1) {
+  std::vector<Eigen::Vector3d> pts;
+  add_circle(pts, r0, z0, 32);
+  add_circle(pts, r1, z1, 32);
+  return hull_of(pts);
+}
+
+ProceduralObject make_box(const Params& p) {
+  const Eigen::Vector3d size(p.at("size_x"), p.at("size_y"), p.at("size_z"));
+  ProceduralObject o;
+  o.visual = transformed(box_mesh(size), make_pose(0, 0, 0.5 * size.z(), 1, 0, 0, 0));
+  o.pieces = {o.visual};
+  return o;
+}
+
+ProceduralObject make_cylinder(const Params& p) {
+  const double r = p.at("radius"), h = p.at("height");
+  ProceduralObject o;
+  o.visual = lathe({{0, 0}, {r, 0}, {r, h}, {0, h}}, kSegments);
+  o.pieces = {hull_of(o.visual.vertices)};
+  return o;
+}
+
+ProceduralObject make_ball(const Params& p) {
+  const double r = p.at("radius");
+  std::vector<Eigen::Vector2d> profile;
+  const int rings = 24;
+  for (int i = 0; i <= rings; ++i) {
+    const double phi = kPi * i / rings;
+    profile.emplace_back(i == 0 || i == rings ? 0.0 : r * std::sin(phi), r - r * std::cos(phi));
+  }
+  ProceduralObject o;
+  o.visual = lathe(profile, 48);
+  o.pieces = {hull_of(o.visual.vertices)};
+  return o;
+}
+
+ProceduralObject make_bottle(const Params& p, const std::string& where) {
+  const double r = p.at("radius"), h = p.at("height"), rn = p.at("neck_radius");
+  const double hn = p.at("neck_height"), hs = p.at("shoulder_height");
+  const double hb = h - hn - hs;  // height of the body
+  require(rn < r, where, "bottle neck_radius must be smaller than radius");
+  require(hb > 0, where, "bottle height must exceed neck_height + shoulder_height");
+  ProceduralObject o;
+  o.visual = lathe({{0, 0}, {r, 0}, {r, hb}, {rn, hb + hs}, {rn, h}, {0, h}}, kSegments);
+  o.pieces = {frustum_piece(r, 0, r, hb), frustum_piece(r, hb, rn, hb + hs),
+              frustum_piece(rn, hb + hs, rn, h)};
+  return o;
+}
+
+// A tube of radius `rt` swept along an arc in the xz-plane (centre (cx, cz),
+// radius ra, angles a0..a1 from +x), capped at both ends.
+TriMesh arc_tube(double cx, double cz, double ra, double a0, double a1, double rt, int steps, int sides) {
+  auto centre = [&](double a) { return Eigen::Vector3d(cx + ra * std::cos(a), 0, cz + ra * std::sin(a)); };
+  TriMesh m;
+  for (int s = 0; s <= steps; ++s) {
+    const double a = a0 + (a1 - a0) * s / steps;
+    const Eigen::Vector3d c = centre(a);
+    const Eigen::Vector3d radial(std::cos(a), 0, std::sin(a));
+    for (int k = 0; k < sides; ++k) {
+      const double b = 2 * kPi * k / sides;
+      m.vertices.push_back(c + rt * (std::cos(b) * radial + std::sin(b) * Eigen::Vector3d::UnitY()));
+    }
+  }
+  // Tube walls: the arc runs counter-clockwise in the xz-plane seen from -y.
+  for (int s = 0; s < steps; ++s)
+    for (int k = 0; k < sides; ++k) {
+      const int a = s * sides + k, b = s * sides + (k + 1) % sides;
+      const int c = a + sides, d = b + sides;
+      m.faces.emplace_back(a, c, b);
+      m.faces.emplace_back(b, c, d);
+    }
+  const int first = static_cast<int>(m.vertices.size());
+  m.vertices.push_back(centre(a0));
+  m.vertices.push_back(centre(a1));
+  for (int k = 0; k < sides; ++k) {
+    const int k1 = (k + 1) % sides;
+    m.faces.emplace_back(first, k, k1);
+    m.faces.emplace_back(first + 1, steps * sides + k1, steps * sides + k);
+  }
+  // Orientation depends on the sweep direction: flip when inside out.
+  if (mass_properties(m).volume < 0)
+    for (auto& f : m.faces) std::swap(f[1], f[2]);
+  return m;
+}
+
+ProceduralObject make_mug(const Params& p, const std::string& where) {
+  const double R = p.at("radius"), H = p.at("height"), w = p.at("wall"), tb = p.at("bottom");
+  const double ra = p.at("handle_radius"), rt = p.at("handle_thickness");
+  const double Ri = R - w;
+  require(w < R && tb < H, where, "mug wall must be thinner than radius and bottom lower than height");
+  require(2 * ra + 2 * rt < H, where, "mug handle does not fit its height");
+  ProceduralObject o;
+  o.visual = lathe({{0, 0}, {R, 0}, {R, H}, {Ri, H}, {Ri, tb}, {0, tb}}, kSegments);
+  // The handle's arc is centred just inside the wall so its ends sink into it.
+  const double cx = R - 0.5 * w, cz = 0.5 * H;
+  append_mesh(o.visual, arc_tube(cx, cz, ra, -kPi / 2, kPi / 2, rt, 24, 16));
+  // Wall: sectors, each the hull of its outer arc (several points) and inner chord.
+  const int sectors = 16;
+  for (int s = 0; s < sectors; ++s) {
+    const double t0 = 2 * kPi * s / sectors, t1 = 2 * kPi * (s + 1) / sectors;
+    std::vector<Eigen::Vector3d> pts;
+    for (double z : {0.0, H}) {
+      for (int k = 0; k <= 4; ++k) pts.push_back(on_circle(R, t0 + (t1 - t0) * k / 4, z));
+      pts.push_back(on_circle(Ri, t0, z));
+      pts.push_back(on_circle(Ri, t1, z));
+    }
+    o.pieces.push_back(hull_of(pts));
+  }
+  o.pieces.push_back(frustum_piece(Ri, 0, Ri, tb));
+  // Handle: the tube in straight segments.
+  const int segs = 6;
+  for (int s = 0; s < segs; ++s) {
+    std::vector<Eigen::Vector3d> pts;
+    for (double a : {-kPi / 2 + kPi * s / segs, -kPi / 2 + kPi * (s + 1) / segs}) {
+      const Eigen::Vector3d c(cx + ra * std::cos(a), 0, cz + ra * std::sin(a));
+      const Eigen::Vector3d radial(std::cos(a), 0, std::sin(a));
+      for (int k = 0; k < 12; ++k) {
+        const double b = 2 * kPi * k / 12;
+        pts.push_back(c + rt * (std::cos(b) * radial + std::sin(b) * Eigen::Vector3d::UnitY()));
+      }
+    }
+    o.pieces.push_back(hull_of(pts));
+  }
+  return o;
+}
+
+ProceduralObject make_bowl(const Params& p, const std::string& where) {
+  const double R = p.at("radius"), H = p.at("height"), w = p.at("wall"), rf = p.at("foot_radius");
+  require(rf + w < R && w < H, where, "bowl foot_radius + wall must be below radius, wall below height");
+  // Outer and inner surfaces: quarter ellipses from the foot (or the inner
+  // bottom) to the rim, parametrised by t in [0, pi/2].
+  auto outer = [&](double t) { return Eigen::Vector2d(rf + (R - rf) * std::sin(t), H * (1 - std::cos(t))); };
+  auto inner = [&](double t) {
+    return Eigen::Vector2d((R - w) * std::sin(t), w + (H - w) * (1 - std::cos(t)));
+  };
+  const int n = 16;
+  std::vector<Eigen::Vector2d> profile{{0, 0}};
+  for (int i = 0; i <= n; ++i) profile.push_back(outer(0.5 * kPi * i / n));
+  for (int i = n; i >= 1; --i) profile.push_back(inner(0.5 * kPi * i / n));
+  profile.emplace_back(0, w);
+  ProceduralObject o;
+  o.visual = lathe(profile, kSegments);
+  // Shell patches: sectors around the axis times bands from bottom to rim.
+  const int sectors = 12, bands = 4;
+  for (int b = 0; b < bands; ++b)
+    for (int s = 0; s < sectors; ++s) {
+      std::vector<Eigen::Vector3d> pts;
+      for (int i = 0; i <= 2; ++i)
+        for (int j = 0; j <= 2; ++j) {
+          const double t = 0.5 * kPi * (b + 0.5 * i) / bands;
+          const double th = 2 * kPi * (s + 0.5 * j) / sectors;
+          const Eigen::Vector2d po = outer(t), pi = inner(t);
+          pts.push_back(on_circle(po.x(), th, po.y()));
+          pts.push_back(on_circle(pi.x(), th, pi.y()));
+        }
+      o.pieces.push_back(hull_of(pts));
+    }
+  o.pieces.push_back(frustum_piece(rf, 0, rf, w));
+  return o;
+}
+
+struct Entry {
+  Params defaults;
+  double mass;
+  std::function<ProceduralObject(const Params&, const std::string&)> make;
+};
+
+const std::map<std::string, Entry>& registry() {
+  static const std::map<std::string, Entry> r = {
+      {"box", {{{"size_x", 0.08}, {"size_y", 0.12}, {"size_z", 0.18}}, 0.40,
+               [](const Params& p, const std::string&) { return make_box(p); }}},
+      {"cylinder", {{{"radius", 0.045}, {"height", 0.18}}, 0.45,
+                    [](const Params& p, const std::string&) { return make_cylinder(p); }}},
+      {"can", {{{"radius", 0.05}, {"height", 0.15}}, 0.50,
+               [](const Params& p, const std::string&) { return make_cylinder(p); }}},
+      {"ball", {{{"radius", 0.06}}, 0.20, [](const Params& p, const std::string&) { return make_ball(p); }}},
+      {"bottle", {{{"radius", 0.045}, {"height", 0.28}, {"neck_radius", 0.017}, {"neck_height", 0.07},
+                   {"shoulder_height", 0.05}}, 0.60, make_bottle}},
+      {"mug", {{{"radius", 0.055}, {"height", 0.13}, {"wall", 0.006}, {"bottom", 0.008},
+                {"handle_radius", 0.04}, {"handle_thickness", 0.009}}, 0.35, make_mug}},
+      {"bowl", {{{"radius", 0.10}, {"height", 0.075}, {"wall", 0.006}, {"foot_radius", 0.045}}, 0.30,
+                make_bowl}},
+  };
+  return r;
+}
+
+}  // namespace
+
+std::vector<std::string> procedural_names() {
+  std::vector<std::string> names;
+  for (const auto& [name, e] : registry()) names.push_back(name);
+  return names;
+}
+
+ProceduralObject make_procedural(const std::string& name, const Params& params, const std::string& where) {
+  const auto it = registry().find(name);
+  if (it == registry().end()) {
+    std::string known;
+    for (const auto& n : procedural_names()) known += (known.empty() ? "" : ", ") + n;
+    throw InputError(where, "unknown procedural object '" + name + "' (known: " + known + ")");
+  }
+  const Params p = resolve(it->second.defaults, params, name, where);
+  ProceduralObject o = it->second.make(p, where);
+  // The default mass belongs to the default size; scale it with the volume.
+  const ProceduralObject ref = it->second.make(it->second.defaults, where);
+  double v = 0, v_ref = 0;
+  for (const auto& piece : o.pieces) v += mass_properties(piece).volume;
+  for (const auto& piece : ref.pieces) v_ref += mass_properties(piece).volume;
+  o.default_mass = it->second.mass * (v_ref > 0 ? v / v_ref : 1.0);
+  return o;
+}
+
+TriMesh lathe(const std::vector<Eigen::Vector2d>& profile, int segments) {
+  TriMesh m;
+  const int n = static_cast<int>(profile.size());
+  // ring[i]: first vertex of profile point i (a single vertex on the axis).
+  std::vector<int> ring(n);
+  for (int i = 0; i < n; ++i) {
+    ring[i] = static_cast<int>(m.vertices.size());
+    const bool pole = profile[i].x() <= 0.0;
+    for (int j = 0; j < (pole ? 1 : segments); ++j)
+      m.vertices.push_back(on_circle(profile[i].x(), 2 * kPi * j / segments, profile[i].y()));
+  }
+  auto vertex = [&](int i, int j) { return profile[i].x() <= 0.0 ? ring[i] : ring[i] + j % segments; };
+  for (int i = 0; i + 1 < n; ++i)
+    for (int j = 0; j < segments; ++j) {
+      const int a0 = vertex(i, j), a1 = vertex(i, j + 1), b0 = vertex(i + 1, j), b1 = vertex(i + 1, j + 1);
+      if (a0 != a1) m.faces.emplace_back(a0, a1, b0);
+      if (b0 != b1) m.faces.emplace_back(a1, b1, b0);
+    }
+  return m;
+}
+
+TriMesh box_mesh(const Eigen::Vector3d& size) {
+  TriMesh m;
+  const Eigen::Vector3d h = 0.5 * size;
+  for (int c = 0; c < 8; ++c)
+    m.vertices.emplace_back((c & 1) ? h.x() : -h.x(), (c & 2) ? h.y() : -h.y(), (c & 4) ? h.z() : -h.z());
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads) {
+    m.faces.emplace_back(q[0], q[1], q[2]);
+    m.faces.emplace_back(q[0], q[2], q[3]);
+  }
+  return m;
+}
+
+}  // namespace gengrasp::sim

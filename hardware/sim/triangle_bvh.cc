@@ -1,0 +1,204 @@
+#include "hardware/sim/triangle_bvh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace gengrasp::sim {
+namespace {
+
+constexpr int kLeafSize = 4;
+
+// Moller-Trumbore ray/triangle test; returns t or a negative value.
+inline double ray_triangle(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                           const Eigen::Vector3d& v0, const Eigen::Vector3d& e1,
+                           const Eigen::Vector3d& e2) {
+  const Eigen::Vector3d pvec = d.cross(e2);
+  const double det = e1.dot(pvec);
+  if (std::abs(det) < 1e-300) return -1.0;
+  const double inv = 1.0 / det;
+  const Eigen::Vector3d tvec = o - v0;
+  const double u = tvec.dot(pvec) * inv;
+  if (u < 0.0 || u > 1.0) return -1.0;
+  const Eigen::Vector3d qvec = tvec.cross(e1);
+  const double v = d.dot(qvec) * inv;
+  if (v < 0.0 || u + v > 1.0) return -1.0;
+  return e2.dot(qvec) * inv;
+}
+
+// Slab test; entry distance or +inf when the box is missed within [0, t_max].
+inline double ray_box(const Eigen::Vector3d& o, const Eigen::Vector3d& inv_d, const Eigen::Vector3d& lo,
+                      const Eigen::Vector3d& hi, double t_max) {
+  double t0 = 0.0, t1 = t_max;
+  for (int a = 0; a < 3; ++a) {
+    double ta = (lo[a] - o[a]) * inv_d[a];
+    double tb = (hi[a] - o[a]) * inv_d[a];
+    if (ta > tb) std::swap(ta, tb);
+    if (std::isnan(ta) || std::isnan(tb)) {  // ray parallel to the slab and on its boundary
+      if (o[a] < lo[a] || o[a] > hi[a]) return INFINITY;
+      continue;
+    }
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return INFINITY;
+  }
+  return t0;
+}
+
+}  // namespace
+
+TriangleBvh::TriangleBvh(TriMesh mesh) : mesh_(std::move(mesh)) {
+  const int n = static_cast<int>(mesh_.faces.size());
+  tris_.resize(n);
+  std::vector<Eigen::Vector3d> centroids(n);
+  for (int i = 0; i < n; ++i) {
+    const auto& f = mesh_.faces[i];
+    const Eigen::Vector3d& a = mesh_.vertices[f[0]];
+    tris_[i].v0 = a;
+    tris_[i].e1 = mesh_.vertices[f[1]] - a;
+    tris_[i].e2 = mesh_.vertices[f[2]] - a;
+    centroids[i] = (a + mesh_.vertices[f[1]] + mesh_.vertices[f[2]]) / 3.0;
+  }
+  order_.resize(n);
+  std::iota(order_.begin(), order_.end(), 0);
+  nodes_.reserve(2 * n / kLeafSize + 2);
+  if (n > 0) build(0, n, centroids);
+}
+
+int TriangleBvh::build(int begin, int end, std::vector<Eigen::Vector3d>& centroids) {
+  const int index = static_cast<int>(nodes_.size());
+  nodes_.emplace_back();
+  Bounds box, cbox;
+  for (int i = begin; i < end; ++i) {
+    const auto& f = mesh_.faces[order_[i]];
+    for (int k = 0; k < 3; ++k) box.add(mesh_.vertices[f[k]]);
+    cbox.add(centroids[order_[i]]);
+  }
+  nodes_[index].lo = box.lo;
+  nodes_[index].hi = box.hi;
+  if (end - begin <= kLeafSize) {
+    nodes_[index].first = begin;
+    nodes_[index].count = end - begin;
+    return index;
+  }
+  int axis = 0;
+  const Eigen::Vector3d ext = cbox.size();
+  if (ext.y() > ext[axis]) axis = 1;
+  if (ext.z() > ext[axis]) axis = 2;
+  const int mid = (begin + end) / 2;
+  std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
+                   [&](int a, int b) {
+                     if (centroids[a][axis] != centroids[b][axis])
+                       return centroids[a][axis] < centroids[b][axis];
+                     return a < b;
+                   });
+  const int left = build(begin, mid, centroids);
+  const int right = build(mid, end, centroids);
+  nodes_[index].first = left;
+  nodes_[index].count = 0;
+  nodes_[index].right = right;
+  return index;
+}
+
+template <typename Visit>
+void TriangleBvh::traverse(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double t_max,
+                           Visit&& visit) const {
+  if (nodes_.empty()) return;
+  const Eigen::Vector3d inv_d = dir.cwiseInverse();
+  int stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  double limit = t_max;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    if (ray_box(origin, inv_d, node.lo, node.hi, limit) == INFINITY) continue;
+    if (node.count > 0) {
+      for (int i = node.first; i < node.first + node.count; ++i) {
+        const Tri& t = tris_[order_[i]];
+        const double hit = ray_triangle(origin, dir, t.v0, t.e1, t.e2);
+        if (hit > 0.0 && hit < limit) limit = visit(order_[i], hit, limit);
+      }
+    } else {
+      // Visit the nearer child first.
+      const Node& l = nodes_[node.first];
+      const Node& r = nodes_[node.right];
+      const double tl = ray_box(origin, inv_d, l.lo, l.hi, limit);
+      const double tr = ray_box(origin, inv_d, r.lo, r.hi, limit);
+      if (tl <= tr) {
+        if (tr != INFINITY) stack[top++] = node.right;
+        if (tl != INFINITY) stack[top++] = node.first;
+      } else {
+        if (tl != INFINITY) stack[top++] = node.first;
+        stack[top++] = node.right;
+      }
+    }
+  }
+}
+
+bool TriangleBvh::intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double t_max,
+                            Hit* hit) const {
+  int best = -1;
+  double best_t = t_max;
+  traverse(origin, dir, t_max, [&](int face, double t, double) {
+    best = face;
+    best_t = t;
+    return t;  // shrink the search to nearer hits
+  });
+  if (best < 0) return false;
+  if (hit != nullptr) {
+    hit->t = best_t;
+    hit->face = best;
+    const Tri& t = tris_[best];
+    hit->normal = t.e1.cross(t.e2).normalized();
+  }
+  return true;
+}
+
+void TriangleBvh::all_hits(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
+                           std::vector<double>* ts) const {
+  ts->clear();
+  traverse(origin, dir, INFINITY, [&](int, double t, double limit) {
+    ts->push_back(t);
+    return limit;
+  });
+  std::sort(ts->begin(), ts->end());
+}
+
+bool TriangleBvh::contains(const Eigen::Vector3d& p) const {
+  static const Eigen::Vector3d dirs[3] = {Eigen::Vector3d(0.5773, 0.5774, 0.5775).normalized(),
+                                          Eigen::Vector3d(-0.6123, 0.3481, -0.7101).normalized(),
+                                          Eigen::Vector3d(0.2017, -0.9123, 0.3561).normalized()};
+  int votes = 0;
+  std::vector<double> ts;
+  for (const auto& d : dirs) {
+    all_hits(p, d, &ts);
+    votes += static_cast<int>(ts.size() % 2);
+  }
+  return votes >= 2;
+}
+
+void TriangleBvh::faces_overlapping(const Bounds& box, std::vector<int>* faces) const {
+  faces->clear();
+  if (nodes_.empty()) return;
+  std::vector<int> stack{0};
+  while (!stack.empty()) {
+    const Node& node = nodes_[stack.back()];
+    stack.pop_back();
+    if ((node.hi.array() < box.lo.array()).any() || (node.lo.array() > box.hi.array()).any()) continue;
+    if (node.count > 0) {
+      for (int i = node.first; i < node.first + node.count; ++i) {
+        const auto& f = mesh_.faces[order_[i]];
+        Bounds fb;
+        for (int k = 0; k < 3; ++k) fb.add(mesh_.vertices[f[k]]);
+        if ((fb.hi.array() >= box.lo.array()).all() && (fb.lo.array() <= box.hi.array()).all())
+          faces->push_back(order_[i]);
+      }
+    } else {
+      stack.push_back(node.right);
+      stack.push_back(node.first);
+    }
+  }
+  std::sort(faces->begin(), faces->end());
+}
+
+}  // namespace gengrasp::sim

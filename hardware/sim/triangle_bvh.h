@@ -1,0 +1,63 @@
+// Bounding-volume hierarchy over a triangle mesh: nearest ray hits (the depth
+// camera), crossings counts (inside tests) and box queries (decomposition).
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "hardware/sim/tri_mesh.h"
+
+namespace gengrasp::sim {
+
+class TriangleBvh {
+ public:
+  // Builds the hierarchy (median split on the longest axis, up to 4
+  // triangles per leaf). The mesh is copied.
+  explicit TriangleBvh(TriMesh mesh);
+
+  struct Hit {
+    double t = 0.0;                                  // distance along the (unit) direction
+    int face = -1;                                   // index into mesh().faces
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit geometric normal of the face
+  };
+
+  // Nearest hit with 0 < t < t_max along origin + t * dir; false when none.
+  // Both faces of a triangle are hit (no culling).
+  bool intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double t_max,
+                 Hit* hit) const;
+
+  // Distances (t > 0) of all hits along the ray, sorted.
+  void all_hits(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
+                std::vector<double>* ts) const;
+
+  // Inside test for a closed mesh: parity of crossings along three fixed
+  // oblique directions, majority vote.
+  bool contains(const Eigen::Vector3d& p) const;
+
+  // Faces whose bounds overlap the box.
+  void faces_overlapping(const Bounds& box, std::vector<int>* faces) const;
+
+  const TriMesh& mesh() const { return mesh_; }
+
+ private:
+  struct Node {
+    Eigen::Vector3d lo, hi;
+    int first = 0;   // leaf: first triangle in order_; inner: index of the left child
+    int count = 0;   // leaf: number of triangles; inner: 0 (right child follows left's subtree)
+    int right = -1;  // inner: index of the right child
+  };
+  struct Tri {
+    Eigen::Vector3d v0, e1, e2;
+  };
+  int build(int begin, int end, std::vector<Eigen::Vector3d>& centroids);
+  template <typename Visit>
+  void traverse(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double t_max,
+                Visit&& visit) const;
+
+  TriMesh mesh_;
+  std::vector<Tri> tris_;    // in mesh_ face order
+  std::vector<int> order_;   // leaf triangle indices
+  std::vector<Node> nodes_;
+};
+
+}  // namespace gengrasp::sim

@@ -1,0 +1,68 @@
+#include "render/builders/hand_builder.h"
+
+#include "render/scene/color.h"
+
+namespace gengrasp::render {
+namespace {
+
+// A core mesh (double vertices, int triangles) as a render mesh.
+TriangleMesh from_core_mesh(const gengrasp::TriangleMesh& m, const Color& color) {
+  TriangleMesh out;
+  out.color = color;
+  out.vertices.reserve(m.vertices.size());
+  for (const auto& v : m.vertices) out.vertices.push_back(v.cast<float>());
+  const auto n = static_cast<int>(m.vertices.size());
+  for (const auto& t : m.triangles)
+    if (t.minCoeff() >= 0 && t.maxCoeff() < n)
+      out.triangles.push_back({static_cast<std::uint32_t>(t[0]), static_cast<std::uint32_t>(t[1]),
+                               static_cast<std::uint32_t>(t[2])});
+  out.normals = compute_vertex_normals(out);
+  return out;
+}
+
+}  // namespace
+
+TriangleMesh shape_mesh(const Shape& shape, const Color& color, const Tessellation& t) {
+  TriangleMesh m_S;
+  switch (shape.type) {
+    case ShapeType::kBox:
+      m_S = make_box(shape.box_size, color);
+      break;
+    case ShapeType::kCylinder:
+      m_S = make_cylinder(shape.radius, shape.length, color, t);
+      break;
+    case ShapeType::kSphere:
+      m_S = make_sphere(shape.radius, color, t);
+      break;
+    case ShapeType::kMesh:
+      if (!shape.mesh) return TriangleMesh{};
+      m_S = from_core_mesh(shape.mesh->mesh(), color);
+      break;
+  }
+  return transformed(m_S, shape.X_LS);
+}
+
+Node make_hand_node(const HandModel& model, const HandWorkspace& ws, const Pose& X_W_wrist,
+                    const HandStyle& style) {
+  Node hand(model.name().empty() ? std::string("hand") : model.name(), X_W_wrist, style.layer);
+  const Pose X_wrist_W = X_W_wrist.inverse();
+  for (int i = 0; i < model.num_links(); ++i) {
+    const HandLink& link = model.link(i);
+    Node node(link.name, X_wrist_W * ws.X_WL[i]);
+    const Color color = style.colour_by_link ? categorical_color(i) : style.color;
+    bool has_visual = false;
+    for (const Shape& s : link.visual) has_visual = has_visual || s.has_geometry();
+    const auto& shapes = style.prefer_visual && has_visual ? link.visual : link.collision;
+    for (const Shape& s : shapes) {
+      TriangleMesh m = shape_mesh(s, color, style.tessellation);
+      if (m.triangles.empty()) continue;
+      m.opacity = style.opacity;
+      node.add(std::move(m));
+    }
+    if (style.frame_length > 0) node.add(CoordinateFrame{style.frame_length});
+    hand.add_child(std::move(node));
+  }
+  return hand;
+}
+
+}  // namespace gengrasp::render

@@ -1,0 +1,105 @@
+#!/usr/bin/env bash
+# gengrasp hand info / fk on the bundled hand and the Allegro hand: JSON forms and values.
+# Usage: bash hand_cli.sh GENGRASP_EXE SOURCE_ROOT SHARED_DIR
+set -euo pipefail
+exe=$1; src=$2; shared=$3
+five="$src/assets/hands/five_finger/five_finger.urdf"
+allegro="$shared/assets/hands/allegro_right/allegro_hand_right.urdf"
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# hand info --json: the documented keys and values.
+"$exe" hand info "$five" --json > "$tmp/five.json"
+python3 - "$tmp/five.json" <<'PY' || fail "five_finger info JSON"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["dof"] == 15, d["dof"]
+assert len(d["links"]) == 21 and d["links"][0] == "palm"
+for j in d["joints"]:
+    assert set(["name", "type", "axis", "lower", "upper", "mimic"]) <= set(j), j
+dip = [j for j in d["joints"] if j["name"] == "index_dip"][0]
+assert dip["mimic"] == {"joint": "index_pip", "multiplier": 1.0, "offset": 0.0}, dip
+pip = [j for j in d["joints"] if j["name"] == "index_pip"][0]
+assert pip["mimic"] is None and pip["axis"] == [0.0, 1.0, 0.0] and pip["type"] == "revolute"
+assert abs(pip["upper"] - 1.57) < 1e-12
+assert abs(d["bounding_box"]["max"][2] - 0.2895) < 1e-9
+PY
+
+"$exe" hand info "$allegro" --json > "$tmp/allegro.json"
+python3 - "$tmp/allegro.json" <<'PY' || fail "allegro info JSON"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["dof"] == 16, d["dof"]
+assert sum(j["type"] == "revolute" for j in d["joints"]) == 16
+fixed = [j for j in d["joints"] if j["type"] == "fixed"]
+assert fixed and all(j["axis"] is None and j["lower"] is None for j in fixed)
+assert all(m["found"] for m in d["meshes"]) and len(d["meshes"]) == 25
+PY
+
+# Human-readable forms.
+"$exe" hand info "$five" | grep -q "15 actuated dof" || fail "info text"
+"$exe" hand info "$allegro" | grep -q "link_3.0_tip collision: meshes/collision/link_tip.obj -> /" || fail "info meshes"
+
+# hand fk --json: all joints at zero, then with --wrist and --joints.
+"$exe" hand fk "$five" --json > "$tmp/fk0.json"
+"$exe" hand fk "$five" --json --wrist 0,0,1,0,1,0,0 --joints "middle_mcp=0.0, index_pip=0.5" > "$tmp/fk1.json"
+python3 - "$tmp/fk0.json" "$tmp/fk1.json" <<'PY' || fail "five_finger fk JSON"
+import json, sys
+a = json.load(open(sys.argv[1]))["links"]
+b = json.load(open(sys.argv[2]))["links"]
+assert len(a) == 21 and set(a["palm"]) == {"p", "q"}
+assert a["palm"] == {"p": [0.0, 0.0, 0.0], "q": [1.0, 0.0, 0.0, 0.0]}
+p = a["middle_distal"]["p"]
+assert abs(p[2] - 0.248) < 1e-12 and abs(p[1] - 0.0145) < 1e-12, p
+# Wrist turned 180 degrees about x at z = 1: the middle finger points down.
+p = b["middle_distal"]["p"]
+assert abs(p[2] - (1 - 0.248)) < 1e-12 and abs(p[1] + 0.0145) < 1e-12, p
+q = b["index_middle"]["q"]
+assert abs(sum(c * c for c in q) - 1) < 1e-12 and q[0] >= 0
+PY
+
+"$exe" hand fk "$allegro" --json > "$tmp/fka0.json"
+"$exe" hand fk "$allegro" --json --joints joint_0.0=0.2,joint_1.0=0.5,joint_2.0=0.7,joint_3.0=0.4 > "$tmp/fka.json"
+python3 - "$tmp/fka0.json" "$tmp/fka.json" <<'PY' || fail "allegro fk JSON"
+import json, math, sys
+a = json.load(open(sys.argv[1]))["links"]
+b = json.load(open(sys.argv[2]))["links"]
+assert len(a) == 23
+# Straight index finger: 0.1475 m from its base, tilted 5 degrees about x.
+t = 0.08726646255
+tip = a["link_3.0_tip"]["p"]
+want = [0.0, 0.0435 + 0.1475 * math.sin(t), -0.001542 + 0.1475 * math.cos(t)]
+assert max(abs(x - y) for x, y in zip(tip, want)) < 1e-9, (tip, want)
+# Flexed, it curls towards +x (the palm side) and down.
+tip = b["link_3.0_tip"]["p"]
+assert tip[0] > 0.05 and tip[2] < want[2] - 0.05, tip
+PY
+"$exe" hand fk "$allegro" | grep -q "^link_15.0_tip" || fail "fk text"
+
+# --wrist-link picks a subtree; --package-path is repeatable and finds package:// meshes.
+"$exe" hand info "$allegro" --wrist-link link_4.0 --json |
+  python3 -c 'import json,sys; d=json.load(sys.stdin); assert d["dof"] == 3 and d["links"][0] == "link_4.0"' ||
+  fail "--wrist-link"
+mkdir -p "$tmp/share/mypkg/meshes"
+cp "$shared/assets/hands/allegro_right/meshes/collision/link_tip.obj" "$tmp/share/mypkg/meshes/tip.obj"
+cat > "$tmp/pkg.urdf" <<'XML'
+<robot name="pkg"><link name="a"><collision><geometry>
+<mesh filename="package://mypkg/meshes/tip.obj" scale="1 1 1"/></geometry></collision></link></robot>
+XML
+"$exe" hand info "$tmp/pkg.urdf" --package-path /nonexistent --package-path "$tmp/share" --json |
+  python3 -c 'import json,sys; d=json.load(sys.stdin); assert d["meshes"][0]["found"]' || fail "--package-path"
+
+# Bad command-line values: exit code 2 and a message naming the option.
+set +e
+out=$("$exe" hand fk "$five" --joints nope=1 2>&1); rc=$?
+[ $rc -eq 2 ] && echo "$out" | grep -q "unknown joint 'nope'" || fail "unknown joint: rc=$rc $out"
+out=$("$exe" hand fk "$five" --joints index_dip=1 2>&1); rc=$?
+[ $rc -eq 2 ] && echo "$out" | grep -q "follows joint 'index_pip'" || fail "mimic joint: rc=$rc $out"
+out=$("$exe" hand fk "$five" --joints index_pip=abc 2>&1); rc=$?
+[ $rc -eq 2 ] && echo "$out" | grep -q "'abc' is not a finite number" || fail "bad value: rc=$rc $out"
+out=$("$exe" hand fk "$five" --wrist 1,2 2>&1); rc=$?
+[ $rc -eq 2 ] && echo "$out" | grep -q "\-\-wrist" || fail "bad wrist: rc=$rc $out"
+out=$("$exe" hand info "$allegro" --wrist-link nope 2>&1); rc=$?
+[ $rc -eq 2 ] && echo "$out" | grep -q "wrist link 'nope' not found" || fail "bad wrist link: rc=$rc $out"
+set -e
+echo "hand_cli: ok"

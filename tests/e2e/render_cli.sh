@@ -1,0 +1,123 @@
+#!/usr/bin/env bash
+# e2e: `gengrasp render` writes real, deterministic PNGs with no display.
+# Usage: bash render_cli.sh GENGRASP_EXE SOURCE_ROOT SHARED_DIR
+set -u
+exe=$1; src=$2; shared=$3
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+unset DISPLAY WAYLAND_DISPLAY
+status=0
+fail() { echo "FAIL: $*"; status=1; }
+
+# png.py: PNG info / comparison in plain Python (no imaging modules here).
+cat > "$tmp/png.py" <<'PY'
+import struct, sys, zlib
+
+def read(path):
+    data = open(path, 'rb').read()
+    if data[:8] != b'\x89PNG\r\n\x1a\n':
+        raise SystemExit(path + ': not a PNG')
+    pos, idat, w, h, ctype = 8, b'', 0, 0, 0
+    while pos < len(data):
+        n, kind = struct.unpack('>I4s', data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + n]
+        if kind == b'IHDR':
+            w, h, depth, ctype = struct.unpack('>IIBB', body[:10])
+            if depth != 8 or ctype not in (2, 6):
+                raise SystemExit(path + ': only 8-bit RGB/RGBA handled')
+        elif kind == b'IDAT':
+            idat += body
+        pos += 12 + n
+    bpp = 3 if ctype == 2 else 4
+    raw, stride, rows, prev = zlib.decompress(idat), w * bpp, [], bytearray(w * bpp)
+    for y in range(h):
+        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - bpp] if i >= bpp else 0
+            b, c = prev[i], (prev[i - bpp] if i >= bpp else 0)
+            if f == 1: line[i] = (line[i] + a) & 255
+            elif f == 2: line[i] = (line[i] + b) & 255
+            elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
+            elif f == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append([tuple(line[x * bpp:x * bpp + 3]) for x in range(w)])
+        prev = line
+    return w, h, rows
+
+cmd = sys.argv[1]
+w, h, rows = read(sys.argv[2])
+if cmd == 'info':  # "W H FRACTION_NOT_BACKGROUND"
+    bg = rows[0][0]
+    other = sum(1 for r in rows for p in r if p != bg)
+    print(w, h, '%.4f' % (other / float(w * h)))
+elif cmd == 'compare':  # fraction of pixels within 16 per channel of the golden
+    gw, gh, grows = read(sys.argv[3])
+    if (gw, gh) != (w, h):
+        print('0.0 size'); sys.exit(0)
+    ok = sum(1 for y in range(h) for x in range(w)
+             if max(abs(a - b) for a, b in zip(rows[y][x], grows[y][x])) <= 16)
+    print('%.4f' % (ok / float(w * h)))
+PY
+info() { python3 "$tmp/png.py" info "$1"; }
+
+# The program must not link libOSMesa or libGL: libOSMesa is dlopen'ed.
+if ldd "$exe" | grep -E 'libOSMesa|libGL\.so'; then fail "gengrasp links the libraries above"; fi
+
+# Built-in scene: written, right size, not blank, the same as the snapshot golden.
+"$exe" render scene-test -o "$tmp/a.png" --size 320x240 > "$tmp/out.txt" 2>&1 || fail "scene-test: $(cat "$tmp/out.txt")"
+read -r w h frac < <(info "$tmp/a.png")
+[ "$w" = 320 ] && [ "$h" = 240 ] || fail "scene-test size ${w}x${h}, want 320x240"
+python3 -c "import sys; sys.exit(0 if $frac > 0.1 else 1)" || fail "scene-test image is blank ($frac)"
+match=$(python3 "$tmp/png.py" compare "$tmp/a.png" "$src/screenshots/scene_test.png")
+python3 -c "import sys; sys.exit(0 if ${match% *} >= 0.995 else 1)" ||
+  fail "scene-test matches screenshots/scene_test.png on only $match of pixels"
+
+# Same inputs, same bytes.
+"$exe" render scene-test -o "$tmp/b.png" --size 320x240 > /dev/null 2>&1
+cmp -s "$tmp/a.png" "$tmp/b.png" || fail "two renders of the same scene differ"
+
+# --size and --camera are obeyed.
+"$exe" render scene-test -o "$tmp/c.png" --size 200x100 --camera 0,0.6,0.3,0,0,0.05 > /dev/null 2>&1 ||
+  fail "scene-test with --camera failed"
+read -r w h frac < <(info "$tmp/c.png")
+[ "$w" = 200 ] && [ "$h" = 100 ] || fail "--size 200x100 gave ${w}x${h}"
+
+# Bad options are input errors (exit 2) that name the option.
+"$exe" render scene-test -o "$tmp/d.png" --size 10 > "$tmp/err.txt" 2>&1; rc=$?
+[ $rc -eq 2 ] && grep -q -- '--size' "$tmp/err.txt" || fail "--size 10: exit $rc, $(cat "$tmp/err.txt")"
+"$exe" render scene-test -o "$tmp/d.png" --camera 1,2,3 > "$tmp/err.txt" 2>&1; rc=$?
+[ $rc -eq 2 ] && grep -q -- '--camera' "$tmp/err.txt" || fail "--camera 1,2,3: exit $rc, $(cat "$tmp/err.txt")"
+
+# A hand posed by forward kinematics (shared Allegro hand), when present.
+urdf="$shared/assets/hands/allegro_right/allegro_hand_right.urdf"
+if [ -f "$urdf" ]; then
+  "$exe" render hand "$urdf" --joints joint_1.0=0.8,joint_2.0=0.8 -o "$tmp/hand.png" --size 320x240 \
+    > "$tmp/out.txt" 2>&1 || fail "render hand: $(cat "$tmp/out.txt")"
+  read -r w h frac < <(info "$tmp/hand.png")
+  python3 -c "import sys; sys.exit(0 if $frac > 0.05 else 1)" || fail "hand image is blank ($frac)"
+  "$exe" render hand "$urdf" --joints joint_1.0=0 -o "$tmp/hand0.png" --size 320x240 > /dev/null 2>&1
+  cmp -s "$tmp/hand.png" "$tmp/hand0.png" && fail "the joint values do not change the hand picture"
+  "$exe" render hand "$urdf" --joints nope=1 -o "$tmp/x.png" > "$tmp/err.txt" 2>&1; rc=$?
+  [ $rc -eq 2 ] && grep -q nope "$tmp/err.txt" || fail "unknown joint: exit $rc, $(cat "$tmp/err.txt")"
+else
+  echo "skip: no $urdf"
+fi
+"$exe" render hand "$tmp/missing.urdf" -o "$tmp/x.png" > "$tmp/err.txt" 2>&1; rc=$?
+[ $rc -eq 2 ] || fail "missing URDF: exit $rc, $(cat "$tmp/err.txt")"
+
+# A captured view coloured by height, when present.
+scan="$shared/assets/scans/milk_cartoon_all_small_clorox.pcd"
+if [ -f "$scan" ]; then
+  "$exe" render cloud "$scan" -o "$tmp/cloud.png" --size 320x240 > "$tmp/out.txt" 2>&1 ||
+    fail "render cloud: $(cat "$tmp/out.txt")"
+  read -r w h frac < <(info "$tmp/cloud.png")
+  python3 -c "import sys; sys.exit(0 if $frac > 0.1 else 1)" || fail "cloud image is blank ($frac)"
+else
+  echo "skip: no $scan"
+fi
+"$exe" render cloud "$tmp/missing.pcd" -o "$tmp/x.png" > "$tmp/err.txt" 2>&1; rc=$?
+[ $rc -eq 2 ] || fail "missing cloud: exit $rc, $(cat "$tmp/err.txt")"
+
+[ $status -eq 0 ] && echo "render CLI: all checks passed"
+exit $status

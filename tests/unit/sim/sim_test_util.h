@@ -1,0 +1,53 @@
+// Helpers shared by the simulation tests.
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "hardware/sim/tri_mesh.h"
+
+namespace gengrasp::sim::test {
+
+// A fresh empty folder under the system's temporary folder.
+inline std::string temp_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("gengrasp_sim_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+inline void write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+}
+
+// Writes a mesh as Wavefront OBJ.
+inline void write_obj(const std::string& path, const TriMesh& mesh) {
+  std::ofstream out(path);
+  for (const auto& v : mesh.vertices) out << "v " << v.x() << " " << v.y() << " " << v.z() << "\n";
+  for (const auto& f : mesh.faces) out << "f " << f[0] + 1 << " " << f[1] + 1 << " " << f[2] + 1 << "\n";
+}
+
+// Writes a mesh as ASCII STL (no shared vertices, like V-HACD's output).
+inline void write_stl(const std::string& path, const TriMesh& mesh) {
+  std::ofstream out(path);
+  out << "solid pieces\n";
+  for (const auto& f : mesh.faces) {
+    const Eigen::Vector3d& a = mesh.vertices[f[0]];
+    const Eigen::Vector3d& b = mesh.vertices[f[1]];
+    const Eigen::Vector3d& c = mesh.vertices[f[2]];
+    const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
+    out << "facet normal " << n.x() << " " << n.y() << " " << n.z() << "\nouter loop\n";
+    for (const auto* p : {&a, &b, &c}) out << "vertex " << p->x() << " " << p->y() << " " << p->z() << "\n";
+    out << "endloop\nendfacet\n";
+  }
+  out << "endsolid pieces\n";
+}
+
+inline std::string shared_dir() { return GENGRASP_SHARED_DIR; }
+inline std::string source_dir() { return GENGRASP_SOURCE_DIR; }
+inline std::string ycb_mug_dir() { return shared_dir() + "/assets/objects/ycb/025_mug/google_16k"; }
+inline bool have_ycb_mug() { return std::filesystem::exists(ycb_mug_dir() + "/textured.obj"); }
+
+}  // namespace gengrasp::sim::test
