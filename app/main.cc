@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   gengrasp::app::register_cloud_commands(app);
   gengrasp::app::register_sim_commands(app);
   gengrasp::app::register_render_commands(app);
+  gengrasp::app::register_learning_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -50,6 +50,9 @@ struct GraspModel {
   std::vector<int> prototype_of;              // per contact model: its prototype
   std::vector<ContactPrototype> prototypes;
   std::vector<HandConfigModel> hand_configs;  // per demonstration (grasp g)
+  // Per demonstration: the approach wrist pose in the grasp wrist frame,
+  // X_HgHt = X_WHg^-1 X_WHt, from which the reach-to-grasp path is made.
+  std::vector<Pose> approach_offsets;
   std::vector<GraspView> grasp_views;
   nlohmann::json params;                      // the learning parameters, for the record
   std::string program_version;

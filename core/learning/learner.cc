@@ -88,6 +88,7 @@ GraspModel learn_grasp_model_from_views(const HandModel& hand,
     const Eigen::VectorXd h_g = joint_vector(hand, d.grasp().joints, where);
     const Eigen::VectorXd h_t = joint_vector(hand, d.approach().joints, where);
     model.hand_configs.emplace_back(h_g, h_t, params.hand_config);  // Eqs. 25-26
+    model.approach_offsets.push_back(d.grasp().X_WH.inverse() * d.approach().X_WH);
     forward_kinematics(hand, d.grasp().X_WH, h_g, ws);
 
     // View-based (A2-A6): one set of contact models per view; A1: one per grasp

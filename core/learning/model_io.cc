@@ -123,6 +123,10 @@ std::string encode_payload(const GraspModel& m) {
     const HandConfigParams& hp = h.params();
     w.f64(hp.alpha), w.f64(hp.beta), w.i32(hp.num_kernels), w.f64(hp.sigma), w.f64(hp.cutoff_sigmas);
   }
+  for (const Pose& X : m.approach_offsets) {
+    const auto a = pose_to_array(X);
+    for (double v : a) w.f64(v);
+  }
   w.u64(m.grasp_views.size());
   for (const auto& gv : m.grasp_views) {
     w.i32(gv.grasp), w.i32(gv.view);
@@ -240,6 +244,13 @@ GraspModel load_grasp_model(const std::string& path) {
         hp.num_kernels < 2 || !(hp.sigma > 0) || !(hp.beta > 0))
       throw InputError(path, "corrupt hand-configuration model " + std::to_string(k));
     m.hand_configs.emplace_back(hg, ht, hp);
+  }
+  for (std::uint64_t k = 0; k < nh; ++k) {
+    double v[7];
+    for (double& x : v) x = r.f64();
+    for (double x : v)
+      if (!std::isfinite(x)) throw InputError(path, "corrupt approach offset");
+    m.approach_offsets.push_back(make_pose(v[0], v[1], v[2], v[3], v[4], v[5], v[6]));
   }
   const std::uint64_t ng = r.count(16, "grasp-view pair");
   for (std::uint64_t k = 0; k < ng; ++k) {

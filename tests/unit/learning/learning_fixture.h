@@ -60,6 +60,16 @@ inline PointCloud cube_view(const Eigen::Vector3d& camera, double spacing = 0.00
   return c;
 }
 
+// The cube's view with the table top around it (z = 0, 30 cm square), for planning tests.
+inline PointCloud cube_on_table_view(const Eigen::Vector3d& camera, double spacing = 0.003) {
+  PointCloud c = cube_view(camera, spacing);
+  for (double x = -0.15; x <= 0.15; x += spacing)
+    for (double y = -0.15; y <= 0.15; y += spacing)
+      if (std::abs(x) > 0.031 || std::abs(y) > 0.031) c.points.push_back(Eigen::Vector3f(float(x), float(y), 0.0f));
+  make_unorganised(c);
+  return c;
+}
+
 struct LearningWorld {
   HandModel hand;
   std::vector<Demonstration> demos;

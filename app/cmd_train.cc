@@ -1,0 +1,147 @@
+// `gengrasp train` (learn a grasp model from demonstrations) and `gengrasp model info`.
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "core/hand/hand_model.h"
+#include "core/learning/learner.h"
+#include "core/learning/model_io.h"
+
+namespace gengrasp::app {
+namespace {
+
+struct TrainArgs {
+  std::string demos;
+  std::string output;
+  std::string variant = "A4";
+  std::string config;
+  std::vector<std::string> sets;
+  std::string hand;
+  int threads = 0;
+  std::uint64_t seed = 1;
+  bool json = false;
+};
+
+nlohmann::json read_json_file(const std::string& path) {
+  try {
+    return nlohmann::json::parse(read_file(path));
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(path, std::string("malformed JSON: ") + e.what());
+  }
+}
+
+int run_train(const TrainArgs& a) {
+  const auto t0 = std::chrono::steady_clock::now();
+  LearnParams params;
+  params.variant = variant_preset(a.variant);
+  if (!a.config.empty()) apply_json(read_json_file(a.config), params, a.config);
+  for (const auto& s : a.sets) {
+    nlohmann::json j = nlohmann::json::object();
+    const auto eq = s.find('=');
+    if (eq == std::string::npos) throw InputError("--set", "expected NAME=VALUE, got '" + s + "'");
+    nlohmann::json v;
+    try {
+      v = nlohmann::json::parse(s.substr(eq + 1));
+    } catch (const nlohmann::json::parse_error&) {
+      v = s.substr(eq + 1);
+    }
+    j[nlohmann::json::json_pointer("/" + [&] {
+      std::string p = s.substr(0, eq);
+      for (auto& c : p) if (c == '.') c = '/';
+      return p;
+    }())] = v;
+    apply_json(j, params, "--set " + s);
+  }
+  params.threads = a.threads;
+  params.seed = a.seed;
+
+  const std::vector<Demonstration> demos = load_demonstrations(a.demos);
+  const std::string urdf = a.hand.empty() ? demos.front().hand_urdf : a.hand;
+  HandLoadOptions ho;
+  ho.wrist_link = demos.front().wrist_link;
+  ho.load_visual_meshes = false;
+  const HandModel hand = load_hand(urdf, ho);
+  if (!a.json)
+    std::cout << "training " << describe(params.variant) << " on " << demos.size() << " demonstration(s) in "
+              << a.demos << " with hand '" << hand.name() << "' (" << hand.num_dof() << " dof)\n";
+  const GraspModel model = learn_grasp_model(hand, demos, params, [&](const std::string& s) {
+    if (!a.json) std::cout << "  " << s << "\n";
+  });
+  save_grasp_model(a.output, model);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (a.json) {
+    nlohmann::json j = model_metadata(model);
+    j["output"] = a.output;
+    j["time_s"] = seconds;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "wrote " << a.output << ": " << model.contact_models.size() << " contact models, "
+              << model.prototypes.size() << " prototypes, " << model.grasp_views.size()
+              << " grasp-view pairs (" << seconds << " s)\n";
+  }
+  return 0;
+}
+
+int run_model_info(const std::string& path, bool json) {
+  const GraspModel m = load_grasp_model(path);
+  nlohmann::json j = model_metadata(m);
+  if (json) {
+    nlohmann::json links = nlohmann::json::array();
+    for (const auto& gv : m.grasp_views) {
+      nlohmann::json l = nlohmann::json::array();
+      for (size_t k = 0; k < gv.links.size(); ++k)
+        l.push_back({{"link", m.link_names[static_cast<size_t>(gv.links[k])]}, {"prototype", gv.prototypes[k]}});
+      links.push_back({{"grasp", gv.grasp}, {"view", gv.view}, {"links", l}});
+    }
+    j["grasp_views"] = links;
+    nlohmann::json protos = nlohmann::json::array();
+    for (const auto& p : m.prototypes)
+      protos.push_back({{"exemplar", p.exemplar}, {"members", p.members}, {"kernels", p.density.size()},
+                        {"link", m.link_names[static_cast<size_t>(m.contact_models[static_cast<size_t>(p.exemplar)].link)]}});
+    j["prototypes"] = protos;
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << path << ": gengrasp model, format " << kModelFormatVersion << ", variant " << describe(m.variant)
+            << ", program " << m.program_version << "\n"
+            << "  hand: " << m.hand_urdf << " (" << m.dof_names.size() << " dof, hash " << m.hand_hash << ")\n"
+            << "  demonstrations: " << m.demonstrations.size() << "\n"
+            << "  contact models: " << m.contact_models.size() << " kept of " << m.candidate_contact_models << "\n"
+            << "  prototypes: " << m.prototypes.size() << "\n"
+            << "  grasp-view pairs: " << m.grasp_views.size() << "\n";
+  for (const auto& d : m.demonstrations) std::cout << "    " << d.name << "  " << d.hash << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void register_learning_commands(CLI::App& app) {
+  auto a = std::make_shared<TrainArgs>();
+  auto* train = app.add_subcommand("train", "Learn a grasp model from demonstrations (Kopicki 2019, Sec. 5)");
+  train->add_option("DEMOS", a->demos, "Folder whose sub-folders hold demonstration.json files")->required();
+  train->add_option("-o,--output", a->output, "Model file to write")->required();
+  train->add_option("--variant", a->variant, "A1..A6 (the paper's Table 6)")->capture_default_str();
+  train->add_option("--config", a->config, "JSON file of learning parameters (see README)");
+  train->add_option("--set", a->sets, "Override one parameter, e.g. --set selection.eta=0.3 (repeatable)");
+  train->add_option("--hand", a->hand, "Hand URDF (default: the one the demonstrations name)");
+  train->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str();
+  train->add_option("--seed", a->seed, "Random seed")->capture_default_str();
+  train->add_flag("--json", a->json, "Print the model's metadata as JSON");
+  train->callback([a] { set_exit_code(run_train(*a)); });
+
+  auto* model = app.add_subcommand("model", "Inspect grasp model files");
+  model->require_subcommand(1);
+  auto path = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  auto* info = model->add_subcommand("info", "Variant, parameters, demonstrations, contact models, prototypes");
+  info->add_option("MODEL", *path, "Model file")->required();
+  info->add_flag("--json", *json, "Print JSON");
+  info->callback([path, json] { set_exit_code(run_model_info(*path, *json)); });
+}
+
+}  // namespace gengrasp::app

@@ -1,0 +1,142 @@
+#include "core/inference/grasp_io.h"
+
+#include <cmath>
+
+#include "core/common/error.h"
+#include "core/common/param_fields.h"
+
+namespace gengrasp {
+
+using nlohmann::json;
+
+json pose_to_json(const Pose& X) {
+  const auto a = pose_to_array(X);
+  return {{"p", {a[0], a[1], a[2]}}, {"q", {a[3], a[4], a[5], a[6]}}};
+}
+
+Pose pose_from_json(const json& j, const std::string& where) {
+  if (!j.is_object() || !j.contains("p") || !j.contains("q") || !j["p"].is_array() || j["p"].size() != 3 ||
+      !j["q"].is_array() || j["q"].size() != 4)
+    throw InputError(where, "expected {\"p\": [x, y, z], \"q\": [w, x, y, z]}");
+  double v[7];
+  for (int i = 0; i < 3; ++i) v[i] = j["p"][static_cast<size_t>(i)].is_number() ? j["p"][static_cast<size_t>(i)].get<double>() : NAN;
+  for (int i = 0; i < 4; ++i) v[3 + i] = j["q"][static_cast<size_t>(i)].is_number() ? j["q"][static_cast<size_t>(i)].get<double>() : NAN;
+  for (double x : v)
+    if (!std::isfinite(x)) throw InputError(where, "pose holds a value that is not a finite number");
+  const double n = std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5] + v[6] * v[6]);
+  if (std::abs(n - 1.0) > 1e-3) throw InputError(where, "quaternion is not unit (norm " + std::to_string(n) + ")");
+  return make_pose(v[0], v[1], v[2], v[3], v[4], v[5], v[6]);
+}
+
+namespace {
+
+std::vector<ParamField> plan_fields(PlanParams& p) {
+  return {
+      field("prep.voxel_size", p.prep.voxel_size, "voxel grid of the test view [m]"),
+      field("prep.unit_scale", p.prep.unit_scale, "cloud units to metres"),
+      field("prep.remove_plane", p.prep.remove_plane, "remove the supporting plane"),
+      field("features.normal_radius", p.features.normal_radius, "normals and curvatures [m]"),
+      field("features.fpfh_radius", p.features.fpfh_radius, "FPFH neighbourhood [m]"),
+      field("distance.w_lin", p.distance.w_lin, "Eq. 18 position weight [1/m^2]"),
+      field("distance.w_ang", p.distance.w_ang, "Eq. 18 normal weight"),
+      field("distance.search_radius", p.distance.search_radius, "d_kd search radius [m]"),
+      field("query.kernels", p.query.kernels, "N_Q kernels per query density"),
+      field("query.phi", p.query.phi, "new-evaluation sharpness on d_dd / cap"),
+      field("query.divergence_kernels", p.query.divergence_kernels, "prototype kernels estimating d_dd"),
+      field("query.rejection_tries", p.query.rejection_tries, "draws of u ~ M(u | r) per v"),
+      field("query.sigma_p", p.query.sigma_p, "query kernel position bandwidth [m]"),
+      field("query.rotation_sigma", p.query.rotation_sigma, "query kernel orientation bandwidth [rad]"),
+      field("initial_grasps", p.initial_grasps, "H^1 initial grasps"),
+      field("annealing.steps", p.annealing.steps, "K annealing steps"),
+      field("annealing.keep_fraction", p.annealing.keep_fraction, "fraction kept at selection steps"),
+      field("annealing.position_step", p.annealing.position_step, "wrist step at the start [m]"),
+      field("annealing.rotation_step", p.annealing.rotation_step, "wrist rotation step at the start [rad]"),
+      field("annealing.joint_step", p.annealing.joint_step, "joint step at the start [rad]"),
+      field("annealing.final_scale", p.annealing.final_scale, "step scale at step K"),
+      field("annealing.temperature", p.annealing.temperature, "Metropolis temperature"),
+      field("experts.log_query_floor", p.experts.log_query_floor, "floor of log Q per link"),
+      field("experts.collision_weight", p.experts.collision_weight, "collision expert weight"),
+      field("experts.collision_scale", p.experts.collision_scale, "collision expert depth scale [m]"),
+      field("experts.path_samples", p.experts.path_samples, "configurations checked along the path"),
+      field("experts.table_clearance", p.experts.table_clearance, "paths closer to the table are pruned [m]"),
+      field("experts.squeeze_gamma", p.experts.squeeze_gamma, "squeeze: gamma past the grasp (Eq. 25)"),
+      field("candidates_out", p.candidates_out, "ranked candidates written"),
+      field("seed", p.seed, "random seed"),
+  };
+}
+
+json traj_point_json(const TrajectoryPoint& t, const HandModel& hand) {
+  json joints = json::object();
+  for (int i = 0; i < hand.num_dof(); ++i) joints[hand.dof_names()[static_cast<size_t>(i)]] = t.q[i];
+  return {{"label", t.label}, {"wrist", pose_to_json(t.X_WH)}, {"joints", joints}};
+}
+
+}  // namespace
+
+json plan_params_json(const PlanParams& p_in) {
+  PlanParams p = p_in;
+  json j = fields_to_json(plan_fields(p));
+  j["annealing"]["selection_steps"] = p.annealing.selection_steps;
+  return j;
+}
+
+void apply_plan_json(const json& j_in, PlanParams& p, const std::string& source) {
+  json j = j_in;
+  if (j.contains("annealing") && j["annealing"].contains("selection_steps")) {
+    const json& s = j["annealing"]["selection_steps"];
+    if (!s.is_array()) throw InputError(source, "\"annealing.selection_steps\" must be an array of step numbers");
+    p.annealing.selection_steps.clear();
+    for (const auto& v : s) {
+      if (!v.is_number_integer()) throw InputError(source, "\"annealing.selection_steps\" must hold integers");
+      p.annealing.selection_steps.push_back(v.get<int>());
+    }
+    j["annealing"].erase("selection_steps");
+  }
+  apply_fields_json(plan_fields(p), j, source);
+}
+
+json grasps_to_json(const PlanResult& result, const GraspModel& model, const HandModel& hand,
+                    const PlanParams& params, const PlanSources& src) {
+  json cands = json::array();
+  for (const RankedGrasp& g : result.candidates) {
+    json joints = json::object();
+    for (int i = 0; i < hand.num_dof(); ++i) joints[hand.dof_names()[static_cast<size_t>(i)]] = g.q[i];
+    json traj = json::array();
+    for (const auto& t : g.trajectory) traj.push_back(traj_point_json(t, hand));
+    json links = json::array();
+    for (const auto& l : g.links)
+      links.push_back({{"link", hand.link(l.link).name}, {"prototype", l.prototype}, {"log_query", l.log_query}});
+    const GraspView& gv = model.grasp_views[static_cast<size_t>(g.grasp_view)];
+    const std::string demo = gv.grasp < static_cast<int>(model.demonstrations.size())
+                                 ? model.demonstrations[static_cast<size_t>(gv.grasp)].name : "";
+    cands.push_back({{"rank", g.rank},
+                     {"log_likelihood", g.log_likelihood},
+                     {"wrist", pose_to_json(g.X_WH)},
+                     {"joints", joints},
+                     {"trajectory", traj},
+                     {"experts", {{"collision", g.log_collision}, {"hand_config", g.log_hand_config},
+                                  {"query", g.log_query}, {"query_exponent", g.query_exponent},
+                                  {"max_penetration_m", g.max_penetration}}},
+                     {"links", links},
+                     {"grasp_view", {{"index", g.grasp_view}, {"grasp", gv.grasp}, {"demonstration", demo}, {"view", gv.view}}},
+                     {"seed_link", g.seed_link >= 0 ? hand.link(g.seed_link).name : ""}});
+  }
+  const PlanTiming& t = result.timing;
+  const PlanStats& s = result.stats;
+  return {{"format", "gengrasp-grasps"},
+          {"version", 1},
+          {"candidates", cands},
+          {"timing_s", {{"preparation", t.preparation}, {"query_densities", t.query_densities},
+                        {"generation", t.generation}, {"optimisation", t.optimisation}, {"total", t.total}}},
+          {"stats", {{"view_points", s.view_points}, {"object_points", s.object_points}, {"features", s.features},
+                     {"query_densities", s.query_densities}, {"empty_query_densities", s.empty_query_densities},
+                     {"generated", s.generated}, {"table_pruned", s.table_pruned}}},
+          {"params", plan_params_json(params)},
+          {"seed", params.seed},
+          {"variant", describe(model.variant)},
+          {"model", {{"path", src.model_path}, {"hash", src.model_hash}, {"variant", describe(model.variant)}}},
+          {"hand", {{"urdf", src.hand_urdf}, {"hash", src.hand_hash}, {"dof_names", hand.dof_names()}}},
+          {"cloud", {{"path", src.cloud_path}, {"hash", src.cloud_hash}, {"camera", pose_to_json(src.X_WC)}}}};
+}
+
+}  // namespace gengrasp

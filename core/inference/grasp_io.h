@@ -1,0 +1,47 @@
+// GRASPS.json: the planner's ranked candidates, self-contained so they can be
+// rendered, approved and executed on their own.
+//
+// {
+//   "format": "gengrasp-grasps", "version": 1,
+//   "candidates": [{
+//     "rank": 1, "log_likelihood": L,                       // log ||L||, Eq. 36
+//     "wrist": {"p": [x,y,z], "q": [w,x,y,z]},             // X_WH, world frame
+//     "joints": {"NAME": rad, ...},
+//     "trajectory": [{"label": "pregrasp"|"grasp"|"squeeze", "wrist": {...}, "joints": {...}}, ...],
+//     "experts": {"collision": log L_W, "hand_config": log L_C, "query": log L_Q,
+//                 "query_exponent": N_max/N_gm, "max_penetration_m": d},
+//     "links": [{"link": NAME, "prototype": l, "log_query": v}, ...],
+//     "grasp_view": {"index": i, "grasp": g, "demonstration": NAME, "view": m},
+//     "seed_link": NAME
+//   }, ...],
+//   "timing_s": {"preparation", "query_densities", "generation", "optimisation", "total"},
+//   "stats": {...}, "params": {...}, "seed": N,
+//   "model": {"path", "hash", "variant"}, "hand": {"urdf", "hash"}, "cloud": {"path", "hash", "camera": {...}}
+// }
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "core/inference/planner.h"
+
+namespace gengrasp {
+
+struct PlanSources {
+  std::string model_path, model_hash;
+  std::string hand_urdf, hand_hash;
+  std::string cloud_path, cloud_hash;
+  Pose X_WC = Pose::Identity();
+};
+
+nlohmann::json plan_params_json(const PlanParams& p);
+void apply_plan_json(const nlohmann::json& j, PlanParams& p, const std::string& source);
+
+nlohmann::json grasps_to_json(const PlanResult& result, const GraspModel& model, const HandModel& hand,
+                              const PlanParams& params, const PlanSources& sources);
+
+nlohmann::json pose_to_json(const Pose& X);
+// Throws InputError naming `where` when malformed.
+Pose pose_from_json(const nlohmann::json& j, const std::string& where);
+
+}  // namespace gengrasp

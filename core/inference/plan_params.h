@@ -1,0 +1,73 @@
+// Parameters of grasp inference (Sec. 6, Alg. 2, Kopicki 2019), the paper's
+// values as defaults (its Table 6). One struct read by the command line
+// (--set NAME=VALUE), config files and the viewer.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/cloud/features.h"
+#include "core/cloud/view_prep.h"
+#include "core/inference/surface_lookup.h"
+#include "core/learning/model_distance.h"
+
+namespace gengrasp {
+
+struct QueryDensityParams {
+  int kernels = 5000;            // N_Q per prototype
+  // New evaluation (A3-A6): w = exp(-phi d_dd / cap), d_dd (Eq. 21) made
+  // dimensionless by ModelDistanceParams::cap(), so phi is unit-free. The
+  // paper's phi = 1 multiplies d_dd in its own units; Golem's effective value
+  // is about 200 against a capped, normalised d_dd. 30 separates surfaces that
+  // fit (d_dd/cap ~ 0.05) from those that do not (~0.5) by e^-13.
+  double phi = 30.0;
+  int divergence_kernels = 100;  // prototype kernels used to estimate d_dd (a fixed random subset)
+  int rejection_tries = 64;      // tries to draw u ~ M(u | r) by rejection before drawing a new v
+  double sigma_p = 0.005;        // query kernel position bandwidth [m]
+  double rotation_sigma = 0.3;   // query kernel orientation bandwidth [rad] (as a vMF concentration)
+  SurfaceLookupParams lookup;    // distance field over the test surface
+};
+
+struct AnnealingParams {
+  int steps = 500;                         // K
+  std::vector<int> selection_steps = {1, 50};  // rank all candidates and keep the best fraction
+  double keep_fraction = 0.1;              // 10%
+  // Step sizes at the start; they fall linearly to final_scale of these by step K.
+  double position_step = 0.005;            // m
+  double rotation_step = 0.05;             // rad
+  double joint_step = 0.03;                // rad
+  double final_scale = 0.1;
+  // Acceptance: exp(delta log L / (temperature * scale)), the scale falling with the steps.
+  double temperature = 0.05;
+};
+
+struct ExpertParams {
+  // Floor on log Q_l for a link far from every query kernel, so annealing can
+  // move it back instead of seeing -infinity.
+  double log_query_floor = -40.0;
+  // Soft collision expert L_W (Eq. 35): log L_W = -weight (exp(depth / scale) - 1),
+  // depth = deepest penetration of any link through the object's points along
+  // the reach-to-grasp path.
+  double collision_weight = 5.0;
+  double collision_scale = 0.004;  // m
+  int path_samples = 5;            // configurations checked along the path
+  double pregrasp_distance = 0.10; // m back along the approach for the pre-grasp waypoint
+  double table_clearance = 0.002;  // m: paths passing closer to the table are pruned
+  double squeeze_gamma = -0.3;     // squeeze configuration: h_c(gamma) past the grasp (Eq. 25)
+};
+
+struct PlanParams {
+  ViewPrepParams prep;             // test view preparation (plane removal, cluster, 3 mm voxels)
+  FeatureParams features;          // descriptor set from the model's variant
+  ModelDistanceParams distance;    // Eq. 18-20 weights for d_dd
+  QueryDensityParams query;        // Alg. 2
+  int initial_grasps = 50000;      // H^1
+  AnnealingParams annealing;       // Eq. 34
+  ExpertParams experts;            // Eqs. 35-36
+  int candidates_out = 20;         // ranked candidates written
+  std::uint64_t seed = 1;
+  int threads = 0;                 // 0: all hardware threads
+  PlanParams();
+};
+
+}  // namespace gengrasp

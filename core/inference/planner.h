@@ -1,0 +1,105 @@
+// Grasp inference (Sec. 6, Kopicki 2019): from a grasp model and one view of a
+// novel object to ranked grasps with reach-to-grasp trajectories.
+//
+//   1. prepare the view, features, the test object-view model (Eq. 8);
+//   2. query densities, one per prototype (Alg. 2);
+//   3. generation: H^1 initial grasps (Sec. 6.2);
+//   4. simulated annealing on Eq. 34, selection at the selection steps by the
+//      normalised likelihood of Eq. 36 with the soft collision expert (Eq. 35),
+//      pruning paths that hit the table;
+//   5. the ranked list.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/cloud/point_cloud.h"
+#include "core/common/pose.h"
+#include "core/hand/hand_model.h"
+#include "core/inference/plan_params.h"
+#include "core/inference/query_density.h"
+#include "core/learning/grasp_model.h"
+
+namespace gengrasp {
+
+struct TrajectoryPoint {
+  std::string label;           // "pregrasp", "grasp", "squeeze"
+  Pose X_WH = Pose::Identity();
+  Eigen::VectorXd q;
+};
+
+struct LinkTerm {
+  int link = -1;
+  int prototype = -1;
+  double log_query = 0.0;      // log Q_l(i)(kin_i(h))
+};
+
+struct RankedGrasp {
+  int rank = 0;
+  int grasp_view = -1;         // index into GraspModel::grasp_views
+  int seed_link = -1;          // the link whose query density generated it
+  Pose X_WH = Pose::Identity();
+  Eigen::VectorXd q;
+  double log_likelihood = 0.0;      // log ||L|| (Eq. 36), what the list is ranked by
+  double log_collision = 0.0;       // log L_W
+  double log_hand_config = 0.0;     // log L_C = log C^g(h_c)
+  double log_query = 0.0;           // log L_Q = sum of link terms
+  double query_exponent = 1.0;      // N_max / N_gm
+  double max_penetration = 0.0;     // m, along the path
+  std::vector<LinkTerm> links;
+  std::vector<TrajectoryPoint> trajectory;
+};
+
+struct PlanTiming {
+  double preparation = 0, query_densities = 0, generation = 0, optimisation = 0, total = 0;
+};
+
+struct PlanStats {
+  std::size_t view_points = 0, object_points = 0, features = 0;
+  std::size_t query_densities = 0, empty_query_densities = 0;
+  std::size_t generated = 0;
+  std::size_t table_pruned = 0;
+};
+
+struct PlanResult {
+  std::vector<RankedGrasp> candidates;
+  PlanTiming timing;
+  PlanStats stats;
+  std::vector<QueryDensity> query_densities;  // kept for drawing
+  PointCloud object;                          // the prepared test object's points
+  std::optional<PlaneFit> table;              // the supporting plane, when found
+};
+
+using PlanProgress = std::function<void(const std::string&)>;
+
+// Throws InputError when the model was made for another hand, or the view has
+// too few points to work with.
+PlanResult plan_grasps(const GraspModel& model, const HandModel& hand, const PointCloud& view,
+                       const PlanParams& params, const PlanProgress& progress = {});
+
+// The stage of plan_grasps after query densities, for tests and benchmarks:
+// generation and optimisation against given query densities and test points.
+struct InferenceInputs {
+  const GraspModel* model = nullptr;
+  const HandModel* hand = nullptr;
+  const std::vector<QueryDensity>* query_densities = nullptr;
+  std::vector<Eigen::Vector3d> object_points;  // for the collision expert
+  std::optional<PlaneFit> table;
+};
+std::vector<RankedGrasp> generate_and_optimise(const InferenceInputs& in, const PlanParams& params,
+                                               PlanTiming* timing = nullptr, PlanStats* stats = nullptr);
+
+// Scores one given grasp exactly as the final ranking does (experts, path,
+// table), without optimising it. For tests and for re-checking a stored grasp.
+RankedGrasp evaluate_grasp(const InferenceInputs& in, const PlanParams& params, int grasp_view,
+                           const Pose& X_WH, const Eigen::VectorXd& q, bool* table_collision = nullptr);
+
+// Eq. 36: log ||L|| = log L_W + log L_C + (N_max / N_gm) log L_Q.
+double normalised_log_likelihood(double log_collision, double log_hand_config, double log_query,
+                                 int n_max, int n_gm);
+
+// Eq. 35's soft collision expert: log L_W = -weight (exp(depth / scale) - 1).
+double log_collision_expert(double depth, const ExpertParams& params);
+
+}  // namespace gengrasp

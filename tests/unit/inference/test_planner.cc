@@ -1,0 +1,161 @@
+#include <gtest/gtest.h>
+
+#include "../learning/learning_fixture.h"
+#include "core/common/error.h"
+#include "core/common/random.h"
+#include "core/density/object_view_model.h"
+#include "core/hand/kinematics.h"
+#include "core/inference/grasp_io.h"
+#include "core/inference/planner.h"
+#include "core/inference/query_density.h"
+
+using namespace gengrasp;
+using namespace gengrasp::testing;
+
+namespace {
+
+PlanParams small_params() {
+  PlanParams p;
+  p.query.kernels = 1000;
+  p.initial_grasps = 2000;
+  p.annealing.steps = 100;
+  p.annealing.selection_steps = {1, 20};
+  p.threads = 2;
+  p.seed = 5;
+  return p;
+}
+
+struct World {
+  LearningWorld learn = make_learning_world(2);
+  GraspModel model = learn_grasp_model_from_views(learn.hand, learn.demos, learn.views, gripper_params("A4"));
+  PointCloud test_view = cube_on_table_view({0.4, 0.3, 0.4});
+};
+
+World& world() {
+  static World w;
+  return w;
+}
+
+}  // namespace
+
+TEST(Planner, NormalisedLikelihoodFollowsEq36) {
+  // log ||L|| = log L_W + log L_C + (N_max / N_gm) log L_Q: -1 - 2 + (4 / 2)(-3) = -9.
+  EXPECT_DOUBLE_EQ(normalised_log_likelihood(-1, -2, -3, 4, 2), -9.0);
+  EXPECT_DOUBLE_EQ(normalised_log_likelihood(0, 0, -3, 3, 3), -3.0);
+  ExpertParams e;
+  EXPECT_DOUBLE_EQ(log_collision_expert(0.0, e), 0.0);
+  EXPECT_NEAR(log_collision_expert(e.collision_scale, e), -e.collision_weight * (std::exp(1.0) - 1.0), 1e-12);
+  EXPECT_LT(log_collision_expert(0.01, e), log_collision_expert(0.005, e));
+}
+
+TEST(Planner, QueryDensitiesPeakAtTheDemonstratedLinkPoses) {
+  World& w = world();
+  PlanParams p = small_params();
+  const PointCloud cube = cube_view({0.4, 0.3, 0.4});
+  const SurfaceFeatures f = compute_features(cube, cube.viewpoint(), {});
+  const SurfaceLookup lookup(f, p.distance);
+  const ObjectViewModel test = build_object_view_model(f);
+  const auto qds = build_query_densities(w.model, test, lookup, p);
+  ASSERT_EQ(qds.size(), w.model.prototypes.size());
+  // Grasp 0's finger poses in the training pose, on the same object and view.
+  HandWorkspace ws = make_workspace(w.learn.hand);
+  Eigen::VectorXd q(2);
+  q << 0.01, 0.01;
+  forward_kinematics(w.learn.hand, w.learn.demos[0].grasp().X_WH, q, ws);
+  int checked = 0;
+  for (const auto& gv : w.model.grasp_views) {
+    // Grasp 0 seen from the test camera: the contacts this view shows.
+    if (gv.grasp != 0 || gv.view != 0) continue;
+    for (size_t k = 0; k < gv.links.size(); ++k) {
+      const QueryDensity& qd = qds[static_cast<size_t>(gv.prototypes[k])];
+      if (qd.empty() || w.learn.hand.link(gv.links[k]).name == "palm") continue;
+      const Pose& X = ws.X_WL[static_cast<size_t>(gv.links[k])];
+      const Eigen::Quaterniond r(X.rotation());
+      const double at = qd.density.log_pdf_pose(X.translation(), r);
+      const double away = qd.density.log_pdf_pose(X.translation() + Eigen::Vector3d(0, 0, 0.1), r);
+      EXPECT_GT(at, away);
+      // The demonstrated pose is among the densest places: above the median kernel's density.
+      std::vector<double> at_kernels;
+      for (size_t i = 0; i < qd.density.size(); i += 10)
+        at_kernels.push_back(qd.density.log_pdf_pose(qd.density.position(i), qd.density.orientation(i)));
+      std::nth_element(at_kernels.begin(), at_kernels.begin() + at_kernels.size() / 2, at_kernels.end());
+      EXPECT_GT(at, at_kernels[at_kernels.size() / 2]);
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 1);
+}
+
+TEST(Planner, BestGraspLiesCloseToADemonstratedOne) {
+  World& w = world();
+  const PlanParams p = small_params();
+  const PlanResult r = plan_grasps(w.model, w.learn.hand, w.test_view, p);
+  ASSERT_FALSE(r.candidates.empty());
+  const RankedGrasp& best = r.candidates[0];
+  // The cube is symmetric: any demonstrated grasp turned by a quarter turn about
+  // z fits it, and grasps from the side put a finger through the table. The
+  // palm must sit on the cube's top, pointing down.
+  EXPECT_NEAR(best.X_WH.translation().x(), 0.0, 0.015);
+  EXPECT_NEAR(best.X_WH.translation().y(), 0.0, 0.015);
+  EXPECT_NEAR(best.X_WH.translation().z(), 0.07, 0.015);
+  EXPECT_GT(std::abs(best.X_WH.linear().col(2).z()), 0.9);
+  for (const auto& c : r.candidates) {
+    EXPECT_TRUE(within_limits(w.learn.hand, c.q, 1e-12));
+    for (const auto& t : c.trajectory) EXPECT_TRUE(within_limits(w.learn.hand, t.q, 1e-12));
+  }
+  for (size_t i = 1; i < r.candidates.size(); ++i)
+    EXPECT_GE(r.candidates[i - 1].log_likelihood, r.candidates[i].log_likelihood);
+  EXPECT_EQ(r.candidates[0].trajectory.size(), 3u);
+}
+
+TEST(Planner, PenetratingGraspRanksBelowTheSameGraspMovedClear) {
+  World& w = world();
+  const PlanParams p = small_params();
+  const PointCloud cube = cube_view({0.4, 0.3, 0.4});
+  const SurfaceFeatures f = compute_features(cube, cube.viewpoint(), {});
+  const SurfaceLookup lookup(f, p.distance);
+  const auto qds = build_query_densities(w.model, build_object_view_model(f), lookup, p);
+  InferenceInputs in;
+  in.model = &w.model;
+  in.hand = &w.learn.hand;
+  in.query_densities = &qds;
+  for (const auto& pt : cube.points) in.object_points.push_back(pt.cast<double>());
+  Eigen::VectorXd q(2);
+  q << 0.01, 0.01;
+  const Pose clear = w.learn.demos[0].grasp().X_WH;
+  Pose inside = clear;
+  inside.translation().z() -= 0.012;  // the palm pushed 12 mm into the cube's top
+  const RankedGrasp a = evaluate_grasp(in, p, 0, clear, q);
+  const RankedGrasp b = evaluate_grasp(in, p, 0, inside, q);
+  EXPECT_LT(a.max_penetration, 0.003);
+  EXPECT_GT(b.max_penetration, 0.008);
+  EXPECT_LT(b.log_collision, a.log_collision);
+  EXPECT_LT(b.log_likelihood, a.log_likelihood);
+}
+
+TEST(Planner, SameSeedSameListWhateverTheThreads) {
+  World& w = world();
+  PlanParams p1 = small_params(), p2 = small_params();
+  p1.threads = 1;
+  p2.threads = 2;
+  p1.initial_grasps = p2.initial_grasps = 600;
+  p1.annealing.steps = p2.annealing.steps = 40;
+  const PlanResult a = plan_grasps(w.model, w.learn.hand, w.test_view, p1);
+  const PlanResult b = plan_grasps(w.model, w.learn.hand, w.test_view, p2);
+  ASSERT_EQ(a.candidates.size(), b.candidates.size());
+  const PlanSources src;
+  nlohmann::json ja = grasps_to_json(a, w.model, w.learn.hand, p1, src)["candidates"];
+  nlohmann::json jb = grasps_to_json(b, w.model, w.learn.hand, p2, src)["candidates"];
+  EXPECT_EQ(ja.dump(), jb.dump());
+}
+
+TEST(Planner, BadInputIsRefused) {
+  World& w = world();
+  PointCloud tiny;
+  tiny.points = {{0, 0, 0}, {0.01, 0, 0}, {0, 0.01, 0}};
+  make_unorganised(tiny);
+  EXPECT_THROW(plan_grasps(w.model, w.learn.hand, tiny, small_params()), InputError);
+  GraspModel other = w.model;
+  other.dof_names = {"x"};
+  EXPECT_THROW(plan_grasps(other, w.learn.hand, w.test_view, small_params()), InputError);
+}
