@@ -165,7 +165,7 @@ nlohmann::json segment_report(const PointCloud& cloud, const InspectArgs& a, std
        << "  centroid   " << vec_text(os.centroid) << "\n"
        << "  extent     " << vec_text(os.extent()) << " m\n"
        << "  normals    " << finite_normals << " (" << features.skipped
-       << " points had too few neighbours)\n";
+       << " without enough neighbours)\n";
   char line[256];
   std::snprintf(line, sizeof line,
                 "  curvature  k1 median %.1f (5-95%%: %.1f .. %.1f) 1/m, k2 median %.1f "

@@ -94,9 +94,10 @@ std::string trim(const std::string& s) {
   return s.substr(b, s.find_last_not_of(" \t") - b + 1);
 }
 
-// "NAME=VALUE,..." -> q; joints not named stay at 0, as in `hand fk`.
+// "NAME=VALUE,..." -> q; joints not named are at their reference value (0
+// clamped into the limits), so the picture shows a configuration the hand can take.
 Eigen::VectorXd joint_values(const HandModel& m, const std::string& text) {
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(m.num_dof());
+  Eigen::VectorXd q = reference_configuration(m);
   std::stringstream ss(text);
   std::string item;
   while (std::getline(ss, item, ',')) {
@@ -151,6 +152,7 @@ void run_hand(const RenderArgs& a) {
   scene.root.add_child(render::make_hand_node(model, ws, X_W_wrist, style));
   render::FitCameraParams fit;
   fit.margin = 1.0;
+  fit.view_direction = {0.7, -0.55, 0.45};
   write_picture(scene, choose_camera(scene, a, fit), a);
 }
 
@@ -186,7 +188,8 @@ void register_render_commands(CLI::App& app) {
   auto* hand = render_cmd->add_subcommand("hand", "A hand's links posed by forward kinematics");
   hand->add_option("URDF", hand_args->urdf, "The hand's URDF file")->required();
   hand->add_option("--joints", hand_args->joints,
-                   "Actuated joint values NAME=VALUE,... [rad or m]; unnamed joints are 0");
+                   "Actuated joint values NAME=VALUE,... [rad or m]; unnamed joints are 0 "
+                   "clamped into their limits");
   hand->add_option("--wrist", hand_args->wrist, "Wrist pose x,y,z[,qw,qx,qy,qz] (default: identity)");
   hand->add_option("--wrist-link", hand_args->wrist_link,
                    "Link the hand hangs from (default: the URDF's root link)");

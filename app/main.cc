@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   gengrasp::app::register_sim_commands(app);
   gengrasp::app::register_render_commands(app);
   gengrasp::app::register_learning_commands(app);
+  gengrasp::app::register_plan_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -18,7 +18,7 @@
 namespace gengrasp {
 
 struct PenetrationParams {
-  double cell_size = 0.005;  // grid cell edge [m]; grown when the grid would exceed max_cells
+  double cell_size = 0.0075;  // grid cell edge [m]; grown when the grid would exceed max_cells
   int max_cells = 1 << 21;  // bound on the grid's memory (8 MB of offsets)
 };
 

@@ -93,7 +93,8 @@ double signed_distance_box(const Eigen::Vector3d& h, const Eigen::Vector3d& p) {
 double signed_distance_cylinder(double radius, double half_length, const Eigen::Vector3d& p) {
   const double dr = std::sqrt(p.x() * p.x() + p.y() * p.y()) - radius;
   const double dz = std::abs(p.z()) - half_length;
-  const double outside = std::hypot(std::max(dr, 0.0), std::max(dz, 0.0));
+  const double ro = std::max(dr, 0.0), zo = std::max(dz, 0.0);
+  const double outside = std::sqrt(ro * ro + zo * zo);
   const double inside = std::min(std::max(dr, dz), 0.0);
   return outside + inside;
 }

@@ -1,9 +1,6 @@
 #include "hardware/sim/convex_decomposition.h"
 
 #include <algorithm>
-#include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <map>
 #include <queue>
@@ -28,6 +25,9 @@ struct Grid {
   }
 };
 
+constexpr char kInterior = 1;  // voxel centre inside, surface not touching
+constexpr char kSurface = 2;   // the surface passes through the voxel
+
 // Occupied voxels: centre inside (column parity) or touched by the surface.
 std::vector<char> voxelise(const TriangleBvh& bvh, const Grid& g) {
   std::vector<char> occ(g.size(), 0);
@@ -45,7 +45,7 @@ std::vector<char> voxelise(const TriangleBvh& bvh, const Grid& g) {
           inside = (std::lower_bound(ts.begin(), ts.end(), t) - ts.begin()) % 2 == 1;
         else
           inside = bvh.contains(g.corner(i, j, k) + Eigen::Vector3d::Constant(0.5 * g.h));
-        if (inside) occ[g.index(i, j, k)] = 1;
+        if (inside) occ[g.index(i, j, k)] = kInterior;
       }
     }
   const TriMesh& m = bvh.mesh();
@@ -61,7 +61,7 @@ std::vector<char> voxelise(const TriangleBvh& bvh, const Grid& g) {
         int idx[3];
         for (int d = 0; d < 3; ++d)
           idx[d] = std::clamp(static_cast<int>(std::floor((p[d] - g.origin[d]) / g.h)), 0, g.n[d] - 1);
-        occ[g.index(idx[0], idx[1], idx[2])] = 1;
+        occ[g.index(idx[0], idx[1], idx[2])] = kSurface;
       }
   }
   return occ;
@@ -86,48 +86,16 @@ class SolidColumns {
         for (size_t k = 0; k + 1 < ts.size(); k += 2) iv.emplace_back(z_start + ts[k], z_start + ts[k + 1]);
       }
   }
-  // Volumes of a convex hull and of the solid inside it, both measured on
-  // the columns (so their ratio is consistent).
-  void inside_convex(const TriMesh& hull, double* hull_volume, double* solid_volume) const {
-    *hull_volume = *solid_volume = 0;
-    if (hull.empty()) return;
-    std::vector<Eigen::Vector4d> planes;  // n . x <= d
-    for (const auto& f : hull.faces) {
-      const Eigen::Vector3d& a = hull.vertices[f[0]];
-      const Eigen::Vector3d n = (hull.vertices[f[1]] - a).cross(hull.vertices[f[2]] - a);
-      if (n.norm() > 0) planes.emplace_back(n.x(), n.y(), n.z(), n.dot(a));
-    }
-    const Bounds b = bounds(hull.vertices);
-    const double w = g_.h / sub_;
-    const int i0 = std::max(0, static_cast<int>(std::floor((b.lo.x() - g_.origin.x()) / w)));
-    const int i1 = std::min(nx_ - 1, static_cast<int>(std::floor((b.hi.x() - g_.origin.x()) / w)));
-    const int j0 = std::max(0, static_cast<int>(std::floor((b.lo.y() - g_.origin.y()) / w)));
-    const int j1 = std::min(ny_ - 1, static_cast<int>(std::floor((b.hi.y() - g_.origin.y()) / w)));
-    double hull_len = 0, solid_len = 0;
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) {
-        const double x = g_.origin.x() + w * (i + 0.5), y = g_.origin.y() + w * (j + 0.5);
-        double zlo = -1e300, zhi = 1e300;
-        for (const auto& p : planes) {
-          const double rhs = p[3] - p[0] * x - p[1] * y;
-          if (std::abs(p[2]) < 1e-15) {
-            if (rhs < 0) zhi = -1e300;
-          } else if (p[2] > 0) {
-            zhi = std::min(zhi, rhs / p[2]);
-          } else {
-            zlo = std::max(zlo, rhs / p[2]);
-          }
-          if (zlo >= zhi) break;
-        }
-        if (zlo >= zhi) continue;
-        hull_len += zhi - zlo;
-        for (const auto& [a, c] : intervals_[static_cast<size_t>(j) * nx_ + i])
-          solid_len += std::max(0.0, std::min(c, zhi) - std::max(a, zlo));
-      }
-    *hull_volume = hull_len * w * w;
-    *solid_volume = solid_len * w * w;
+  // Volume of the solid inside a box of voxels (inclusive index ranges).
+  double volume(const int lo[3], const int hi[3]) const {
+    const double z0 = g_.origin.z() + g_.h * lo[2], z1 = g_.origin.z() + g_.h * (hi[2] + 1);
+    double length = 0;
+    for (int j = lo[1] * sub_; j < (hi[1] + 1) * sub_; ++j)
+      for (int i = lo[0] * sub_; i < (hi[0] + 1) * sub_; ++i)
+        for (const auto& [a, b] : intervals_[static_cast<size_t>(j) * nx_ + i])
+          length += std::max(0.0, std::min(b, z1) - std::max(a, z0));
+    return length * (g_.h / sub_) * (g_.h / sub_);
   }
-
 
  private:
   const Grid& g_;
@@ -140,25 +108,30 @@ struct Box {
 };
 
 // Greedy cover of the occupied voxels by boxes; label[v] = box index or -1.
+// A box holds voxels of one kind, that of its first voxel: interior boxes
+// grow freely (their pieces are exact boxes), surface boxes at most
+// `max_side` voxels a side (their pieces follow the surface).
 std::vector<Box> greedy_boxes(const Grid& g, const std::vector<char>& occ, int max_side,
                               std::vector<int>* label) {
   label->assign(g.size(), -1);
-  auto free_at = [&](int i, int j, int k) {
-    const int v = g.index(i, j, k);
-    return occ[v] && (*label)[v] < 0;
-  };
   std::vector<Box> boxes;
   for (int k = 0; k < g.n[2]; ++k)
     for (int j = 0; j < g.n[1]; ++j)
       for (int i = 0; i < g.n[0]; ++i) {
-        if (!free_at(i, j, k)) continue;
+        const char kind = occ[g.index(i, j, k)];
+        if (!kind || (*label)[g.index(i, j, k)] >= 0) continue;
+        const int cap = kind == kSurface ? max_side : 1 << 30;
+        auto free_at = [&](int x, int y, int z) {
+          const int v = g.index(x, y, z);
+          return occ[v] == kind && (*label)[v] < 0;
+        };
         Box b{{i, j, k}, {i, j, k}};
-        while (b.hi[0] + 1 < g.n[0] && b.hi[0] + 1 - i < max_side && free_at(b.hi[0] + 1, j, k)) ++b.hi[0];
-        for (bool grow = true; grow && b.hi[1] + 1 < g.n[1] && b.hi[1] + 1 - j < max_side;) {
+        while (b.hi[0] + 1 < g.n[0] && b.hi[0] + 1 - i < cap && free_at(b.hi[0] + 1, j, k)) ++b.hi[0];
+        for (bool grow = true; grow && b.hi[1] + 1 < g.n[1] && b.hi[1] + 1 - j < cap;) {
           for (int x = b.lo[0]; x <= b.hi[0] && grow; ++x) grow = free_at(x, b.hi[1] + 1, k);
           if (grow) ++b.hi[1];
         }
-        for (bool grow = true; grow && b.hi[2] + 1 < g.n[2] && b.hi[2] + 1 - k < max_side;) {
+        for (bool grow = true; grow && b.hi[2] + 1 < g.n[2] && b.hi[2] + 1 - k < cap;) {
           for (int y = b.lo[1]; y <= b.hi[1] && grow; ++y)
             for (int x = b.lo[0]; x <= b.hi[0] && grow; ++x) grow = free_at(x, y, b.hi[2] + 1);
           if (grow) ++b.hi[2];
@@ -267,26 +240,29 @@ std::vector<Eigen::Vector3d> support_points(const std::vector<Eigen::Vector3d>& 
 
 struct Piece {
   std::vector<Eigen::Vector3d> hull_points;
+  double solid = 0;  // volume of the solid in the piece's boxes
   std::set<int> neighbours;
   int version = 0;
   bool alive = true;
 };
 
 struct Candidate {
-  double cost;  // the fraction of the merged hull that is not solid
+  double cost;  // the fraction of the merged hull that is not the pieces' solid
   int a, b, va, vb;
   std::vector<Eigen::Vector3d> hull_points;
   bool operator>(const Candidate& o) const { return std::tie(cost, a, b) > std::tie(o.cost, o.a, o.b); }
 };
 
 // Lazy greedy merging, cheapest first. A pair's cost is the empty fraction of
-// its merged hull (1 - solid inside / hull volume, on the solid's columns).
+// its merged hull: 1 - (solid of the two pieces) / (hull volume); solid of
+// other pieces inside the hull counts as empty, so hulls do not grow over
+// their neighbours.
 // After a merge the new piece's pairs are queued with the merge's cost (a near
 // lower bound: bigger pieces are rarely more convex) and only evaluated when
 // they reach the front of the queue.
 class Merger {
  public:
-  Merger(std::vector<Piece>& pieces, const SolidColumns& columns) : pieces_(pieces), columns_(columns) {}
+  explicit Merger(std::vector<Piece>& pieces) : pieces_(pieces) {}
 
   void run(const DecompositionParams& params) {
     for (int a = 0; a < static_cast<int>(pieces_.size()); ++a)
@@ -316,9 +292,9 @@ class Merger {
     std::vector<Eigen::Vector3d> pts = pieces_[a].hull_points;
     pts.insert(pts.end(), pieces_[b].hull_points.begin(), pieces_[b].hull_points.end());
     const TriMesh hull = convex_hull(pts);
-    double hull_volume = 0, solid = 0;
-    columns_.inside_convex(hull, &hull_volume, &solid);
-    const double cost = hull_volume > 0 ? 1.0 - solid / hull_volume : 1.0;
+    const double hull_volume = hull.empty() ? 0.0 : mass_properties(hull).volume;
+    const double solid = pieces_[a].solid + pieces_[b].solid;
+    const double cost = hull_volume > 0 ? std::max(0.0, 1.0 - solid / hull_volume) : 1.0;
     return {cost, a, b, pieces_[a].version, pieces_[b].version, support_points(hull.vertices)};
   }
 
@@ -326,6 +302,7 @@ class Merger {
     Piece& A = pieces_[c.a];
     Piece& B = pieces_[c.b];
     A.hull_points = std::move(c.hull_points);
+    A.solid += B.solid;
     ++A.version;
     B.alive = false;
     for (int k : B.neighbours) {
@@ -340,7 +317,6 @@ class Merger {
   }
 
   std::vector<Piece>& pieces_;
-  const SolidColumns& columns_;
   std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate>> queue_;
   std::set<std::tuple<int, int, int, int>> evaluated_;  // (a, b, version a, version b)
 };
@@ -362,21 +338,17 @@ std::vector<TriMesh> convex_decomposition(const TriMesh& mesh, const std::string
   for (int d = 0; d < 3; ++d) g.n[d] = std::max(1, static_cast<int>(std::ceil(b.size()[d] / g.h - 1e-9)));
   g.origin = b.center() - 0.5 * g.h * Eigen::Vector3d(g.n[0], g.n[1], g.n[2]);
 
-  auto tick = std::chrono::steady_clock::now();
-  auto lap = [&](const char* what) {
-    if (!std::getenv("GG_DECOMP_DEBUG")) return;
-    const auto now = std::chrono::steady_clock::now();
-    std::fprintf(stderr, "%s %.3f\n", what, std::chrono::duration<double>(now - tick).count());
-    tick = now;
-  };
+  // A (nearly) convex solid is its own hull.
+  const TriMesh hull = convex_hull(mesh.vertices);
+  const double solid_volume = std::abs(mass_properties(mesh).volume);
+  if (!hull.empty() && solid_volume >= (1.0 - params.convex_tolerance) * mass_properties(hull).volume)
+    return {convex_hull(support_points(hull.vertices))};
+
   const TriangleBvh bvh(mesh);
   const std::vector<char> occ = voxelise(bvh, g);
-  lap("voxelise");
   std::vector<int> label;
   const std::vector<Box> boxes = greedy_boxes(g, occ, params.max_box, &label);
   const SolidColumns columns(bvh, g, 3);
-  lap("boxes+columns");
-  if (std::getenv("GG_DECOMP_DEBUG")) std::fprintf(stderr, "%zu boxes\n", boxes.size());
 
   // One piece per box with a solid part; empty slivers are dropped.
   std::vector<Piece> pieces(boxes.size());
@@ -392,6 +364,7 @@ std::vector<TriMesh> convex_decomposition(const TriMesh& mesh, const std::string
       continue;
     }
     pieces[i].hull_points = support_points(hull.vertices);
+    pieces[i].solid = columns.volume(boxes[i].lo, boxes[i].hi);
   }
   // Neighbours: boxes sharing a voxel face.
   for (int k = 0; k < g.n[2]; ++k)
@@ -408,9 +381,7 @@ std::vector<TriMesh> convex_decomposition(const TriMesh& mesh, const std::string
             pieces[c].neighbours.insert(a);
           }
       }
-  lap("pieces");
-  Merger(pieces, columns).run(params);
-  lap("merge");
+  Merger(pieces).run(params);
 
   std::vector<TriMesh> out;
   for (const Piece& p : pieces)

@@ -19,7 +19,7 @@
 //                                       //     procedural object's mass, else 500 kg/m^3
 //       "friction": [0.6, 0.02, 0.0001],// sliding, torsional, rolling
 //       "name": "mug",                  // default: the mesh file's stem / procedural name
-//       "decomposition": {"resolution": 32, "concavity": 0.15, "max_pieces": 32}
+//       "decomposition": {"resolution": 32, "concavity": 0.1, "max_pieces": 64}
 //     },
 //     "pose": {"p": [0, 0, 0], "q": [1, 0, 0, 0]},  // object frame in the world, before
 //                                       //     settling; q is normalised (must be non-zero)

@@ -9,7 +9,9 @@
 //
 // libOSMesa is loaded with dlopen at first use and every GL function taken from
 // OSMesaGetProcAddress (see osmesa_library.h), so this works in a process that
-// also links libGL (VTK). It sets LP_NUM_THREADS=2 unless already set.
+// also links libGL (VTK); a GLX context current on the calling thread is bound
+// again after each render, so that it keeps drawing too. Renders are
+// serialised process-wide. It sets LP_NUM_THREADS=2 unless already set.
 #pragma once
 
 #include <Eigen/Core>

@@ -13,6 +13,9 @@
 #include <filesystem>
 
 #include "core/common/error.h"
+#include "core/hand/hand_model.h"
+#include "core/hand/kinematics.h"
+#include "render/builders/hand_builder.h"
 #include "render/builders/test_scenes.h"
 #include "render/image/image_compare.h"
 #include "render/image/png_io.h"
@@ -103,12 +106,41 @@ TEST(Snapshot, HiddenLayers) {
   expect_matches_golden(render_headless(scene, test_scene_camera()), "scene_test_layers_hidden");
 }
 
+// The shared Allegro hand, fingers bent by forward kinematics: a node per link.
+TEST(Snapshot, AllegroHand) {
+  const std::string urdf =
+      std::string(GENGRASP_SHARED_DIR) + "/assets/hands/allegro_right/allegro_hand_right.urdf";
+  if (!fs::exists(urdf)) GTEST_SKIP() << "no " << urdf;
+  const HandModel model = load_hand(urdf);
+  Eigen::VectorXd q = reference_configuration(model);
+  q[model.dof_index("joint_1.0")] = 0.9;
+  q[model.dof_index("joint_2.0")] = 0.7;
+  q[model.dof_index("joint_13.0")] = 0.8;
+  HandWorkspace ws = make_workspace(model);
+  forward_kinematics(model, Pose::Identity(), q, ws);
+  HandStyle style;
+  style.colour_by_link = true;
+  Scene scene;
+  scene.root.add_child(make_hand_node(model, ws, Pose::Identity(), style));
+  const Node* hand = scene.root.find(model.name());
+  ASSERT_NE(hand, nullptr);
+  EXPECT_EQ(hand->children.size(), static_cast<std::size_t>(model.num_links()));
+  ASSERT_NE(scene.root.find(model.name() + "/link_2.0"), nullptr);
+  FitCameraParams fit;
+  fit.width = 320;
+  fit.height = 240;
+  fit.margin = 1.0;
+  fit.view_direction = {0.7, -0.55, 0.45};  // the bent index finger and thumb in profile
+  expect_matches_golden(render_headless(scene, fit_camera(scene_bounds(scene), fit)),
+                        "hand_allegro");
+}
+
 // The comparison must catch a change of colour and a change of pose.
 TEST(Snapshot, FailsWhenAColourOrAPoseChanges) {
   if (updating_goldens()) GTEST_SKIP() << "updating goldens";
   ASSERT_TRUE(fs::exists(golden_path("scene_test")));
   Scene recoloured = make_test_scene();
-  std::get<TriangleMesh>(recoloured.root.find("sphere")->geometry[0]).color = colors::kYellow;
+  std::get<render::TriangleMesh>(recoloured.root.find("sphere")->geometry[0]).color = colors::kYellow;
   const ImageCompareResult by_colour =
       compare_with_golden(render_headless(recoloured, test_scene_camera()), "scene_test", ".recoloured");
   EXPECT_TRUE(by_colour.loaded && by_colour.same_size);

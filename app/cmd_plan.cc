@@ -1,0 +1,130 @@
+// `gengrasp plan`: ranked grasps for a novel object seen once (Kopicki 2019, Sec. 6).
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "core/cloud/cloud_io.h"
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "core/hand/hand_model.h"
+#include "core/inference/grasp_io.h"
+#include "core/inference/planner.h"
+#include "core/learning/model_io.h"
+
+namespace gengrasp::app {
+namespace {
+
+struct PlanArgs {
+  std::string model, cloud, camera, hand, config, output;
+  std::vector<std::string> sets;
+  std::uint64_t seed = 1;
+  int threads = 0;
+  bool json = false;
+  bool quiet = false;
+};
+
+int run_plan(const PlanArgs& a) {
+  PlanParams params;
+  if (!a.config.empty()) {
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(read_file(a.config));
+    } catch (const nlohmann::json::parse_error& e) {
+      throw InputError(a.config, std::string("malformed JSON: ") + e.what());
+    }
+    apply_plan_json(j, params, a.config);
+  }
+  for (const auto& s : a.sets) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos) throw InputError("--set", "expected NAME=VALUE, got '" + s + "'");
+    nlohmann::json v;
+    try {
+      v = nlohmann::json::parse(s.substr(eq + 1));
+    } catch (const nlohmann::json::parse_error&) {
+      v = s.substr(eq + 1);
+    }
+    std::string path = s.substr(0, eq);
+    for (auto& c : path) if (c == '.') c = '/';
+    nlohmann::json j = nlohmann::json::object();
+    j[nlohmann::json::json_pointer("/" + path)] = v;
+    apply_plan_json(j, params, "--set " + s);
+  }
+  params.seed = a.seed;
+  params.threads = a.threads;
+  const bool talk = !a.json && !a.quiet;
+
+  const GraspModel model = load_grasp_model(a.model);
+  const std::string urdf = a.hand.empty() ? model.hand_urdf : a.hand;
+  if (!std::filesystem::exists(urdf))
+    throw InputError(a.model, "names hand " + urdf + ", which is not there (give --hand URDF)");
+  HandLoadOptions ho;
+  ho.load_visual_meshes = false;
+  const HandModel hand = load_hand(urdf, ho);
+  CloudLoadOptions co;
+  if (!a.camera.empty()) {
+    const Pose X_WC = parse_pose(a.camera, "--camera");
+    if (!is_rigid(X_WC.matrix())) throw InputError("--camera", "is not a rigid transform");
+    co.X_WC = X_WC;
+  }
+  const PointCloud view = load_cloud(a.cloud, co);
+  if (talk)
+    std::cout << "planning with " << a.model << " (" << describe(model.variant) << ", " << model.prototypes.size()
+              << " prototypes, " << model.grasp_views.size() << " grasp-view pairs) on " << a.cloud << "\n";
+  const PlanResult r = plan_grasps(model, hand, view, params, [&](const std::string& s) {
+    if (talk) std::cout << "  " << s << "\n";
+  });
+  PlanSources src;
+  src.model_path = std::filesystem::absolute(a.model).string();
+  src.model_hash = file_hash(a.model);
+  src.hand_urdf = std::filesystem::absolute(urdf).string();
+  src.hand_hash = file_hash(urdf);
+  src.cloud_path = std::filesystem::absolute(a.cloud).string();
+  src.cloud_hash = file_hash(a.cloud);
+  src.X_WC = view.X_WC;
+  const nlohmann::json out = grasps_to_json(r, model, hand, params, src);
+  if (!a.output.empty()) write_file_atomic(a.output, out.dump(2) + "\n");
+  if (a.json) {
+    std::cout << out.dump(2) << "\n";
+  } else if (talk) {
+    const auto& t = r.timing;
+    std::cout << "timing: preparation " << t.preparation << " s, query densities " << t.query_densities
+              << " s, generation " << t.generation << " s, optimisation " << t.optimisation << " s, total " << t.total
+              << " s\n";
+    for (size_t i = 0; i < std::min<size_t>(5, r.candidates.size()); ++i) {
+      const auto& c = r.candidates[i];
+      const auto p = c.X_WH.translation();
+      std::cout << "  #" << c.rank << "  log L " << c.log_likelihood << "  wrist (" << p.x() << ", " << p.y() << ", "
+                << p.z() << ")  penetration " << c.max_penetration * 1000 << " mm  demo '"
+                << out["candidates"][i]["grasp_view"]["demonstration"].get<std::string>() << "'\n";
+    }
+    if (!a.output.empty()) std::cout << "wrote " << r.candidates.size() << " candidates to " << a.output << "\n";
+  }
+  if (r.candidates.empty()) {
+    std::cerr << "gengrasp plan: no collision-free grasp found\n";
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_plan_command(CLI::App& app) {
+  auto a = std::make_shared<PlanArgs>();
+  auto* cmd = app.add_subcommand("plan", "Ranked grasps for a novel object seen from one view (Sec. 6)");
+  cmd->add_option("--model", a->model, "Grasp model from `gengrasp train`")->required();
+  cmd->add_option("--cloud", a->cloud, "The test view (PCD, PLY or depth image)")->required();
+  cmd->add_option("--camera", a->camera, "Camera pose x,y,z,qw,qx,qy,qz (default: the cloud's VIEWPOINT)");
+  cmd->add_option("--hand", a->hand, "Hand URDF (default: the model's)");
+  cmd->add_option("--config", a->config, "JSON file of planning parameters");
+  cmd->add_option("--set", a->sets, "Override one parameter, e.g. --set initial_grasps=20000 (repeatable)");
+  cmd->add_option("--seed", a->seed, "Random seed")->capture_default_str();
+  cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str();
+  cmd->add_option("-o,--output", a->output, "GRASPS.json to write");
+  cmd->add_flag("--json", a->json, "Print GRASPS.json to standard output");
+  cmd->add_flag("--quiet", a->quiet, "No progress output");
+  cmd->callback([a] { set_exit_code(run_plan(*a)); });
+}
+
+}  // namespace gengrasp::app

@@ -1,0 +1,142 @@
+#include "hardware/sim/grasp.h"
+
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+
+namespace gengrasp::sim {
+namespace {
+
+using nlohmann::json;
+
+json read_json(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw InputError(path, "grasp file not found");
+  try {
+    return json::parse(read_file(path));
+  } catch (const json::parse_error& e) {
+    throw InputError(path, std::string("not valid JSON: ") + e.what());
+  }
+}
+
+Eigen::VectorXd joint_values(const json& j, const std::string& key, const std::string& where,
+                             const HandModel& hand) {
+  const int n = hand.num_dof();
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
+  if (j.is_array()) {
+    if (static_cast<int>(j.size()) != n)
+      throw InputError(where, "'" + key + "' has " + std::to_string(j.size()) + " joint values; hand '" +
+                                  hand.name() + "' has " + std::to_string(n) + " actuated joints");
+    for (int i = 0; i < n; ++i) {
+      if (!j[i].is_number()) throw InputError(where, "'" + key + "' must hold numbers");
+      q[i] = j[i].get<double>();
+    }
+  } else if (j.is_object()) {
+    for (const auto& [name, value] : j.items()) {
+      const int d = hand.dof_index(name);
+      if (d < 0)
+        throw InputError(where, "'" + key + "' names joint '" + name + "', which hand '" + hand.name() +
+                                    "' does not actuate (a grasp for another hand?)");
+      if (!value.is_number()) throw InputError(where, "'" + key + "." + name + "' must be a number");
+      q[d] = value.get<double>();
+    }
+  } else {
+    throw InputError(where, "'" + key + "' must be an object {joint: value} or an array");
+  }
+  for (int i = 0; i < n; ++i) {
+    if (!std::isfinite(q[i])) throw InputError(where, "'" + key + "' holds a non-finite value");
+    if (!hand.dof_wraps()[i] && (q[i] < hand.lower_limits()[i] - 1e-6 || q[i] > hand.upper_limits()[i] + 1e-6))
+      throw InputError(where, "'" + key + "': joint '" + hand.dof_names()[i] + "' = " + std::to_string(q[i]) +
+                                  " is outside its limits [" + std::to_string(hand.lower_limits()[i]) + ", " +
+                                  std::to_string(hand.upper_limits()[i]) + "]");
+  }
+  return clamp_to_limits(hand, q);
+}
+
+Pose read_pose(const json& j, const std::string& where, const std::string& what) {
+  if (!j.is_object() || !j.contains("p")) throw InputError(where, what + " needs \"p\" (and \"q\")");
+  auto vec = [&](const char* key, int n) {
+    const json& v = j.at(key);
+    if (!v.is_array() || static_cast<int>(v.size()) != n)
+      throw InputError(where, what + "." + key + " must be an array of " + std::to_string(n) + " numbers");
+    Eigen::VectorXd out(n);
+    for (int i = 0; i < n; ++i) {
+      if (!v[i].is_number()) throw InputError(where, what + "." + key + " must hold numbers");
+      out[i] = v[i].get<double>();
+    }
+    if (!out.allFinite()) throw InputError(where, what + "." + key + " must be finite");
+    return out;
+  };
+  const Eigen::VectorXd p = vec("p", 3);
+  Eigen::Vector4d q(1, 0, 0, 0);
+  if (j.contains("q")) q = vec("q", 4);
+  if (q.norm() < 1e-9) throw InputError(where, what + ".q is a zero quaternion");
+  return make_pose(Eigen::Vector3d(p), Eigen::Quaterniond(q[0], q[1], q[2], q[3]));
+}
+
+Grasp grasp_from_json(const json& j, const std::string& where, const HandModel& hand) {
+  if (!j.is_object()) throw InputError(where, "a grasp must be a JSON object");
+  for (const auto& [key, value] : j.items())
+    if (key != "hand" && key != "wrist_path" && key != "pregrasp" && key != "grasp" && key != "squeeze" &&
+        key != "score" && key != "name")
+      throw InputError(where, "'" + key + "' is not a known key of a grasp");
+  if (j.contains("hand")) {
+    if (!j["hand"].is_string()) throw InputError(where, "'hand' must be the hand's name");
+    if (j["hand"].get<std::string>() != hand.name())
+      throw InputError(where, "the grasp is for hand '" + j["hand"].get<std::string>() + "', not '" +
+                                  hand.name() + "'");
+  }
+  Grasp g;
+  g.where = where;
+  if (!j.contains("wrist_path") || !j["wrist_path"].is_array() || j["wrist_path"].empty())
+    throw InputError(where, "'wrist_path' must be a non-empty list of poses");
+  for (size_t i = 0; i < j["wrist_path"].size(); ++i)
+    g.wrist_path.push_back(read_pose(j["wrist_path"][i], where, "wrist_path[" + std::to_string(i) + "]"));
+  if (!j.contains("grasp")) throw InputError(where, "'grasp' joint values are missing");
+  g.grasp = joint_values(j["grasp"], "grasp", where, hand);
+  g.pregrasp = j.contains("pregrasp") ? joint_values(j["pregrasp"], "pregrasp", where, hand) : g.grasp;
+  g.squeeze = j.contains("squeeze") ? joint_values(j["squeeze"], "squeeze", where, hand)
+                                    : extrapolate_squeeze(hand, g.pregrasp, g.grasp);
+  return g;
+}
+
+}  // namespace
+
+int count_grasps(const std::string& path) {
+  const json j = read_json(path);
+  if (j.is_object() && j.contains("grasps")) return j["grasps"].is_array() ? static_cast<int>(j["grasps"].size()) : 0;
+  return 1;
+}
+
+Grasp load_grasp(const std::string& path, const HandModel& hand, int rank) {
+  const json j = read_json(path);
+  if (j.is_object() && j.contains("grasps")) {
+    const json& list = j["grasps"];
+    if (!list.is_array() || list.empty()) throw InputError(path, "'grasps' must be a non-empty list");
+    if (rank < 1 || rank > static_cast<int>(list.size()))
+      throw InputError(path, "has no grasp of rank " + std::to_string(rank) + " (it holds " +
+                                 std::to_string(list.size()) + ", ranked from 1)");
+    return grasp_from_json(list[rank - 1], path + " (rank " + std::to_string(rank) + ")", hand);
+  }
+  if (rank != 1) throw InputError(path, "holds one grasp; rank " + std::to_string(rank) + " does not exist");
+  return grasp_from_json(j, path, hand);
+}
+
+Grasp parse_grasp(const std::string& text, const std::string& where, const HandModel& hand) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(where, std::string("not valid JSON: ") + e.what());
+  }
+  return grasp_from_json(j, where, hand);
+}
+
+Eigen::VectorXd extrapolate_squeeze(const HandModel& hand, const Eigen::VectorXd& pregrasp,
+                                    const Eigen::VectorXd& grasp, double factor) {
+  return clamp_to_limits(hand, grasp + factor * (grasp - pregrasp));
+}
+
+}  // namespace gengrasp::sim

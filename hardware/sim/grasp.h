@@ -1,0 +1,53 @@
+// A grasp to try in simulation: the wrist's path and three hand
+// configurations (method.md: pre-grasp, grasp; the squeeze is the
+// hand-configuration model extrapolated past the grasp).
+//
+// JSON, world frame (metres, quaternions w x y z):
+//   {
+//     "hand": "five_finger",              // the hand it was planned for (HandModel::name());
+//                                         //   optional, checked when given
+//     "wrist_path": [{"p": [x, y, z], "q": [w, x, y, z]}, ...],
+//                                         // first the pre-grasp, last the grasp; >= 1 pose
+//     "pregrasp": {"index_mcp": 0.1, ...} // joint values by actuated joint name (unnamed: 0),
+//     "grasp": {...},                     //   or arrays in the hand's dof order
+//     "squeeze": {...}                    // optional; default: grasp + 2 (grasp - pregrasp),
+//                                         //   clamped to the joint limits
+//   }
+// A file may hold one grasp, or {"grasps": [grasp, ...]} ranked best first.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "core/common/pose.h"
+#include "core/hand/hand_model.h"
+
+namespace gengrasp::sim {
+
+struct Grasp {
+  std::string where;              // file (and rank) it came from, for messages
+  std::vector<Pose> wrist_path;   // X_W_wrist waypoints, pre-grasp first, grasp last
+  Eigen::VectorXd pregrasp;       // joint values, size hand.num_dof()
+  Eigen::VectorXd grasp;
+  Eigen::VectorXd squeeze;
+};
+
+// Number of grasps in a grasp file (1 for a single grasp).
+int count_grasps(const std::string& path);
+
+// Reads grasp `rank` (1 = the first) of a grasp file for `hand`. Throws
+// InputError naming the file for a missing file, bad JSON, a rank out of
+// range, a grasp for another hand (name or joint names), joint values
+// outside the limits (beyond 1e-6) or of the wrong count, an empty or
+// non-rigid wrist path.
+Grasp load_grasp(const std::string& path, const HandModel& hand, int rank = 1);
+
+// As load_grasp, from JSON text of one grasp.
+Grasp parse_grasp(const std::string& text, const std::string& where, const HandModel& hand);
+
+// grasp + factor (grasp - pregrasp), clamped to the limits.
+Eigen::VectorXd extrapolate_squeeze(const HandModel& hand, const Eigen::VectorXd& pregrasp,
+                                    const Eigen::VectorXd& grasp, double factor = 2.0);
+
+}  // namespace gengrasp::sim

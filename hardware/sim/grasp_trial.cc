@@ -1,0 +1,273 @@
+#include "hardware/sim/grasp_trial.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "core/common/error.h"
+#include "core/common/random.h"
+#include "hardware/sim/mujoco_handle.h"
+
+namespace gengrasp::sim {
+namespace {
+
+double smoothstep(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * (3.0 - 2.0 * x);
+}
+
+double rotation_angle(const Eigen::Matrix3d& R) {
+  return std::acos(std::clamp(0.5 * (R.trace() - 1.0), -1.0, 1.0));
+}
+
+// The wrist path as a function of its arc length (0.1 m per radian of turning counts).
+class WristPath {
+ public:
+  explicit WristPath(const std::vector<Pose>& poses) : poses_(poses) {
+    length_.push_back(0.0);
+    for (size_t i = 1; i < poses.size(); ++i) {
+      const double d = (poses[i].translation() - poses[i - 1].translation()).norm() +
+                       0.1 * rotation_angle(poses[i - 1].rotation().transpose() * poses[i].rotation());
+      length_.push_back(length_.back() + d);
+    }
+  }
+  double length() const { return length_.back(); }
+  // Pose at fraction s in [0, 1] of the length.
+  Pose at(double s) const {
+    if (poses_.size() == 1 || length() <= 0) return poses_.back();
+    const double x = std::clamp(s, 0.0, 1.0) * length();
+    size_t i = 1;
+    while (i + 1 < poses_.size() && length_[i] < x) ++i;
+    const double seg = length_[i] - length_[i - 1];
+    const double t = seg > 0 ? (x - length_[i - 1]) / seg : 1.0;
+    const Eigen::Quaterniond qa(poses_[i - 1].rotation()), qb(poses_[i].rotation());
+    Pose X = Pose::Identity();
+    X.linear() = qa.slerp(t, qb).toRotationMatrix();
+    X.translation() = (1 - t) * poses_[i - 1].translation() + t * poses_[i].translation();
+    return X;
+  }
+
+ private:
+  std::vector<Pose> poses_;
+  std::vector<double> length_;
+};
+
+// The simulated world of one trial and the hand's handles in it.
+class TrialWorld {
+ public:
+  TrialWorld(const std::string& xml, const std::string& where, const HandModel& hand, double gravity)
+      : w_(xml, where), hand_(hand) {
+    object_body_ = w_.body(kObjectBody);
+    object_joint_ = w_.joint("object_free");
+    table_geom_ = w_.geom(kTableGeom);
+    wrist_body_ = w_.body(hand_body_name(hand, hand.wrist_link()));
+    wrist_joint_ = w_.joint(hand_body_name(hand, hand.wrist_link()) + "/free");
+    mocap_ = w_.m->body_mocapid[w_.body(kHandMocapBody)];
+    link_of_body_.assign(w_.m->nbody, -1);
+    for (int l = 0; l < hand.num_links(); ++l) link_of_body_[w_.body(hand_body_name(hand, l))] = l;
+    joint_id_.assign(hand.num_joints(), -1);
+    for (int j = 0; j < hand.num_joints(); ++j)
+      if (hand.joint(j).moves()) joint_id_[j] = w_.joint(hand_joint_name(hand, j));
+    for (int d = 0; d < hand.num_dof(); ++d) actuator_.push_back(w_.actuator(hand_actuator_name(hand, d)));
+    // The arm carries the hand: its weight is compensated at each link's centre of mass.
+    for (int b = 0; b < w_.m->nbody; ++b)
+      if (link_of_body_[b] >= 0) w_.d->xfrc_applied[6 * b + 2] = w_.m->body_mass[b] * gravity;
+  }
+
+  MjHandle& mj() { return w_; }
+  double dt() const { return w_.m->opt.timestep; }
+  double time() const { return w_.d->time; }
+
+  // Puts hand, fingers and object at rest where given.
+  void place(const Pose& X_W_wrist, const Eigen::VectorXd& q, const Pose& X_WO) {
+    w_.set_free_pose(wrist_joint_, X_W_wrist);
+    w_.set_free_pose(object_joint_, X_WO);
+    for (int j = 0; j < hand_.num_joints(); ++j) {
+      const HandJoint& J = hand_.joint(j);
+      if (joint_id_[j] < 0 || J.q_source < 0) continue;
+      w_.d->qpos[w_.m->jnt_qposadr[joint_id_[j]]] = J.q_multiplier * q[J.q_source] + J.q_offset;
+      w_.d->qvel[w_.m->jnt_dofadr[joint_id_[j]]] = 0;
+    }
+    command(X_W_wrist, q);
+    mj_forward(w_.m, w_.d);
+  }
+
+  // Targets: the wrist's mocap pose and the actuated joints' positions.
+  void command(const Pose& X_W_wrist, const Eigen::VectorXd& q) {
+    const Eigen::Vector3d p = X_W_wrist.translation();
+    Eigen::Quaterniond r(X_W_wrist.rotation());
+    r.normalize();
+    mjtNum* mp = w_.d->mocap_pos + 3 * mocap_;
+    mjtNum* mq = w_.d->mocap_quat + 4 * mocap_;
+    mp[0] = p.x(), mp[1] = p.y(), mp[2] = p.z();
+    mq[0] = r.w(), mq[1] = r.x(), mq[2] = r.y(), mq[3] = r.z();
+    for (int d = 0; d < hand_.num_dof(); ++d) w_.d->ctrl[actuator_[d]] = q[d];
+  }
+
+  void step() { mj_step(w_.m, w_.d); }
+
+  void push(const Eigen::Vector3d& f) {
+    for (int k = 0; k < 3; ++k) w_.d->xfrc_applied[6 * object_body_ + k] = f[k];
+  }
+
+  Pose object_pose() const { return w_.body_pose(object_body_); }
+  Pose wrist_pose() const { return w_.body_pose(wrist_body_); }
+
+  struct Contacts {
+    std::set<int> object_links;  // hand links touching the object
+    bool hand_table = false;
+    double deepest = 0.0;        // largest hand-object / hand-table penetration
+  };
+  Contacts contacts() const {
+    Contacts c;
+    for (int i = 0; i < w_.d->ncon; ++i) {
+      const mjContact& k = w_.d->contact[i];
+      const int b1 = w_.m->geom_bodyid[k.geom1], b2 = w_.m->geom_bodyid[k.geom2];
+      const int l1 = link_of_body_[b1], l2 = link_of_body_[b2];
+      if ((l1 < 0) == (l2 < 0)) continue;  // not hand against something else
+      const int link = l1 >= 0 ? l1 : l2;
+      const int other_body = l1 >= 0 ? b2 : b1;
+      const int other_geom = l1 >= 0 ? k.geom2 : k.geom1;
+      if (other_body == object_body_) {
+        c.object_links.insert(link);
+      } else if (other_geom == table_geom_) {
+        c.hand_table = true;
+      }
+      c.deepest = std::max(c.deepest, -k.dist);
+    }
+    return c;
+  }
+
+ private:
+  MjHandle w_;
+  const HandModel& hand_;
+  int object_body_ = -1, object_joint_ = -1, table_geom_ = -1, wrist_body_ = -1, wrist_joint_ = -1, mocap_ = -1;
+  std::vector<int> link_of_body_, joint_id_, actuator_;
+};
+
+// The object's pose in the palm (wrist) frame.
+Pose object_in_palm(const TrialWorld& w) { return w.wrist_pose().inverse() * w.object_pose(); }
+
+void motion_between(const Pose& a, const Pose& b, double* displacement, double* rotation_deg) {
+  *displacement = (b.translation() - a.translation()).norm();
+  *rotation_deg = rotation_angle(a.rotation().transpose() * b.rotation()) * 180.0 / M_PI;
+}
+
+Pose jittered(const Pose& X, double jitter, std::uint64_t seed) {
+  if (jitter <= 0) return X;
+  Rng rng = Rng::stream(seed, 0x7121a1);
+  Pose J = X;
+  J.translation() += Eigen::Vector3d(rng.normal(0, jitter), rng.normal(0, jitter), 0);
+  J.linear() = Eigen::AngleAxisd(rng.normal(0, 10.0 * jitter), Eigen::Vector3d::UnitZ()) * J.linear();
+  return J;
+}
+
+}  // namespace
+
+TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const SettledObject& settled,
+                       const HandModel& hand, const Grasp& grasp, std::uint64_t seed, const TrialParams& params) {
+  if (grasp.wrist_path.empty()) throw InputError(grasp.where, "grasp has no wrist pose");
+  const int n = hand.num_dof();
+  if (grasp.pregrasp.size() != n || grasp.grasp.size() != n || grasp.squeeze.size() != n)
+    throw InputError(grasp.where, "grasp joint values do not match hand '" + hand.name() + "'");
+  const Pose X_WO0 = jittered(settled.X_WO, params.pose_jitter, seed);
+
+  MjcfParts parts;
+  add_table_and_object(scene, object, X_WO0, parts);
+  add_hand(hand, grasp.wrist_path.front(), params.hand, parts);
+  TrialWorld w(assemble_mjcf(parts, params.physics, "trial"), grasp.where, hand, params.physics.gravity);
+  TrialOutcome out;
+
+  // Pre-grasp: everything placed, at rest; what overlaps now is the grasp's fault.
+  w.place(grasp.wrist_path.front(), grasp.pregrasp, X_WO0);
+  out.initial_penetration_m = w.contacts().deepest;
+  auto run_for = [&](double seconds, const std::function<void(double)>& each) {
+    const int steps = static_cast<int>(std::lround(seconds / w.dt()));
+    for (int i = 1; i <= steps; ++i) {
+      each(static_cast<double>(i) / steps);
+      w.step();
+      if (w.contacts().hand_table && !out.hand_table_contact && each) out.hand_table_contact = true;
+    }
+  };
+  run_for(params.pregrasp_time, [&](double) {});
+
+  // Reach along the path while the fingers move from the pre-grasp to the grasp shape.
+  const WristPath path(grasp.wrist_path);
+  const double reach_time = std::max(params.min_reach_time, path.length() / params.reach_speed);
+  run_for(reach_time, [&](double f) {
+    const double s = smoothstep(f);
+    w.command(path.at(s), grasp.pregrasp + s * (grasp.grasp - grasp.pregrasp));
+  });
+  const Pose X_grasp = grasp.wrist_path.back();
+  // Close towards the squeeze configuration; the actuators' force bounds limit the grip.
+  run_for(params.close_time, [&](double f) {
+    w.command(X_grasp, grasp.grasp + smoothstep(f) * (grasp.squeeze - grasp.grasp));
+  });
+  run_for(params.close_hold, [&](double) { w.command(X_grasp, grasp.squeeze); });
+  out.X_W_wrist_reached = w.wrist_pose();
+  out.wrist_error_m = (out.X_W_wrist_reached.translation() - X_grasp.translation()).norm();
+  const Pose X_PO_closed = object_in_palm(w);
+
+  // Lift, then hold; table contacts from here on are expected (the object leaves it).
+  const bool touched_table = out.hand_table_contact;
+  Pose X_lift = X_grasp;
+  run_for(params.lift_time, [&](double f) {
+    X_lift.translation() = X_grasp.translation() + Eigen::Vector3d(0, 0, params.lift_height * smoothstep(f));
+    w.command(X_lift, grasp.squeeze);
+  });
+  run_for(params.hold_time, [&](double) { w.command(X_lift, grasp.squeeze); });
+  out.hand_table_contact = touched_table;
+  const TrialWorld::Contacts held = w.contacts();
+  for (int l : held.object_links) out.links_in_contact.push_back(hand.link(l).name);
+  std::sort(out.links_in_contact.begin(), out.links_in_contact.end());
+  out.object_rise_m = w.object_pose().translation().z() - X_WO0.translation().z();
+  out.lift_success = out.object_rise_m >= params.lift_success_height && !held.object_links.empty();
+
+  // Pushes: 10 mN along each axis in turn, measured against the palm.
+  if (params.pushes) {
+    const Pose X_PO_held = object_in_palm(w);
+    const Eigen::Vector3d dirs[6] = {Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                     -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitZ()};
+    for (const auto& d : dirs) {
+      w.push(params.push_force * d);
+      run_for(params.push_time, [&](double) {
+        w.command(X_lift, grasp.squeeze);
+      });
+      double disp, rot;
+      motion_between(X_PO_held, object_in_palm(w), &disp, &rot);
+      out.push_displacement_m = std::max(out.push_displacement_m, disp);
+      out.push_rotation_deg = std::max(out.push_rotation_deg, rot);
+    }
+    w.push(Eigen::Vector3d::Zero());
+  }
+  motion_between(X_PO_closed, object_in_palm(w), &out.object_displacement_m, &out.object_rotation_deg);
+  const bool still_held = !w.contacts().object_links.empty();
+  out.robust_success = out.lift_success && params.pushes && still_held &&
+                       out.push_displacement_m < params.max_displacement &&
+                       out.push_rotation_deg < params.max_rotation_deg;
+  out.simulated_time_s = w.time();
+  out.warnings = w.mj().warnings();
+  return out;
+}
+
+nlohmann::json outcome_json(const TrialOutcome& o) {
+  const auto X = pose_to_array(o.X_W_wrist_reached);
+  return {{"lift_success", o.lift_success},
+          {"robust_success", o.robust_success},
+          {"object_displacement_m", o.object_displacement_m},
+          {"object_rotation_deg", o.object_rotation_deg},
+          {"links_in_contact", o.links_in_contact},
+          {"initial_penetration_m", o.initial_penetration_m},
+          {"object_rise_m", o.object_rise_m},
+          {"push_displacement_m", o.push_displacement_m},
+          {"push_rotation_deg", o.push_rotation_deg},
+          {"hand_table_contact", o.hand_table_contact},
+          {"wrist_reached", {{"p", {X[0], X[1], X[2]}}, {"q", {X[3], X[4], X[5], X[6]}}}},
+          {"wrist_error_m", o.wrist_error_m},
+          {"simulated_time_s", o.simulated_time_s},
+          {"warnings", o.warnings}};
+}
+
+}  // namespace gengrasp::sim

@@ -1,0 +1,76 @@
+// A grasp tried in MuJoCo, after the protocol of simulation.md:
+//   hand at the pre-grasp (first wrist pose, fingers at the pre-shape)
+//   -> reach along the wrist path while the fingers go to the grasp shape
+//   -> close towards the squeeze configuration (position control, bounded force)
+//   -> lift 20 cm in 2 s -> hold 1 s            => lift success
+//   -> six 10 mN pushes (+x, -x, +y, -y, +z, -z), 1 s each  => robust success.
+// The object starts at its settled pose. The hand's weight is compensated
+// (the arm carries it); the wrist follows a mocap body through a weld.
+// A trial is a pure function of (scene, grasp, seed): the seed only draws the
+// optional perturbation of the object's pose (`pose_jitter`, off by default).
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+#include <vector>
+
+#include "core/common/pose.h"
+#include "core/hand/hand_model.h"
+#include "hardware/sim/grasp.h"
+#include "hardware/sim/hand_mjcf.h"
+#include "hardware/sim/mjcf.h"
+#include "hardware/sim/object_model.h"
+#include "hardware/sim/scene.h"
+#include "hardware/sim/settle.h"
+
+namespace gengrasp::sim {
+
+struct TrialParams {
+  double pregrasp_time = 0.2;       // s at the pre-grasp before moving
+  double reach_speed = 0.15;        // m/s along the wrist path (0.1 m per rad of turning counts too)
+  double min_reach_time = 0.5;      // s
+  double close_time = 0.6;          // s ramping the fingers from the grasp to the squeeze
+  double close_hold = 0.3;          // s after closing, before lifting
+  double lift_height = 0.20;        // m
+  double lift_time = 2.0;           // s
+  double hold_time = 1.0;           // s
+  bool pushes = true;               // run the six pushes (robust success)
+  double push_force = 0.01;         // N (10 mN)
+  double push_time = 1.0;           // s per direction
+  double lift_success_height = 0.10;  // m the object must have risen after the hold
+  double max_displacement = 0.05;   // m, relative to the palm, for robust success
+  double max_rotation_deg = 15.0;   // deg, relative to the palm, for robust success
+  double pose_jitter = 0.0;         // m (and rad / 10): seeded perturbation of the object's pose
+  PhysicsOptions physics;
+  HandMjcfOptions hand;
+};
+
+struct TrialOutcome {
+  bool lift_success = false;
+  bool robust_success = false;
+  double object_rise_m = 0.0;            // height gained after the hold
+  double object_displacement_m = 0.0;    // relative to the palm, end of closing -> end of trial
+  double object_rotation_deg = 0.0;      // likewise
+  double push_displacement_m = 0.0;      // largest during the pushes, relative to the palm at their start
+  double push_rotation_deg = 0.0;
+  std::vector<std::string> links_in_contact;  // hand links touching the object after the hold
+  double initial_penetration_m = 0.0;    // deepest hand-object or hand-table overlap at the pre-grasp
+  bool hand_table_contact = false;       // the hand touched the table before the lift (to avoid)
+  Pose X_W_wrist_reached = Pose::Identity();  // wrist pose reached at the end of closing
+  double wrist_error_m = 0.0;            // its distance from the commanded grasp pose
+  double simulated_time_s = 0.0;
+  std::vector<std::string> warnings;     // MuJoCo warnings raised during the trial
+};
+
+// Runs one trial. `settled` is the object's pose on the table (settle.h).
+// Throws InputError when the grasp has no wrist pose or the wrong joint count.
+TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const SettledObject& settled,
+                       const HandModel& hand, const Grasp& grasp, std::uint64_t seed,
+                       const TrialParams& params = {});
+
+// The outcome as JSON: lift_success, robust_success, object_displacement_m,
+// object_rotation_deg, links_in_contact, initial_penetration_m, and the rest.
+nlohmann::json outcome_json(const TrialOutcome& outcome);
+
+}  // namespace gengrasp::sim

@@ -1,0 +1,121 @@
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+
+#include "core/common/error.h"
+#include "core/hand/hand_model.h"
+#include "hardware/sim/grasp.h"
+#include "hardware/sim/grasp_trial.h"
+#include "hardware/sim/scene.h"
+#include "hardware/sim/settle.h"
+#include "sim_test_util.h"
+
+using namespace gengrasp;
+using namespace gengrasp::sim;
+
+namespace {
+
+const HandModel& five_finger() {
+  static const HandModel hand = load_hand(test::source_dir() + "/assets/hands/five_finger/five_finger.urdf");
+  return hand;
+}
+
+// A 6 x 5 x 14 cm box standing at the origin, and a power grasp around it:
+// palm against its -x face, fingers (hand +z = world -y) wrapping its far
+// side, thumb (up, hand +y = world +z) pressing the near side; approached
+// 10 cm straight along the palm normal.
+Scene box_scene() {
+  return parse_scene(R"({"object": {"procedural": "box", "params": {"size_x": 0.06, "size_y": 0.05, "size_z": 0.14},
+                         "mass": 0.2}})",
+                     "box.json", "/tmp");
+}
+
+std::string box_grasp_json(double shift_x) {
+  const double x = -0.0575 + shift_x;
+  char text[1024];
+  std::snprintf(text, sizeof text, R"({"hand": "five_finger",
+    "wrist_path": [{"p": [%f, 0.10, 0.07], "q": [0.70710678, 0.70710678, 0, 0]},
+                   {"p": [%f, 0.10, 0.07], "q": [0.70710678, 0.70710678, 0, 0]}],
+    "pregrasp": {},
+    "grasp": {"thumb_abduction": 0.3, "thumb_mcp": 0.5, "thumb_pip": 0.4,
+              "index_mcp": 0.5, "index_pip": 0.45, "middle_mcp": 0.5, "middle_pip": 0.45,
+              "ring_mcp": 0.5, "ring_pip": 0.45, "little_mcp": 0.5, "little_pip": 0.45}})",
+                x - 0.10, x);
+  return text;
+}
+
+struct Fixture {
+  Scene scene = box_scene();
+  ObjectModel object = build_object(scene.object);
+  SettledObject settled = settle_object(scene, object);
+};
+
+Fixture& fixture() {
+  static Fixture f;
+  return f;
+}
+
+}  // namespace
+
+TEST(Grasp, HandOrientationOfTheTestGrasp) {
+  // q = (cos 45, sin 45, 0, 0), 90 degrees about x: hand x = world +x, hand y = world +z, hand z = world -y.
+  const Grasp g = parse_grasp(box_grasp_json(0), "g.json", five_finger());
+  const Eigen::Matrix3d R = g.wrist_path[0].rotation();
+  EXPECT_NEAR((R.col(0) - Eigen::Vector3d::UnitX()).norm(), 0, 1e-9);
+  EXPECT_NEAR((R.col(1) - Eigen::Vector3d::UnitZ()).norm(), 0, 1e-9);
+  EXPECT_NEAR((R.col(2) + Eigen::Vector3d::UnitY()).norm(), 0, 1e-9);
+  // Default squeeze: past the grasp, within the limits.
+  const int mcp = five_finger().dof_index("index_mcp");
+  EXPECT_NEAR(g.squeeze[mcp], 1.5, 1e-9);
+}
+
+TEST(Grasp, BadGraspsAreInputErrors) {
+  const HandModel& hand = five_finger();
+  EXPECT_THROW(parse_grasp(R"({"hand": "allegro", "wrist_path": [{"p": [0,0,0]}], "grasp": {}})", "g", hand),
+               InputError);
+  EXPECT_THROW(parse_grasp(R"({"wrist_path": [{"p": [0,0,0]}], "grasp": {"joint_0.0": 0.1}})", "g", hand),
+               InputError);
+  EXPECT_THROW(parse_grasp(R"({"wrist_path": [], "grasp": {}})", "g", hand), InputError);
+  EXPECT_THROW(parse_grasp(R"({"wrist_path": [{"p": [0,0,0]}], "grasp": [0.1, 0.2]})", "g", hand), InputError);
+  EXPECT_THROW(parse_grasp(R"({"wrist_path": [{"p": [0,0,0]}], "grasp": {"index_mcp": 3.0}})", "g", hand),
+               InputError);
+  EXPECT_THROW(load_grasp("/nonexistent/g.json", hand), InputError);
+}
+
+TEST(Trial, PowerGraspLiftsTheBoxAndSurvivesThePushes) {
+  Fixture& f = fixture();
+  const Grasp g = parse_grasp(box_grasp_json(0), "g.json", five_finger());
+  const auto t0 = std::chrono::steady_clock::now();
+  const TrialOutcome o = run_trial(f.scene, f.object, f.settled, five_finger(), g, 1);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  RecordProperty("trial_wall_s", std::to_string(secs));
+  SCOPED_TRACE(outcome_json(o).dump(1));
+  EXPECT_TRUE(o.lift_success);
+  EXPECT_TRUE(o.robust_success);
+  EXPECT_GT(o.object_rise_m, 0.15);
+  EXPECT_LT(o.initial_penetration_m, 1e-3);
+  EXPECT_FALSE(o.hand_table_contact);
+  EXPECT_FALSE(o.links_in_contact.empty());
+  EXPECT_NEAR(o.simulated_time_s, 0.2 + 0.67 + 0.6 + 0.3 + 2 + 1 + 6, 0.05);
+}
+
+TEST(Trial, SameGraspTenCentimetresAwayFails) {
+  Fixture& f = fixture();
+  const Grasp g = parse_grasp(box_grasp_json(-0.10), "g.json", five_finger());
+  const TrialOutcome o = run_trial(f.scene, f.object, f.settled, five_finger(), g, 1);
+  EXPECT_FALSE(o.lift_success);
+  EXPECT_FALSE(o.robust_success);
+  EXPECT_TRUE(o.links_in_contact.empty());
+  EXPECT_LT(o.object_rise_m, 0.01);
+}
+
+TEST(Trial, SameSeedSameOutcome) {
+  Fixture& f = fixture();
+  const Grasp g = parse_grasp(box_grasp_json(0), "g.json", five_finger());
+  TrialParams p;
+  p.pushes = false;
+  const TrialOutcome a = run_trial(f.scene, f.object, f.settled, five_finger(), g, 3, p);
+  const TrialOutcome b = run_trial(f.scene, f.object, f.settled, five_finger(), g, 3, p);
+  EXPECT_EQ(outcome_json(a).dump(), outcome_json(b).dump());
+}
