@@ -1,15 +1,196 @@
+// `gengrasp demo`: the whole pipeline on the bundled defaults, end to end:
+// teach the bundled demonstrations in simulation, train A4, see a novel object
+// once with the simulated depth camera, plan, draw the result headless, try the
+// best grasp in simulation, report.
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
 #include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "core/cloud/cloud_io.h"
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "core/hand/hand_model.h"
+#include "core/hand/kinematics.h"
+#include "core/inference/grasp_io.h"
+#include "core/inference/planner.h"
+#include "core/learning/learner.h"
+#include "core/learning/model_io.h"
+#include "hardware/camera/sim_capture.h"
+#include "hardware/sim/grasp.h"
+#include "hardware/sim/grasp_trial.h"
+#include "hardware/sim/object_model.h"
+#include "hardware/sim/scene.h"
+#include "hardware/sim/settle.h"
+#include "hardware/teach/teach.h"
+#include "render/builders/cloud_builder.h"
+#include "render/builders/hand_builder.h"
+#include "render/osmesa/osmesa_renderer.h"
+#include "render/scene/draw_list.h"
 
 namespace gengrasp::app {
-void register_demo_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("demo", "Run the whole pipeline on the bundled defaults");
-  auto out = std::make_shared<std::string>("out/demo");
-  cmd->add_option("--out", *out, "Folder for the demo's outputs")->capture_default_str();
-  cmd->callback([out] {
-    std::cout << "gengrasp demo: outputs in " << *out << "\n";
-    set_exit_code(0);
-  });
+namespace fs = std::filesystem;
+
+namespace {
+
+struct DemoArgs {
+  std::string out = "out/demo";
+  std::string test_scene;           // default: assets/scenes/bottle_standing.json
+  int initial_grasps = 5000;        // the demo's H^1 (the paper's 50000 is `plan`'s default)
+  int steps = 200;                  // the demo's K (the paper's 500)
+  int threads = 0;
+  std::uint64_t seed = 1;
+};
+
+double since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
+
+// The test view with the best candidates drawn over it.
+bool render_result(const HandModel& hand, const PointCloud& view, const PlanResult& plan, const std::string& path,
+                   std::string* why) {
+  if (!render::osmesa_available(why)) return false;
+  render::Scene scene;
+  scene.root.children.push_back(render::make_cloud_node(view));
+  HandWorkspace ws = make_workspace(hand);
+  for (size_t i = 0; i < std::min<size_t>(3, plan.candidates.size()); ++i) {
+    const RankedGrasp& g = plan.candidates[i];
+    forward_kinematics(hand, g.X_WH, g.q, ws);
+    render::HandStyle style;
+    style.opacity = i == 0 ? 1.0f : 0.35f;
+    if (i == 0) style.color = render::Color{0.95f, 0.75f, 0.30f};
+    render::Node n = render::make_hand_node(hand, ws, g.X_WH, style);
+    n.name = "candidate" + std::to_string(i + 1);
+    scene.root.children.push_back(std::move(n));
+  }
+  render::FitCameraParams fit;
+  const render::CloudView nv = render::natural_view(view);
+  fit.up = nv.up;
+  fit.view_direction = nv.view_direction;
+  render::Camera cam = render::fit_camera(render::scene_bounds(scene), fit);
+  render::render_png(scene, cam, path);
+  return true;
+}
+
+int run_demo(const DemoArgs& a) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string assets = assets_dir();
+  fs::create_directories(a.out);
+  nlohmann::json report;
+  std::cout << "gengrasp demo: the whole pipeline on the bundled defaults (outputs in " << a.out << ")\n";
+
+  // 1. Teach the bundled demonstrations in simulation.
+  std::vector<std::string> specs;
+  for (const auto& e : fs::directory_iterator(fs::path(assets) / "demos"))
+    if (e.path().extension() == ".json") specs.push_back(e.path().string());
+  std::sort(specs.begin(), specs.end());
+  if (specs.empty()) throw InputError(assets + "/demos", "holds no teaching spec");
+  const fs::path demos_dir = fs::path(a.out) / "demos";
+  fs::remove_all(demos_dir);
+  std::cout << "1. teaching " << specs.size() << " demonstrations in simulation\n";
+  for (const auto& s : specs) {
+    const hardware::TeachResult r = hardware::teach(s, (demos_dir / fs::path(s).stem()).string());
+    std::cout << "   " << r.demo.name << ": " << r.demo.views.size() << " views, " << r.touching_links
+              << " links touching; trial " << (r.lift_success ? "lifted" : "did not lift") << "\n";
+    report["demonstrations"].push_back({{"name", r.demo.name}, {"touching_links", r.touching_links},
+                                        {"lift_success", r.lift_success}});
+  }
+
+  // 2. Train A4.
+  const std::vector<Demonstration> demos = load_demonstrations(demos_dir.string());
+  HandLoadOptions ho;
+  ho.load_visual_meshes = false;
+  const HandModel hand = load_hand(demos.front().hand_urdf, ho);
+  LearnParams lp;
+  lp.variant = variant_preset("A4");
+  lp.threads = a.threads;
+  lp.seed = a.seed;
+  const auto t_train = std::chrono::steady_clock::now();
+  const GraspModel model = learn_grasp_model(hand, demos, lp);
+  const std::string model_path = (fs::path(a.out) / "model.ggm").string();
+  save_grasp_model(model_path, model);
+  std::cout << "2. trained A4: " << model.contact_models.size() << " contact models -> " << model.prototypes.size()
+            << " prototypes, " << model.grasp_views.size() << " grasp-view pairs (" << since(t_train) << " s) -> "
+            << model_path << "\n";
+  report["model"] = {{"path", model_path}, {"contact_models", model.contact_models.size()},
+                     {"prototypes", model.prototypes.size()}, {"grasp_views", model.grasp_views.size()}};
+
+  // 3. One view of a novel object.
+  const std::string scene_path = a.test_scene.empty() ? (fs::path(assets) / "scenes/bottle_standing.json").string()
+                                                      : a.test_scene;
+  const sim::Scene scene = sim::load_scene(scene_path);
+  const sim::ObjectModel object = sim::build_object(scene.object);
+  const sim::SettledObject settled = sim::settle_object(scene, object);
+  const hardware::Capture cap = hardware::capture_view(scene, object, settled, 0);
+  const std::string view_path = (fs::path(a.out) / "test_view.pcd").string();
+  save_pcd(view_path, cap.cloud);
+  std::cout << "3. captured " << object.name << " (not taught) from one viewpoint -> " << view_path << "\n";
+
+  // 4. Plan.
+  PlanParams pp;
+  pp.initial_grasps = a.initial_grasps;
+  pp.annealing.steps = a.steps;
+  pp.annealing.selection_steps = {1, std::max(2, a.steps / 10)};
+  pp.threads = a.threads;
+  pp.seed = a.seed;
+  const PlanResult plan = plan_grasps(model, hand, cap.cloud, pp);
+  PlanSources src{fs::absolute(model_path).string(), file_hash(model_path), fs::absolute(hand.source_path()).string(),
+                  file_hash(hand.source_path()), fs::absolute(view_path).string(), file_hash(view_path), cap.cloud.X_WC};
+  const std::string grasps_path = (fs::path(a.out) / "grasps.json").string();
+  write_file_atomic(grasps_path, grasps_to_json(plan, model, hand, pp, src).dump(2) + "\n");
+  std::cout << "4. planned (H1 " << pp.initial_grasps << ", K " << pp.annealing.steps << "): query densities "
+            << plan.timing.query_densities << " s, generation " << plan.timing.generation << " s, optimisation "
+            << plan.timing.optimisation << " s; " << plan.candidates.size() << " candidates -> " << grasps_path << "\n";
+  report["plan"] = {{"candidates", plan.candidates.size()},
+                    {"timing_s", {{"query_densities", plan.timing.query_densities},
+                                  {"generation", plan.timing.generation},
+                                  {"optimisation", plan.timing.optimisation}}}};
+  if (plan.candidates.empty()) throw InputError(scene_path, "the planner found no collision-free grasp");
+
+  // 5. Draw it headless.
+  const std::string png = (fs::path(a.out) / "candidates.png").string();
+  std::string why;
+  if (render_result(hand, cap.cloud, plan, png, &why)) {
+    std::cout << "5. drew the view and the best three candidates -> " << png << "\n";
+  } else {
+    std::cout << "5. no picture: " << why << "\n";
+  }
+
+  // 6. Try the best grasp in simulation (the demo approves it explicitly).
+  const RankedGrasp& best = plan.candidates.front();
+  sim::Grasp g;
+  g.where = grasps_path + " rank 1";
+  for (const auto& t : best.trajectory)
+    if (t.label != "squeeze") g.wrist_path.push_back(t.X_WH);
+  g.pregrasp = best.trajectory.front().q;
+  g.grasp = best.q;
+  g.squeeze = best.trajectory.back().q;
+  const sim::TrialOutcome out = sim::run_trial(scene, object, settled, hand, g, scene.seed);
+  std::cout << "6. simulated trial of the best grasp (approved by --demo): " << (out.lift_success ? "LIFTED" : "not lifted")
+            << ", object rose " << out.object_rise_m * 100 << " cm, robust " << (out.robust_success ? "yes" : "no") << "\n";
+  report["trial"] = sim::outcome_json(out);
+  report["total_s"] = since(t0);
+  const std::string report_path = (fs::path(a.out) / "report.json").string();
+  write_file_atomic(report_path, report.dump(2) + "\n");
+  std::cout << "done in " << since(t0) << " s; report -> " << report_path << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void register_demo_command(CLI::App& app) {
+  auto a = std::make_shared<DemoArgs>();
+  auto* cmd = app.add_subcommand("demo", "Run the whole pipeline on the bundled defaults (teach, train, plan, draw, try)");
+  cmd->add_option("--out", a->out, "Folder for the demo's outputs")->capture_default_str();
+  cmd->add_option("--scene", a->test_scene, "Test scene (default: the bundled standing bottle)");
+  cmd->add_option("--initial-grasps", a->initial_grasps, "H^1 for the demo")->capture_default_str();
+  cmd->add_option("--steps", a->steps, "Annealing steps K for the demo")->capture_default_str();
+  cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str();
+  cmd->add_option("--seed", a->seed, "Random seed")->capture_default_str();
+  cmd->callback([a] { set_exit_code(run_demo(*a)); });
+}
+
 }  // namespace gengrasp::app

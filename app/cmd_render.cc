@@ -4,8 +4,14 @@
 //   render scene-test -o OUT.png              the built-in test scene
 //   render hand URDF [--joints N=V,...]       the hand's links posed by forward kinematics
 //   render cloud FILE                         a view's points coloured by height
+//   render demo DEMO_DIR [--view N]           the view, the hand at the grasp, contacts by link
+//   render receptive-field DEMO_DIR --link NAME [--view N]   F_i (Eq. 10) of one link
+//   render clusters MODEL [--cluster L]...    prototypes: members (red) against exemplar (black)
+//   render query MODEL CLOUD --link NAME [--grasp-view N]    a query density's kernels
+//   render candidates GRASPS.json [--count N] the best grasp opaque, the next N translucent
 // Common options: --size WxH, --camera from_x,from_y,from_z,at_x,at_y,at_z,
 // --supersample N. Without --camera the view is fitted to the scene.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -20,8 +26,14 @@
 #include "core/common/pose.h"
 #include "core/hand/hand_model.h"
 #include "core/hand/kinematics.h"
+#include "core/learning/model_io.h"
+#include "render/builders/candidates_builder.h"
 #include "render/builders/cloud_builder.h"
+#include "render/builders/cluster_builder.h"
+#include "render/builders/demo_builder.h"
 #include "render/builders/hand_builder.h"
+#include "render/builders/picture.h"
+#include "render/builders/query_builder.h"
 #include "render/builders/test_scenes.h"
 #include "render/image/png_io.h"
 #include "render/osmesa/osmesa_renderer.h"
@@ -49,6 +61,23 @@ struct RenderArgs {
   // cloud
   std::string cloud;
   float point_size = render::CloudStyle{}.point_size;
+  // demo, receptive-field
+  std::string demo;
+  int view = 0;
+  std::string link;
+  double delta = ReceptiveFieldParams{}.delta;
+  double lambda = ReceptiveFieldParams{}.lambda;
+  // clusters, query
+  std::string model;
+  std::string hand;  // URDF overriding the model's
+  std::vector<int> clusters;
+  int grasp_view = -1;
+  int kernels = 2000;
+  int threads = 2;
+  std::uint64_t seed = 1;
+  // candidates
+  std::string grasps;
+  int count = 4;
 };
 
 void add_common_options(CLI::App* cmd, RenderArgs& a) {
@@ -170,6 +199,143 @@ void run_cloud(const RenderArgs& a) {
   write_picture(scene, choose_camera(scene, a, fit), a);
 }
 
+// Frames `pic` (fitted, or --camera), adds its legend and writes the PNG.
+void write_picture(const render::Picture& pic, const RenderArgs& a) {
+  const auto [w, h] = render::parse_image_size(a.size, "--size");
+  Camera c = render::frame_picture(pic, w, h);
+  if (!a.camera.empty()) render::parse_camera_view(a.camera, "--camera", c);
+  write_picture(render::scene_with_legend(pic, c), c, a);
+}
+
+render::DemoStyle demo_style(const RenderArgs& a) {
+  if (!(a.delta > 0)) throw InputError("--delta", "must be a positive distance in metres");
+  if (!(a.lambda >= 0)) throw InputError("--lambda", "must not be negative");
+  render::DemoStyle style;
+  style.field.delta = a.delta;
+  style.field.lambda = a.lambda;
+  return style;
+}
+
+void run_demo(const RenderArgs& a) {
+  const render::DemoInputs in = render::load_demo_inputs(a.demo, a.view);
+  write_picture(render::make_demo_picture(in, demo_style(a)), a);
+}
+
+void run_receptive_field(const RenderArgs& a) {
+  const render::DemoInputs in = render::load_demo_inputs(a.demo, a.view);
+  write_picture(render::make_receptive_field_picture(in, a.link, demo_style(a)), a);
+}
+
+// The model's hand (or --hand); null with a warning when `optional` and it is not there.
+std::unique_ptr<HandModel> model_hand(const GraspModel& model, const RenderArgs& a, bool optional) {
+  const std::string urdf = a.hand.empty() ? model.hand_urdf : a.hand;
+  if (!std::filesystem::exists(urdf)) {
+    if (!optional) throw InputError(a.model, "names hand " + urdf + ", which is not there (give --hand URDF)");
+    std::cerr << "gengrasp: warning: hand " << urdf << " is not there: links are not drawn (give --hand URDF)\n";
+    return nullptr;
+  }
+  return std::make_unique<HandModel>(load_hand(urdf));
+}
+
+void run_clusters(const RenderArgs& a) {
+  const GraspModel model = load_grasp_model(a.model);
+  const std::unique_ptr<HandModel> hand = model_hand(model, a, true);
+  write_picture(render::make_clusters_picture(model, hand.get(), a.clusters), a);
+}
+
+void run_query(const RenderArgs& a) {
+  const GraspModel model = load_grasp_model(a.model);
+  const std::unique_ptr<HandModel> hand = model_hand(model, a, false);
+  const int hand_link = render::find_link(*hand, a.link, "--link");
+  const auto it = std::find(model.link_names.begin(), model.link_names.end(), a.link);
+  if (it == model.link_names.end()) throw InputError("--link", "'" + a.link + "' is not a link of the model's hand");
+  const int model_link = static_cast<int>(it - model.link_names.begin());
+  const PointCloud view = load_cloud(a.cloud);
+  PlanParams params = render::query_picture_params();
+  if (a.kernels < 1) throw InputError("--kernels", "must be at least 1");
+  params.query.kernels = a.kernels;
+  params.seed = a.seed;
+  params.threads = a.threads;
+  const std::vector<QueryDensity> densities = render::compute_query_densities(model, view, params);
+  const int l = render::query_prototype(model, model_link, a.grasp_view, densities);
+  write_picture(render::make_query_picture(model, *hand, hand_link, view, densities[static_cast<std::size_t>(l)],
+                                           a.grasp_view),
+                a);
+}
+
+void run_candidates(const RenderArgs& a) {
+  const render::CandidateInputs in = render::load_candidate_inputs(a.grasps);
+  render::CandidateStyle style;
+  style.count = a.count;
+  write_picture(render::make_candidates_picture(in, style), a);
+}
+
+// Adds KIND with its arguments (set by `options`) and the common options; runs `run`.
+template <class Options>
+void add_kind(CLI::App* render_cmd, const std::string& name, const std::string& help, Options options,
+              void (*run)(const RenderArgs&), const std::string& size = "640x480") {
+  auto args = std::make_shared<RenderArgs>();
+  args->size = size;
+  auto* cmd = render_cmd->add_subcommand(name, help);
+  options(cmd, *args);
+  add_common_options(cmd, *args);
+  cmd->callback([args, run] {
+    run(*args);
+    set_exit_code(0);
+  });
+}
+
+void add_field_options(CLI::App* cmd, RenderArgs& a) {
+  cmd->add_option("--delta", a.delta, "Receptive field cut-off delta [m] (Eq. 10)")->capture_default_str();
+  cmd->add_option("--lambda", a.lambda, "Receptive field falloff lambda [1/m^2] (Eq. 10)")->capture_default_str();
+}
+
+void register_learning_kinds(CLI::App* render_cmd) {
+  add_kind(render_cmd, "demo", "A demonstration: its view, the hand at the grasp, contact points by link",
+           [](CLI::App* c, RenderArgs& a) {
+             c->add_option("DEMO_DIR", a.demo, "Demonstration folder (or its demonstration.json)")->required();
+             c->add_option("--view", a.view, "Which of its views")->capture_default_str();
+             add_field_options(c, a);
+           },
+           run_demo);
+  add_kind(render_cmd, "receptive-field", "One link's receptive field: the points coloured by F_i (Eq. 10)",
+           [](CLI::App* c, RenderArgs& a) {
+             c->add_option("DEMO_DIR", a.demo, "Demonstration folder (or its demonstration.json)")->required();
+             c->add_option("--link", a.link, "The hand link")->required();
+             c->add_option("--view", a.view, "Which of its views")->capture_default_str();
+             add_field_options(c, a);
+           },
+           run_receptive_field);
+  add_kind(render_cmd, "clusters", "Cluster prototypes: members' kernels (red) against the exemplar's (black)",
+           [](CLI::App* c, RenderArgs& a) {
+             c->add_option("MODEL", a.model, "Grasp model file")->required();
+             c->add_option("--cluster", a.clusters, "Only this cluster (prototype index); repeatable");
+             c->add_option("--hand", a.hand, "Hand URDF (default: the model's)");
+           },
+           run_clusters, "960x720");
+  add_kind(render_cmd, "query", "A query density's kernels over a test view, coloured by weight",
+           [](CLI::App* c, RenderArgs& a) {
+             c->add_option("MODEL", a.model, "Grasp model file")->required();
+             c->add_option("CLOUD", a.cloud, "The test view (PCD, PLY or depth image)")->required();
+             c->add_option("--link", a.link, "The hand link")->required();
+             c->add_option("--grasp-view", a.grasp_view,
+                           "Grasp view whose prototype for the link is drawn (default: the first with kernels)");
+             c->add_option("--kernels", a.kernels, "Kernels per query density")->capture_default_str();
+             c->add_option("--seed", a.seed, "Random seed")->capture_default_str();
+             c->add_option("--threads", a.threads, "Threads building the densities")->capture_default_str();
+             c->add_option("--hand", a.hand, "Hand URDF (default: the model's)");
+           },
+           run_query);
+  add_kind(render_cmd, "candidates", "Ranked grasps of a GRASPS.json over its test view",
+           [](CLI::App* c, RenderArgs& a) {
+             c->add_option("GRASPS", a.grasps, "GRASPS.json written by `gengrasp plan`")->required();
+             c->add_option("--count", a.count, "Translucent candidates after the best")
+                 ->check(CLI::Range(0, 9))
+                 ->capture_default_str();
+           },
+           run_candidates);
+}
+
 }  // namespace
 
 void register_render_commands(CLI::App& app) {
@@ -214,6 +380,7 @@ void register_render_commands(CLI::App& app) {
     run_cloud(*cloud_args);
     set_exit_code(0);
   });
+  register_learning_kinds(render_cmd);
 }
 
 }  // namespace gengrasp::app

@@ -1,6 +1,7 @@
 // `gengrasp sim capture`: the simulated depth camera's view of a scene.
-// (`gengrasp sim trial`: a grasp tried in MuJoCo, see register_sim_commands.)
+// `gengrasp sim trial`: a grasp tried in MuJoCo after simulation.md's protocol.
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -10,7 +11,10 @@
 #include "app/commands.h"
 #include "core/cloud/cloud_io.h"
 #include "core/common/error.h"
+#include "core/hand/hand_model.h"
 #include "hardware/camera/sim_capture.h"
+#include "hardware/sim/grasp.h"
+#include "hardware/sim/grasp_trial.h"
 #include "hardware/sim/scene.h"
 
 namespace gengrasp::app {
@@ -61,6 +65,59 @@ void run_capture(const CaptureArgs& a) {
   set_exit_code(0);
 }
 
+struct TrialArgs {
+  std::string scene;
+  std::string grasps;
+  int rank = 1;
+  std::string hand;
+  std::uint64_t seed = 0;
+  bool seed_given = false;
+  bool no_pushes = false;
+  bool json = false;
+};
+
+void run_trial_command(const TrialArgs& a) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const sim::Scene scene = sim::load_scene(a.scene);
+  const std::string urdf = a.hand.empty() ? assets_dir() + "/hands/five_finger/five_finger.urdf" : a.hand;
+  const HandModel hand = load_hand(urdf);
+  // Everything is checked before anything is simulated.
+  const sim::Grasp grasp = sim::load_grasp(a.grasps, hand, a.rank);
+  const sim::ObjectModel object = sim::build_object(scene.object);
+  sim::check_placement(scene, object);
+  const sim::SettledObject settled = sim::settle_object(scene, object);
+  sim::TrialParams params;
+  params.pushes = !a.no_pushes;
+  const std::uint64_t seed = a.seed_given ? a.seed : scene.seed;
+  const sim::TrialOutcome o = sim::run_trial(scene, object, settled, hand, grasp, seed, params);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  nlohmann::json j = sim::outcome_json(o);
+  j["scene"] = a.scene;
+  j["grasps"] = a.grasps;
+  j["rank"] = a.rank;
+  j["hand"] = hand.name();
+  j["seed"] = seed;
+  j["wall_s"] = secs;
+  if (a.json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::printf("%s rank %d on %s (hand %s, seed %llu)\n", a.grasps.c_str(), a.rank, a.scene.c_str(),
+                hand.name().c_str(), static_cast<unsigned long long>(seed));
+    std::printf("  lift %s (object rose %.3f m), robust %s\n", o.lift_success ? "SUCCESS" : "failure",
+                o.object_rise_m, o.robust_success ? "SUCCESS" : "failure");
+    std::printf("  object moved %.4f m, turned %.2f deg in the palm; pushes %.4f m, %.2f deg\n",
+                o.object_displacement_m, o.object_rotation_deg, o.push_displacement_m, o.push_rotation_deg);
+    std::string links;
+    for (const auto& l : o.links_in_contact) links += (links.empty() ? "" : ", ") + l;
+    std::printf("  links in contact: %s\n", links.empty() ? "none" : links.c_str());
+    std::printf("  initial penetration %.4f m, hand touched the table: %s, wrist error %.4f m\n",
+                o.initial_penetration_m, o.hand_table_contact ? "yes" : "no", o.wrist_error_m);
+    std::printf("  %.2f s simulated in %.2f s\n", o.simulated_time_s, secs);
+  }
+  for (const auto& w : o.warnings) std::cerr << "gengrasp: warning: MuJoCo: " << w << "\n";
+  set_exit_code(0);
+}
+
 }  // namespace
 
 void register_sim_commands(CLI::App& app) {
@@ -77,6 +134,21 @@ void register_sim_commands(CLI::App& app) {
   c->add_flag("--exact", cap->exact, "no sensor noise (ground-truth depth)");
   c->add_flag("--json", cap->json, "print a JSON report");
   c->callback([cap]() { run_capture(*cap); });
+
+  auto trial = std::make_shared<TrialArgs>();
+  CLI::App* t = sim->add_subcommand(
+      "trial", "try a grasp in MuJoCo: reach, close, lift 20 cm, hold, six 10 mN pushes "
+               "(simulation.md); prints lift and robust success");
+  t->add_option("SCENE", trial->scene, "scene file (JSON)")->required();
+  t->add_option("GRASPS", trial->grasps, "grasp file: one grasp or {\"grasps\": [...]} (hardware/sim/grasp.h)")
+      ->required();
+  t->add_option("--rank", trial->rank, "which grasp of the file, from 1")->capture_default_str();
+  t->add_option("--hand", trial->hand, "hand URDF (default: the bundled five_finger hand)");
+  t->add_option("--seed", trial->seed, "trial seed (default: the scene's)")
+      ->each([trial](const std::string&) { trial->seed_given = true; });
+  t->add_flag("--no-pushes", trial->no_pushes, "skip the six pushes (lift success only)");
+  t->add_flag("--json", trial->json, "print the outcome as JSON");
+  t->callback([trial]() { run_trial_command(*trial); });
 }
 
 }  // namespace gengrasp::app

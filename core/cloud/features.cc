@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <thread>
 
+#include "core/cloud/parallel.h"
 #include "core/cloud/spatial_grid.h"
 #include "core/common/error.h"
 
@@ -108,13 +108,6 @@ bool feature_at(const std::vector<Eigen::Vector3f>& pts, int i, const std::vecto
   return std::isfinite(k1) && std::isfinite(k2) && out.q.coeffs().allFinite();
 }
 
-int thread_count(int requested, std::size_t work) {
-  int n = requested > 0 ? requested : static_cast<int>(std::thread::hardware_concurrency());
-  if (n < 1) n = 1;
-  if (work < 2000) n = 1;
-  return n;
-}
-
 }  // namespace
 
 const char* descriptor_name(DescriptorKind kind) {
@@ -160,18 +153,7 @@ SurfaceFeatures compute_features(const PointCloud& cloud, const Eigen::Vector3d&
       ok[k] = feature_at(cloud.points, i, ws.neighbours, viewpoint, params.normal_radius, all[k]);
     }
   };
-  const int threads = thread_count(params.threads, all.size());
-  if (threads == 1) {
-    work(0, all.size());
-  } else {
-    std::vector<std::thread> pool;
-    const std::size_t chunk = (all.size() + threads - 1) / threads;
-    for (int t = 0; t < threads; ++t) {
-      const std::size_t b = std::min(all.size(), t * chunk), e = std::min(all.size(), b + chunk);
-      pool.emplace_back(work, b, e);
-    }
-    for (auto& th : pool) th.join();
-  }
+  parallel::for_chunks(all.size(), parallel::thread_count(params.threads, all.size()), work);
   // Keep the valid features, in the input's point order.
   std::size_t kept = 0;
   for (std::size_t k = 0; k < all.size(); ++k)
@@ -199,7 +181,7 @@ SurfaceFeatures compute_features(const PointCloud& cloud, const Eigen::Vector3d&
       pts.push_back(f.p.cast<float>());
       normals.push_back(f.normal().cast<float>());
     }
-    out.fpfh = compute_fpfh(pts, normals, params.fpfh_radius, thread_count(params.threads, pts.size()));
+    out.fpfh = compute_fpfh(pts, normals, params.fpfh_radius, params.threads);
   }
   return out;
 }

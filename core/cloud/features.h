@@ -82,8 +82,10 @@ SurfaceFeatures compute_features(const PointCloud& cloud, const FeatureParams& p
 // The feature points as a cloud with normals (X_WC and source from `like`).
 PointCloud features_to_cloud(const SurfaceFeatures& features, const PointCloud& like);
 
-// FPFH of the points with the given unit normals (PCL FPFHEstimation).
-// Histograms PCL cannot compute (no neighbour) are all zero.
+// FPFH of the points with the given unit normals, over `radius` (fpfh.cc:
+// PCL's pair features, histograms accumulated here). Each of the three
+// 11-bin sub-histograms sums to 100; a point without neighbours gets zeros.
+// threads: 0 = all hardware threads; results do not depend on it.
 std::vector<FpfhHistogram> compute_fpfh(const std::vector<Eigen::Vector3f>& points,
                                         const std::vector<Eigen::Vector3f>& normals,
                                         double radius, int threads);

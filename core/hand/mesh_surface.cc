@@ -178,19 +178,23 @@ void MeshSurface::build(int node, int begin, int end,
   build(child + 1, mid, end, centroids, depth + 1);
 }
 
-int MeshSurface::nearest_node(const Eigen::Vector3d& p, Eigen::Vector3d* node_position) const {
+int MeshSurface::nearest_node(const Eigen::Vector3d& p, bool clamp,
+                              Eigen::Vector3d* node_position) const {
   if (grid_sd_.empty()) return -1;
   const Eigen::Vector3d u = (p - grid_origin_) / grid_cell_;
-  const Eigen::Array3d r = u.array().round();
-  if ((r < 0.0).any() || (r > (grid_dims_.array() - 1).cast<double>()).any()) return -1;
+  const Eigen::Array3d top = (grid_dims_.array() - 1).cast<double>();
+  Eigen::Array3d r = u.array().round();
+  if (clamp) r = r.max(0.0).min(top);
+  if ((r < 0.0).any() || (r > top).any()) return -1;
   const Eigen::Vector3i c = r.cast<int>().matrix();
   *node_position = grid_origin_ + grid_cell_ * c.cast<double>();
   return (c.z() * grid_dims_.y() + c.y()) * grid_dims_.x() + c.x();
 }
 
 SurfacePoint MeshSurface::closest(const Eigen::Vector3d& p) const {
+  // The nearest node's triangle (on the grid's border for far points) starts the search.
   Eigen::Vector3d g;
-  const int node = nearest_node(p, &g);
+  const int node = nearest_node(p, true, &g);
   return search(p, node >= 0 ? grid_triangle_[node] : -1, nullptr);
 }
 
@@ -198,7 +202,7 @@ double MeshSurface::penetration_depth(const Eigen::Vector3d& p, double known_dep
   if (nodes_.empty()) return 0.0;
   if (!grid_sd_.empty() && closed_) {
     Eigen::Vector3d g;
-    const int node = nearest_node(p, &g);
+    const int node = nearest_node(p, false, &g);
     // Off the grid means outside the bounds: not inside.
     if (node < 0) return 0.0;
     // 1-Lipschitz: depth(p) lies in [-sd(g) - r, -sd(g) + r], r = |p - g| (plus 1e-7 m for

@@ -64,8 +64,9 @@ class MeshSurface {
   // Closest point search starting from triangle `seed` (-1: none); the triangle found goes
   // to *triangle when given.
   SurfacePoint search(const Eigen::Vector3d& p, int seed, int* triangle) const;
-  // Index of the grid node nearest to p, -1 outside the grid.
-  int nearest_node(const Eigen::Vector3d& p, Eigen::Vector3d* node_position) const;
+  // Index of the grid node nearest to p; off the grid -1, or with `clamp` the nearest
+  // border node. -1 without a grid.
+  int nearest_node(const Eigen::Vector3d& p, bool clamp, Eigen::Vector3d* node_position) const;
 
   TriangleMesh mesh_;
   std::vector<Node> nodes_;

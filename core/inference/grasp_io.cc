@@ -46,6 +46,8 @@ std::vector<ParamField> plan_fields(PlanParams& p) {
       field("query.rejection_tries", p.query.rejection_tries, "draws of u ~ M(u | r) per v"),
       field("query.sigma_p", p.query.sigma_p, "query kernel position bandwidth [m]"),
       field("query.rotation_sigma", p.query.rotation_sigma, "query kernel orientation bandwidth [rad]"),
+      field("query.cutoff_position_sigmas", p.query.cutoff_position_sigmas, "query evaluation cut-off [sigma_p]"),
+      field("query.cutoff_orientation_log", p.query.cutoff_orientation_log, "query orientation cut-off [log]"),
       field("initial_grasps", p.initial_grasps, "H^1 initial grasps"),
       field("annealing.steps", p.annealing.steps, "K annealing steps"),
       field("annealing.keep_fraction", p.annealing.keep_fraction, "fraction kept at selection steps"),

@@ -26,6 +26,11 @@ struct QueryDensityParams {
   double sigma_p = 0.005;        // query kernel position bandwidth [m]
   double rotation_sigma = 0.3;   // query kernel orientation bandwidth [rad] (as a vMF concentration)
   SurfaceLookupParams lookup;    // distance field over the test surface
+  // Evaluation cut-offs of query densities (each factor of a skipped kernel is
+  // below e^-4.5, about 1% of its peak): the annealing loop evaluates them
+  // hundreds of thousands of times, so they are tighter than the e^-8 default.
+  double cutoff_position_sigmas = 3.0;
+  double cutoff_orientation_log = 4.5;
 };
 
 struct AnnealingParams {

@@ -93,7 +93,10 @@ QueryDensity build_one(const GraspModel& model, int l, const ObjectViewModel& te
     bw.sigma_p = params.query.sigma_p;
     bw.kappa = vmf_kappa_for_rotation_stddev(params.query.rotation_sigma);
     bw.sigma_r = 1.0;
-    qd.density.finalize(bw);
+    DensityCutoffs cut;
+    cut.position_sigmas = params.query.cutoff_position_sigmas;
+    cut.orientation_log = params.query.cutoff_orientation_log;
+    qd.density.finalize(bw, cut);
   }
   return qd;
 }

@@ -117,6 +117,7 @@ class TrialWorld {
 
   struct Contacts {
     std::set<int> object_links;  // hand links touching the object
+    int object_points = 0;       // hand-object contact points
     bool hand_table = false;
     double deepest = 0.0;        // largest hand-object / hand-table penetration
   };
@@ -132,6 +133,7 @@ class TrialWorld {
       const int other_geom = l1 >= 0 ? k.geom2 : k.geom1;
       if (other_body == object_body_) {
         c.object_links.insert(link);
+        ++c.object_points;
       } else if (other_geom == table_geom_) {
         c.hand_table = true;
       }
@@ -183,42 +185,49 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
   // Pre-grasp: everything placed, at rest; what overlaps now is the grasp's fault.
   w.place(grasp.wrist_path.front(), grasp.pregrasp, X_WO0);
   out.initial_penetration_m = w.contacts().deepest;
-  auto run_for = [&](double seconds, const std::function<void(double)>& each) {
+  const int trace_every = params.trace_period > 0 ? std::max(1, static_cast<int>(std::lround(params.trace_period / w.dt()))) : 0;
+  long step_count = 0;
+  bool watch_table = true;  // hand-table contacts count until the lift starts
+  auto run_for = [&](const char* phase, double seconds, const std::function<void(double)>& each) {
     const int steps = static_cast<int>(std::lround(seconds / w.dt()));
     for (int i = 1; i <= steps; ++i) {
       each(static_cast<double>(i) / steps);
       w.step();
-      if (w.contacts().hand_table && !out.hand_table_contact && each) out.hand_table_contact = true;
+      ++step_count;
+      const bool record = trace_every > 0 && step_count % trace_every == 0;
+      if (!watch_table && !record) continue;
+      const TrialWorld::Contacts c = w.contacts();
+      if (watch_table && c.hand_table) out.hand_table_contact = true;
+      if (record) out.trace.push_back({w.time(), phase, w.wrist_pose(), w.object_pose(), c.object_points});
     }
   };
-  run_for(params.pregrasp_time, [&](double) {});
+  run_for("pregrasp", params.pregrasp_time, [&](double) {});
 
   // Reach along the path while the fingers move from the pre-grasp to the grasp shape.
   const WristPath path(grasp.wrist_path);
   const double reach_time = std::max(params.min_reach_time, path.length() / params.reach_speed);
-  run_for(reach_time, [&](double f) {
+  run_for("reach", reach_time, [&](double f) {
     const double s = smoothstep(f);
     w.command(path.at(s), grasp.pregrasp + s * (grasp.grasp - grasp.pregrasp));
   });
   const Pose X_grasp = grasp.wrist_path.back();
   // Close towards the squeeze configuration; the actuators' force bounds limit the grip.
-  run_for(params.close_time, [&](double f) {
+  run_for("close", params.close_time, [&](double f) {
     w.command(X_grasp, grasp.grasp + smoothstep(f) * (grasp.squeeze - grasp.grasp));
   });
-  run_for(params.close_hold, [&](double) { w.command(X_grasp, grasp.squeeze); });
+  run_for("grip", params.close_hold, [&](double) { w.command(X_grasp, grasp.squeeze); });
   out.X_W_wrist_reached = w.wrist_pose();
   out.wrist_error_m = (out.X_W_wrist_reached.translation() - X_grasp.translation()).norm();
   const Pose X_PO_closed = object_in_palm(w);
 
   // Lift, then hold; table contacts from here on are expected (the object leaves it).
-  const bool touched_table = out.hand_table_contact;
+  watch_table = false;
   Pose X_lift = X_grasp;
-  run_for(params.lift_time, [&](double f) {
+  run_for("lift", params.lift_time, [&](double f) {
     X_lift.translation() = X_grasp.translation() + Eigen::Vector3d(0, 0, params.lift_height * smoothstep(f));
     w.command(X_lift, grasp.squeeze);
   });
-  run_for(params.hold_time, [&](double) { w.command(X_lift, grasp.squeeze); });
-  out.hand_table_contact = touched_table;
+  run_for("hold", params.hold_time, [&](double) { w.command(X_lift, grasp.squeeze); });
   const TrialWorld::Contacts held = w.contacts();
   for (int l : held.object_links) out.links_in_contact.push_back(hand.link(l).name);
   std::sort(out.links_in_contact.begin(), out.links_in_contact.end());
@@ -230,11 +239,10 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
     const Pose X_PO_held = object_in_palm(w);
     const Eigen::Vector3d dirs[6] = {Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
                                      -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitZ()};
-    for (const auto& d : dirs) {
-      w.push(params.push_force * d);
-      run_for(params.push_time, [&](double) {
-        w.command(X_lift, grasp.squeeze);
-      });
+    const char* names[6] = {"push+x", "push-x", "push+y", "push-y", "push+z", "push-z"};
+    for (int k = 0; k < 6; ++k) {
+      w.push(params.push_force * dirs[k]);
+      run_for(names[k], params.push_time, [&](double) { w.command(X_lift, grasp.squeeze); });
       double disp, rot;
       motion_between(X_PO_held, object_in_palm(w), &disp, &rot);
       out.push_displacement_m = std::max(out.push_displacement_m, disp);
@@ -252,9 +260,15 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
   return out;
 }
 
-nlohmann::json outcome_json(const TrialOutcome& o) {
-  const auto X = pose_to_array(o.X_W_wrist_reached);
-  return {{"lift_success", o.lift_success},
+namespace {
+nlohmann::json pose_json(const Pose& X) {
+  const auto a = pose_to_array(X);
+  return {{"p", {a[0], a[1], a[2]}}, {"q", {a[3], a[4], a[5], a[6]}}};
+}
+}  // namespace
+
+nlohmann::json outcome_json(const TrialOutcome& o, bool trace) {
+  nlohmann::json j = {{"lift_success", o.lift_success},
           {"robust_success", o.robust_success},
           {"object_displacement_m", o.object_displacement_m},
           {"object_rotation_deg", o.object_rotation_deg},
@@ -264,10 +278,18 @@ nlohmann::json outcome_json(const TrialOutcome& o) {
           {"push_displacement_m", o.push_displacement_m},
           {"push_rotation_deg", o.push_rotation_deg},
           {"hand_table_contact", o.hand_table_contact},
-          {"wrist_reached", {{"p", {X[0], X[1], X[2]}}, {"q", {X[3], X[4], X[5], X[6]}}}},
+          {"wrist_reached", pose_json(o.X_W_wrist_reached)},
           {"wrist_error_m", o.wrist_error_m},
           {"simulated_time_s", o.simulated_time_s},
           {"warnings", o.warnings}};
+  if (trace) {
+    nlohmann::json t = nlohmann::json::array();
+    for (const TrialSample& s : o.trace)
+      t.push_back({{"t", s.time}, {"phase", s.phase}, {"wrist", pose_json(s.X_W_wrist)},
+                   {"object", pose_json(s.X_WO)}, {"contacts", s.hand_object_contacts}});
+    j["trace"] = t;
+  }
+  return j;
 }
 
 }  // namespace gengrasp::sim

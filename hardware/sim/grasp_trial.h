@@ -42,8 +42,18 @@ struct TrialParams {
   double max_displacement = 0.05;   // m, relative to the palm, for robust success
   double max_rotation_deg = 15.0;   // deg, relative to the palm, for robust success
   double pose_jitter = 0.0;         // m (and rad / 10): seeded perturbation of the object's pose
+  double trace_period = 0.1;        // s between recorded samples of the motion (0: none)
   PhysicsOptions physics;
   HandMjcfOptions hand;
+};
+
+// One recorded moment of a trial (for audits and plots).
+struct TrialSample {
+  double time = 0.0;                  // s
+  std::string phase;                  // pregrasp, reach, close, settle_grip, lift, hold, push+x, ...
+  Pose X_W_wrist = Pose::Identity();  // wrist reached
+  Pose X_WO = Pose::Identity();       // object
+  int hand_object_contacts = 0;       // contact points between hand and object
 };
 
 struct TrialOutcome {
@@ -61,6 +71,7 @@ struct TrialOutcome {
   double wrist_error_m = 0.0;            // its distance from the commanded grasp pose
   double simulated_time_s = 0.0;
   std::vector<std::string> warnings;     // MuJoCo warnings raised during the trial
+  std::vector<TrialSample> trace;        // the motion, every trace_period
 };
 
 // Runs one trial. `settled` is the object's pose on the table (settle.h).
@@ -70,7 +81,8 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
                        const TrialParams& params = {});
 
 // The outcome as JSON: lift_success, robust_success, object_displacement_m,
-// object_rotation_deg, links_in_contact, initial_penetration_m, and the rest.
-nlohmann::json outcome_json(const TrialOutcome& outcome);
+// object_rotation_deg, links_in_contact, initial_penetration_m, and the rest;
+// with `trace`, the recorded motion too.
+nlohmann::json outcome_json(const TrialOutcome& outcome, bool trace = false);
 
 }  // namespace gengrasp::sim

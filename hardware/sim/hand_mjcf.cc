@@ -66,18 +66,26 @@ void add_inertial(const HandLink& L, const HandMjcfOptions& o, std::ostringstrea
        << "\" fullinertia=\"" << mjcf_numbers(full, 6) << "\"/>\n";
 }
 
+// The joint whose child is `link`, -1 for the wrist.
+int parent_joint(const HandModel& hand, int link) {
+  for (int j = 0; j < hand.num_joints(); ++j)
+    if (hand.joint(j).child_link == link) return j;
+  return -1;
+}
+
 // The subtree of `link` (its body, joint, geoms and children), recursively.
 void add_link(const HandModel& hand, int link, const HandMjcfOptions& o, const Pose& X_parent_link,
               std::ostringstream& body, std::ostringstream& asset) {
   body << "<body name=\"" << hand_body_name(hand, link) << "\" " << pose_attributes(X_parent_link) << ">\n";
   const HandLink& L = hand.link(link);
-  if (L.parent_joint >= 0) {
-    const HandJoint& j = hand.joint(L.parent_joint);
+  const int pj = parent_joint(hand, link);
+  if (pj >= 0) {
+    const HandJoint& j = hand.joint(pj);
     if (j.moves()) {
       const double effort = j.effort > 0 ? j.effort : o.default_effort;
       const double kp = effort / o.position_gain_rad;
       const double damping = o.damping_ratio * 2.0 * std::sqrt(kp * o.armature);
-      body << "<joint name=\"" << hand_joint_name(hand, L.parent_joint) << "\" type=\""
+      body << "<joint name=\"" << hand_joint_name(hand, pj) << "\" type=\""
            << (j.type == JointType::kPrismatic ? "slide" : "hinge") << "\" axis=\"" << mjcf_vec(j.axis)
            << "\" armature=\"" << mjcf_numbers(&o.armature, 1) << "\" damping=\"" << mjcf_numbers(&damping, 1)
            << "\"";
@@ -92,10 +100,7 @@ void add_link(const HandModel& hand, int link, const HandMjcfOptions& o, const P
   }
   add_inertial(L, o, body);
   add_geoms(hand, link, o, body, asset);
-  for (int c : L.children) {
-    const HandJoint& j = hand.joint(hand.link(c).parent_joint);
-    add_link(hand, c, o, j.X_PJ, body, asset);
-  }
+  for (int c : L.children) add_link(hand, c, o, hand.joint(parent_joint(hand, c)).X_PJ, body, asset);
   body << "</body>\n";
 }
 

@@ -70,7 +70,8 @@ std::string assemble_mjcf(const MjcfParts& parts, const PhysicsOptions& physics,
     << "\" cone=\"" << (physics.elliptic_cones ? "elliptic" : "pyramidal") << "\" gravity=\"0 0 "
     << mjcf_numbers(std::array<double, 1>{-physics.gravity}.data(), 1) << "\"/>\n"
     << "<size nconmax=\"400\" njmax=\"2000\"/>\n"
-    << "<default><geom condim=\"" << physics.condim << "\"/></default>\n";
+    << "<default><geom condim=\"" << physics.condim << "\" solref=\""
+    << mjcf_numbers(&physics.contact_timeconst, 1) << " 1\"/></default>\n";
   auto section = [&](const char* tag, const std::string& body) {
     if (!body.empty()) x << "<" << tag << ">\n" << body << "</" << tag << ">\n";
   };

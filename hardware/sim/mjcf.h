@@ -17,6 +17,11 @@ struct PhysicsOptions {
   bool elliptic_cones = true;  // elliptic friction cones
   double gravity = 9.81;       // m/s^2, along -z
   int condim = 4;              // contact dimensionality: normal, 2 tangential, torsional
+  // s, contact stiffness (solref time constant): two timesteps, the stiffest
+  // MuJoCo advises. With its default 0.02 s (and even 0.01 s) a box held by the
+  // bundled hand crept down its fingers at about 1 cm/s under these settings;
+  // at 0.008 s it stays put (measured, tests/unit/sim/test_trial.cc).
+  double contact_timeconst = 0.008;
 };
 
 // Pieces of MJCF that a world is assembled from; each is the inside of its element.

@@ -1,4 +1,6 @@
-# Benchmarks (Google Benchmark): speed targets are measured here, never in timed tests.
+# Benchmarks: speed targets are measured here, never in timed tests.
+# tests/bench/*.cc form one Google Benchmark program (gengrasp_bench);
+# tests/bench/programs/*.cc are stand-alone benchmark programs (one each).
 find_package(benchmark REQUIRED)
 file(GLOB _bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 if(_bench_srcs)
@@ -7,3 +9,12 @@ if(_bench_srcs)
   target_compile_definitions(gengrasp_bench PRIVATE ${GENGRASP_TEST_DEFS})
   gengrasp_target_defaults(gengrasp_bench)
 endif()
+file(GLOB _bench_programs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/programs/*.cc)
+foreach(_src IN LISTS _bench_programs)
+  get_filename_component(_name ${_src} NAME_WE)
+  add_executable(${_name} ${_src})
+  target_link_libraries(${_name} PRIVATE gengrasp::core)
+  target_include_directories(${_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../unit)
+  target_compile_definitions(${_name} PRIVATE ${GENGRASP_TEST_DEFS})
+  gengrasp_target_defaults(${_name})
+endforeach()

@@ -37,8 +37,10 @@ assert all(m["found"] for m in d["meshes"]) and len(d["meshes"]) == 25
 PY
 
 # Human-readable forms.
-"$exe" hand info "$five" | grep -q "15 actuated dof" || fail "info text"
-"$exe" hand info "$allegro" | grep -q "link_3.0_tip collision: meshes/collision/link_tip.obj -> /" || fail "info meshes"
+# (Output captured first: grep -q closing the pipe early would fail the command under pipefail.)
+out=$("$exe" hand info "$five"); grep -q "15 actuated dof" <<< "$out" || fail "info text"
+out=$("$exe" hand info "$allegro")
+grep -q "link_3.0_tip collision: meshes/collision/link_tip.obj -> /" <<< "$out" || fail "info meshes"
 
 # hand fk --json: all joints at zero, then with --wrist and --joints.
 "$exe" hand fk "$five" --json > "$tmp/fk0.json"
@@ -74,7 +76,7 @@ assert max(abs(x - y) for x, y in zip(tip, want)) < 1e-9, (tip, want)
 tip = b["link_3.0_tip"]["p"]
 assert tip[0] > 0.05 and tip[2] < want[2] - 0.05, tip
 PY
-"$exe" hand fk "$allegro" | grep -q "^link_15.0_tip" || fail "fk text"
+out=$("$exe" hand fk "$allegro"); grep -q "^link_15.0_tip" <<< "$out" || fail "fk text"
 
 # --wrist-link picks a subtree; --package-path is repeatable and finds package:// meshes.
 "$exe" hand info "$allegro" --wrist-link link_4.0 --json |
@@ -92,14 +94,14 @@ XML
 # Bad command-line values: exit code 2 and a message naming the option.
 set +e
 out=$("$exe" hand fk "$five" --joints nope=1 2>&1); rc=$?
-[ $rc -eq 2 ] && echo "$out" | grep -q "unknown joint 'nope'" || fail "unknown joint: rc=$rc $out"
+[ $rc -eq 2 ] && grep -q "unknown joint 'nope'" <<< "$out" || fail "unknown joint: rc=$rc $out"
 out=$("$exe" hand fk "$five" --joints index_dip=1 2>&1); rc=$?
-[ $rc -eq 2 ] && echo "$out" | grep -q "follows joint 'index_pip'" || fail "mimic joint: rc=$rc $out"
+[ $rc -eq 2 ] && grep -q "follows joint 'index_pip'" <<< "$out" || fail "mimic joint: rc=$rc $out"
 out=$("$exe" hand fk "$five" --joints index_pip=abc 2>&1); rc=$?
-[ $rc -eq 2 ] && echo "$out" | grep -q "'abc' is not a finite number" || fail "bad value: rc=$rc $out"
+[ $rc -eq 2 ] && grep -q "'abc' is not a finite number" <<< "$out" || fail "bad value: rc=$rc $out"
 out=$("$exe" hand fk "$five" --wrist 1,2 2>&1); rc=$?
-[ $rc -eq 2 ] && echo "$out" | grep -q "\-\-wrist" || fail "bad wrist: rc=$rc $out"
+[ $rc -eq 2 ] && grep -q "\-\-wrist" <<< "$out" || fail "bad wrist: rc=$rc $out"
 out=$("$exe" hand info "$allegro" --wrist-link nope 2>&1); rc=$?
-[ $rc -eq 2 ] && echo "$out" | grep -q "wrist link 'nope' not found" || fail "bad wrist link: rc=$rc $out"
+[ $rc -eq 2 ] && grep -q "wrist link 'nope' not found" <<< "$out" || fail "bad wrist link: rc=$rc $out"
 set -e
 echo "hand_cli: ok"

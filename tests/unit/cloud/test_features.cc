@@ -201,6 +201,21 @@ TEST(Features, FpfhHas33FiniteValuesPerPoint) {
       EXPECT_NEAR(sum, 100, 0.5);
     }
   }
+  // Independent of the thread count; different on a plane than on a sphere.
+  p.threads = 1;
+  const SurfaceFeatures one = compute_features(cloud, Eigen::Vector3d::Zero(), p);
+  p.threads = 2;
+  EXPECT_EQ(one.fpfh, compute_features(cloud, Eigen::Vector3d::Zero(), p).fpfh);
+  PointCloud plane;
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 40; ++j) plane.points.emplace_back(0.004f * i, 0.004f * j, 0.6f);
+  make_unorganised(plane);
+  const SurfaceFeatures flat = compute_features(plane, Eigen::Vector3d::Zero(), p);
+  const FpfhHistogram& a = flat.fpfh[20 * 40 + 20];
+  const FpfhHistogram& b = f.fpfh[f.size() / 2];
+  double l1 = 0;
+  for (int k = 0; k < 33; ++k) l1 += std::abs(a[k] - b[k]);
+  EXPECT_GT(l1, 30.0);
   // Curvature descriptors are (k1, k2).
   const SurfaceFeatures c = compute_features(cloud, Eigen::Vector3d::Zero());
   c.descriptor_of(3, r);

@@ -21,25 +21,25 @@ const HandModel& five_finger() {
   return hand;
 }
 
-// A 6 x 5 x 14 cm box standing at the origin, and a power grasp around it:
-// palm against its -x face, fingers (hand +z = world -y) wrapping its far
-// side, thumb (up, hand +y = world +z) pressing the near side; approached
-// 10 cm straight along the palm normal.
+// A book-like box (2.5 x 5 x 14 cm, 0.2 kg) standing at the origin, and a
+// power grasp that clamps it between the palm and the four curled fingers:
+// palm 5 mm from its -x face, hand +x (palm normal) = world +x, hand +y
+// (thumb side) = world +z, hand +z (fingers) = world -y; approached 10 cm
+// along the palm normal. `shift_x` moves the whole grasp along world x.
 Scene box_scene() {
-  return parse_scene(R"({"object": {"procedural": "box", "params": {"size_x": 0.06, "size_y": 0.05, "size_z": 0.14},
+  return parse_scene(R"({"object": {"procedural": "box", "params": {"size_x": 0.025, "size_y": 0.05, "size_z": 0.14},
                          "mass": 0.2}})",
                      "box.json", "/tmp");
 }
 
 std::string box_grasp_json(double shift_x) {
-  const double x = -0.0575 + shift_x;
+  const double x = -0.04 + shift_x;
   char text[1024];
   std::snprintf(text, sizeof text, R"({"hand": "five_finger",
     "wrist_path": [{"p": [%f, 0.10, 0.07], "q": [0.70710678, 0.70710678, 0, 0]},
                    {"p": [%f, 0.10, 0.07], "q": [0.70710678, 0.70710678, 0, 0]}],
     "pregrasp": {},
-    "grasp": {"thumb_abduction": 0.3, "thumb_mcp": 0.5, "thumb_pip": 0.4,
-              "index_mcp": 0.5, "index_pip": 0.45, "middle_mcp": 0.5, "middle_pip": 0.45,
+    "grasp": {"index_mcp": 0.5, "index_pip": 0.45, "middle_mcp": 0.5, "middle_pip": 0.45,
               "ring_mcp": 0.5, "ring_pip": 0.45, "little_mcp": 0.5, "little_pip": 0.45}})",
                 x - 0.10, x);
   return text;
@@ -68,6 +68,7 @@ TEST(Grasp, HandOrientationOfTheTestGrasp) {
   // Default squeeze: past the grasp, within the limits.
   const int mcp = five_finger().dof_index("index_mcp");
   EXPECT_NEAR(g.squeeze[mcp], 1.5, 1e-9);
+  EXPECT_NEAR(g.squeeze[five_finger().dof_index("thumb_mcp")], 0.0, 1e-9);
 }
 
 TEST(Grasp, BadGraspsAreInputErrors) {
@@ -97,10 +98,31 @@ TEST(Trial, PowerGraspLiftsTheBoxAndSurvivesThePushes) {
   EXPECT_LT(o.initial_penetration_m, 1e-3);
   EXPECT_FALSE(o.hand_table_contact);
   EXPECT_FALSE(o.links_in_contact.empty());
-  EXPECT_NEAR(o.simulated_time_s, 0.2 + 0.67 + 0.6 + 0.3 + 2 + 1 + 6, 0.05);
+  EXPECT_GT(o.links_in_contact.size(), 2u);  // the palm and several fingers
+  EXPECT_LT(o.push_displacement_m, 0.02);
+  EXPECT_NEAR(o.simulated_time_s, 0.2 + 0.667 + 0.6 + 0.3 + 2 + 1 + 6, 0.01);
+  EXPECT_TRUE(o.warnings.empty());
+  // The motion is recorded every 0.1 s, phase by phase.
+  ASSERT_GT(o.trace.size(), 100u);
+  EXPECT_EQ(o.trace.front().phase, "pregrasp");
+  EXPECT_EQ(o.trace.back().phase, "push-z");
+}
+
+TEST(Trial, PowerGraspHoldsWhenTheBoxIsPerturbed) {
+  // Seeded perturbations of the box's pose (5 mm, about 3 degrees): still lifted.
+  Fixture& f = fixture();
+  const Grasp g = parse_grasp(box_grasp_json(0), "g.json", five_finger());
+  TrialParams p;
+  p.pose_jitter = 0.005;
+  p.pushes = false;
+  for (std::uint64_t seed : {1, 2}) {
+    const TrialOutcome o = run_trial(f.scene, f.object, f.settled, five_finger(), g, seed, p);
+    EXPECT_TRUE(o.lift_success) << "seed " << seed;
+  }
 }
 
 TEST(Trial, SameGraspTenCentimetresAwayFails) {
+  // Backed off 10 cm along the palm normal: the fingers close on air.
   Fixture& f = fixture();
   const Grasp g = parse_grasp(box_grasp_json(-0.10), "g.json", five_finger());
   const TrialOutcome o = run_trial(f.scene, f.object, f.settled, five_finger(), g, 1);

@@ -1,0 +1,179 @@
+#include "hardware/teach/teach.h"
+
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "core/cloud/cloud_io.h"
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "core/common/random.h"
+#include "core/hand/hand_model.h"
+#include "core/learning/close_to_contact.h"
+#include "core/learning/learner.h"
+#include "hardware/camera/sim_capture.h"
+#include "hardware/sim/grasp_trial.h"
+#include "hardware/sim/object_model.h"
+#include "hardware/sim/scene.h"
+#include "hardware/sim/settle.h"
+
+namespace gengrasp::hardware {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+Pose pose_of(const json& j, const std::string& file, const std::string& key) {
+  try {
+    const auto& p = j.at("p");
+    const auto& q = j.at("q");
+    const Pose X = make_pose(p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>(), q.at(0).get<double>(),
+                             q.at(1).get<double>(), q.at(2).get<double>(), q.at(3).get<double>());
+    if (!X.matrix().allFinite()) throw InputError(file, key + ": non-finite pose");
+    return X;
+  } catch (const json::exception&) {
+    throw InputError(file, key + ": expected {\"p\": [x, y, z], \"q\": [w, x, y, z]}");
+  }
+}
+
+std::map<std::string, double> joints_of(const json& j, const std::string& file, const std::string& key) {
+  std::map<std::string, double> out;
+  if (!j.is_object()) throw InputError(file, key + ": expected {\"JOINT\": value, ...}");
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    if (!it.value().is_number()) throw InputError(file, key + "." + it.key() + ": must be a number");
+    out[it.key()] = it.value().get<double>();
+  }
+  return out;
+}
+
+// Area-uniform samples of a triangle mesh, moved by X_WO.
+std::vector<Eigen::Vector3d> sample_mesh(const sim::TriMesh& mesh, const Pose& X_WO, int count, Rng& rng) {
+  std::vector<double> cumulative;
+  double total = 0.0;
+  for (const auto& f : mesh.faces) {
+    const Eigen::Vector3d a = mesh.vertices[static_cast<size_t>(f[0])], b = mesh.vertices[static_cast<size_t>(f[1])],
+                          c = mesh.vertices[static_cast<size_t>(f[2])];
+    total += 0.5 * (b - a).cross(c - a).norm();
+    cumulative.push_back(total);
+  }
+  std::vector<Eigen::Vector3d> out;
+  for (int i = 0; i < count && total > 0; ++i) {
+    const size_t k = static_cast<size_t>(std::lower_bound(cumulative.begin(), cumulative.end(), rng.uniform() * total) -
+                                         cumulative.begin());
+    const auto& f = mesh.faces[std::min(k, mesh.faces.size() - 1)];
+    double u = rng.uniform(), v = rng.uniform();
+    if (u + v > 1) u = 1 - u, v = 1 - v;
+    const Eigen::Vector3d a = mesh.vertices[static_cast<size_t>(f[0])], b = mesh.vertices[static_cast<size_t>(f[1])],
+                          c = mesh.vertices[static_cast<size_t>(f[2])];
+    out.push_back(X_WO * (a + u * (b - a) + v * (c - a)));
+  }
+  return out;
+}
+
+}  // namespace
+
+TeachResult teach(const std::string& spec_path, const std::string& out_dir, const TeachOptions& options) {
+  json spec;
+  try {
+    spec = json::parse(read_file(spec_path));
+  } catch (const json::parse_error& e) {
+    throw InputError(spec_path, std::string("malformed JSON: ") + e.what());
+  }
+  const fs::path base = fs::absolute(spec_path).parent_path();
+  const auto path_of = [&](const char* key) {
+    if (!spec.contains(key) || !spec[key].is_string()) throw InputError(spec_path, std::string("missing \"") + key + "\"");
+    return (base / spec[key].get<std::string>()).lexically_normal().string();
+  };
+  const sim::Scene scene_in = sim::load_scene(path_of("scene"));
+  const std::string urdf = path_of("hand");
+  const HandModel hand = load_hand(urdf);
+  if (!spec.contains("wrist_in_object")) throw InputError(spec_path, "missing \"wrist_in_object\"");
+  const Pose X_OH = pose_of(spec["wrist_in_object"], spec_path, "wrist_in_object");
+  const auto preshape = joints_of(spec.value("preshape", json::object()), spec_path, "preshape");
+  const auto closed = joints_of(spec.value("closed", json::object()), spec_path, "closed");
+  Eigen::Vector3d axis(-1, 0, 0);
+  if (spec.contains("approach_axis")) {
+    const auto& a = spec["approach_axis"];
+    if (!a.is_array() || a.size() != 3) throw InputError(spec_path, "approach_axis: expected [x, y, z]");
+    axis = Eigen::Vector3d(a[0].get<double>(), a[1].get<double>(), a[2].get<double>());
+    if (axis.norm() < 1e-9) throw InputError(spec_path, "approach_axis: zero vector");
+    axis.normalize();
+  }
+  const double approach = spec.value("approach_distance", 0.10);
+  const int views = spec.value("views", 7);
+  const double distance = spec.value("view_distance", 0.7);
+  if (views < 1 || views > 32) throw InputError(spec_path, "views: expected 1 to 32");
+
+  // The object as the camera and the hand find it: settled on the table.
+  sim::Scene scene = scene_in;
+  const sim::ObjectModel object = sim::build_object(scene.object);
+  const sim::SettledObject settled = sim::settle_object(scene, object);
+  const Pose X_WH = settled.X_WO * X_OH;
+  Rng rng(scene.seed ^ 0x7EAC4ULL);
+  const std::vector<Eigen::Vector3d> p_WO = sample_mesh(object.visual, settled.X_WO, 20000, rng);
+
+  // h^t: the pre-shape; h^g: closed until each finger touches.
+  const Eigen::VectorXd q_open = clamp_to_limits(hand, joint_vector(hand, preshape, spec_path + ": preshape"));
+  Eigen::VectorXd q_closed = q_open;
+  for (const auto& [name, v] : closed) {
+    const int d = hand.dof_index(name);
+    if (d < 0) throw InputError(spec_path, "closed: '" + name + "' is not an actuated joint of " + hand.name());
+    q_closed[d] = v;
+  }
+  const CloseResult contact = close_to_contact(hand, X_WH, q_open, q_closed, p_WO);
+
+  TeachResult result;
+  result.touching_links = static_cast<int>(contact.touching_links.size());
+  Demonstration& d = result.demo;
+  d.name = spec.value("name", fs::path(spec_path).stem().string());
+  d.folder = fs::absolute(out_dir).lexically_normal().string();
+  fs::create_directories(d.folder);
+  d.hand_urdf = fs::absolute(urdf).lexically_normal().string();
+  d.hand_hash = file_hash(urdf);
+  d.object_name = object.name;
+  d.X_WO = settled.X_WO;
+  Waypoint w_t, w_g;
+  w_t.X_WH = X_WH * make_pose(axis * approach, Eigen::Quaterniond::Identity());
+  w_g.X_WH = X_WH;
+  for (int i = 0; i < hand.num_dof(); ++i) {
+    w_t.joints[hand.dof_names()[static_cast<size_t>(i)]] = q_open[i];
+    w_g.joints[hand.dof_names()[static_cast<size_t>(i)]] = contact.q[i];
+  }
+  d.trajectory = {w_t, w_g};
+  d.approach_index = 0;
+
+  // Views on a ring around the object, alternating between two heights.
+  const Eigen::Vector3d centre = settled.X_WO.translation() + Eigen::Vector3d(0, 0, 0.06);
+  scene.cameras.clear();
+  for (int k = 0; k < views; ++k) {
+    const double az = 2.0 * M_PI * k / views + 0.3;
+    const double el = (k % 2 ? 55.0 : 35.0) * M_PI / 180.0;
+    sim::CameraSpec cam;
+    cam.look_from = centre + distance * Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+    cam.look_at = centre;
+    scene.cameras.push_back(cam);
+  }
+  for (int k = 0; k < views; ++k) {
+    const Capture cap = capture_view(scene, object, settled, k);
+    const std::string file = (fs::path(d.folder) / ("view" + std::to_string(k) + ".pcd")).string();
+    save_pcd(file, cap.cloud);
+    d.views.push_back({file, cap.cloud.X_WC});
+  }
+  save_demonstration(d);
+
+  if (options.run_trial) {
+    sim::Grasp g;
+    g.where = spec_path;
+    g.wrist_path = {w_t.X_WH, w_g.X_WH};
+    g.pregrasp = q_open;
+    g.grasp = contact.q;
+    g.squeeze = sim::extrapolate_squeeze(hand, q_open, contact.q, 0.3);
+    const sim::TrialOutcome out = sim::run_trial(scene, object, settled, hand, g, scene.seed);
+    result.trial_run = true;
+    result.lift_success = out.lift_success;
+    result.object_rise_m = out.object_rise_m;
+  }
+  return result;
+}
+
+}  // namespace gengrasp::hardware

@@ -1,0 +1,128 @@
+#include "render/builders/candidates_builder.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "core/cloud/cloud_io.h"
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "core/hand/kinematics.h"
+#include "core/inference/grasp_io.h"
+#include "core/learning/learner.h"
+#include "render/builders/demo_builder.h"
+#include "render/builders/hand_builder.h"
+#include "render/scene/point_set.h"
+#include "render/scene/text_label.h"
+
+namespace gengrasp::render {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+const json& member(const json& j, const std::string& key, const std::string& where) {
+  if (!j.is_object() || !j.contains(key)) throw InputError(where, "has no \"" + key + "\"");
+  return j[key];
+}
+
+std::string path_field(const json& j, const std::string& object, const std::string& key, const std::string& where) {
+  const json& v = member(member(j, object, where), key, where);
+  if (!v.is_string() || v.get<std::string>().empty())
+    throw InputError(where, "\"" + object + "." + key + "\" is not a file path");
+  fs::path p(v.get<std::string>());
+  if (p.is_relative()) p = fs::path(where).parent_path() / p;
+  return p.lexically_normal().string();
+}
+
+}  // namespace
+
+std::vector<Candidate> parse_candidates(const json& j, const HandModel& hand, const std::string& where) {
+  const json& list = member(j, "candidates", where);
+  if (!list.is_array()) throw InputError(where, "\"candidates\" is not an array");
+  std::vector<Candidate> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string at = where + ": candidates[" + std::to_string(i) + "]";
+    const json& c = list[i];
+    Candidate k;
+    const json& rank = member(c, "rank", at);
+    const json& ll = member(c, "log_likelihood", at);
+    if (!rank.is_number_integer() || !ll.is_number()) throw InputError(at, "\"rank\" or \"log_likelihood\" is not a number");
+    k.rank = rank.get<int>();
+    k.log_likelihood = ll.get<double>();
+    k.X_WH = pose_from_json(member(c, "wrist", at), at + ".wrist");
+    std::map<std::string, double> joints;
+    const json& jj = member(c, "joints", at);
+    if (!jj.is_object()) throw InputError(at, "\"joints\" is not an object of NAME: value");
+    for (auto it = jj.begin(); it != jj.end(); ++it) {
+      if (!it.value().is_number()) throw InputError(at + ".joints", "'" + it.key() + "' is not a number");
+      joints[it.key()] = it.value().get<double>();
+    }
+    k.q = joint_vector(hand, joints, at + ".joints");
+    out.push_back(std::move(k));
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.rank < b.rank; });
+  return out;
+}
+
+CandidateInputs load_candidate_inputs(const std::string& grasps_json) {
+  CandidateInputs in;
+  in.path = grasps_json;
+  json j;
+  try {
+    j = json::parse(read_file(grasps_json));
+  } catch (const json::exception& e) {
+    throw InputError(grasps_json, std::string("is not JSON: ") + e.what());
+  }
+  if (!j.is_object() || j.value("format", std::string()) != "gengrasp-grasps")
+    throw InputError(grasps_json, "is not a GRASPS.json (\"format\" is not \"gengrasp-grasps\")");
+  in.hand = load_hand(path_field(j, "hand", "urdf", grasps_json));
+  CloudLoadOptions co;
+  const json& cloud = member(j, "cloud", grasps_json);
+  if (cloud.contains("camera")) co.X_WC = pose_from_json(cloud["camera"], grasps_json + ": cloud.camera");
+  in.cloud = load_cloud(path_field(j, "cloud", "path", grasps_json), co);
+  in.candidates = parse_candidates(j, in.hand, grasps_json);
+  return in;
+}
+
+Picture make_candidates_picture(const CandidateInputs& in, const CandidateStyle& style) {
+  Picture pic;
+  PointSet cloud;
+  cloud.size = style.point_size;
+  cloud.color = kCloudGrey;
+  for (const auto& p : in.cloud.points)
+    if (is_finite_point(p)) cloud.positions.push_back(p);
+  extend_box(pic.focus, cloud.positions);
+  pic.scene.root.add_child(Node("cloud", Pose::Identity(), "cloud")).add(std::move(cloud));
+  const std::string file = fs::path(in.path).filename().string();
+  const int shown = std::min<int>(static_cast<int>(in.candidates.size()), 1 + std::max(0, style.count));
+  pic.legend.push_back({std::to_string(in.candidates.size()) + " candidates in " + file +
+                        (shown < static_cast<int>(in.candidates.size()) ? ", best " + std::to_string(shown) + " shown" : "")});
+  HandWorkspace ws = make_workspace(in.hand);
+  for (int i = 0; i < shown; ++i) {
+    const Candidate& c = in.candidates[static_cast<std::size_t>(i)];
+    forward_kinematics(in.hand, c.X_WH, c.q, ws);
+    HandStyle hs;
+    hs.color = link_color(i);
+    hs.opacity = i == 0 ? 1.0f : style.others_opacity;
+    Node node("candidate_" + std::to_string(c.rank), Pose::Identity(), "candidates");
+    node.add_child(make_hand_node(in.hand, ws, c.X_WH, hs));
+    const Eigen::AlignedBox3d box = hand_bounds(in.hand, ws);
+    pic.focus.extend(box);
+    TextLabel label;
+    label.position = Eigen::Vector3d(box.center().x(), box.center().y(), box.max().z());
+    label.text = "#" + std::to_string(c.rank);
+    label.color = hs.color;
+    label.anchor = TextAnchor::kCenter;
+    node.add(label);
+    pic.scene.root.add_child(std::move(node));
+    pic.legend.push_back(key_line("#" + std::to_string(c.rank) + "  log L = " + fixed(c.log_likelihood, 2) +
+                                      (i == 0 ? "  (best, opaque)" : ""),
+                                  hs.color));
+  }
+  if (shown == 0) pic.legend.push_back({"no candidate in the file", colors::kRed});
+  pic.fit = view_fit(in.cloud);
+  pic.fit.margin = 0.95;
+  return pic;
+}
+
+}  // namespace gengrasp::render

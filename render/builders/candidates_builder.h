@@ -1,0 +1,49 @@
+// Ranked grasp candidates from a GRASPS.json (core/inference/grasp_io.h): the
+// test cloud, the best grasp opaque and the next few translucent, each hand in
+// its own colour with its rank, and a legend of ranks and likelihoods.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/cloud/point_cloud.h"
+#include "core/common/pose.h"
+#include "core/hand/hand_model.h"
+#include "render/builders/picture.h"
+
+namespace gengrasp::render {
+
+struct Candidate {
+  int rank = 0;
+  double log_likelihood = 0.0;
+  Pose X_WH = Pose::Identity();
+  Eigen::VectorXd q;  // in the hand's q order
+};
+
+struct CandidateInputs {
+  std::string path;  // the GRASPS.json
+  HandModel hand;
+  PointCloud cloud;  // "cloud.path" with its camera pose "cloud.camera"
+  std::vector<Candidate> candidates;  // sorted by rank
+};
+
+// Reads GRASPS.json, its hand ("hand.urdf") and cloud ("cloud.path"); paths
+// that are not absolute are taken relative to the file's folder. Throws
+// InputError naming the file and the field when anything is wrong.
+CandidateInputs load_candidate_inputs(const std::string& grasps_json);
+
+// The candidates of `j` (a parsed GRASPS.json) for `hand`, sorted by rank.
+std::vector<Candidate> parse_candidates(const nlohmann::json& j, const HandModel& hand, const std::string& where);
+
+struct CandidateStyle {
+  int count = 4;                 // translucent candidates after the best
+  float others_opacity = 0.3f;
+  float point_size = 3.0f;
+};
+
+// The cloud (grey) and the best `1 + count` candidates: node "candidate_R"
+// per rank R holding the hand; the best opaque, the rest translucent.
+Picture make_candidates_picture(const CandidateInputs& in, const CandidateStyle& style = {});
+
+}  // namespace gengrasp::render

@@ -1,0 +1,137 @@
+#include "render/builders/picture.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "render/builders/hand_builder.h"
+#include "render/scene/draw_list.h"
+#include "render/scene/point_set.h"
+#include "render/scene/text_label.h"
+
+namespace gengrasp::render {
+
+namespace {
+
+// The camera looking at the box's centre from fit.view_direction, just far
+// enough for every corner to fall inside the image (times fit.margin).
+Camera tight_camera(const Eigen::AlignedBox3d& box, const FitCameraParams& fit) {
+  Camera c;
+  c.width = fit.width;
+  c.height = fit.height;
+  c.vertical_fov_deg = fit.vertical_fov_deg;
+  c.up = fit.up;
+  c.at = box.center();
+  const Eigen::Vector3d back = fit.view_direction.normalized();
+  const Eigen::Vector3d right = fit.up.cross(back).normalized();
+  const Eigen::Vector3d up = back.cross(right);
+  const double tan_v = std::tan(fit.vertical_fov_deg * M_PI / 360.0);
+  const double tan_h = tan_v * fit.width / static_cast<double>(fit.height);
+  double distance = 0.0;
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d d = box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)) - c.at;
+    const double toward = d.dot(back);  // corners nearer the eye need more room
+    distance = std::max(distance, toward + std::abs(d.dot(right)) * fit.margin / tan_h);
+    distance = std::max(distance, toward + std::abs(d.dot(up)) * fit.margin / tan_v);
+  }
+  c.from = c.at + back * std::max(distance, 1e-3);
+  return c;
+}
+
+}  // namespace
+
+Camera frame_picture(const Picture& picture, int width, int height) {
+  FitCameraParams fit = picture.fit;
+  fit.width = width;
+  fit.height = height;
+  const Eigen::AlignedBox3d box = picture.focus.isEmpty() ? scene_bounds(picture.scene) : picture.focus;
+  return picture.tight ? tight_camera(box, fit) : fit_camera(box, fit);
+}
+
+Eigen::Vector3d unproject_pixel(const Camera& camera, double px, double py, double depth) {
+  const double tan_half = std::tan(camera.vertical_fov_deg * M_PI / 360.0);
+  const double aspect = static_cast<double>(camera.width) / static_cast<double>(camera.height);
+  const double x_ndc = 2.0 * px / camera.width - 1.0;
+  const double y_ndc = 1.0 - 2.0 * py / camera.height;
+  const Eigen::Vector4d p_E(x_ndc * depth * tan_half * aspect, y_ndc * depth * tan_half, -depth, 1.0);
+  const Eigen::Vector4d p_W = view_matrix(camera).inverse() * p_E;
+  return p_W.head<3>();
+}
+
+LegendLine key_line(const std::string& text, const Color& swatch) {
+  LegendLine line;
+  line.text = text;
+  line.has_swatch = true;
+  line.swatch = swatch;
+  return line;
+}
+
+Scene scene_with_legend(const Picture& picture, const Camera& camera) {
+  Scene scene = picture.scene;
+  if (picture.legend.empty()) return scene;
+  constexpr int kTitleHeight = 14;
+  constexpr int kLineHeight = 14;
+  constexpr double kSwatch = 12.0;  // pixels
+  const double depth = (camera.at - camera.from).norm();
+  Node legend("legend", Pose::Identity(), "legend");
+  PointSet swatches;
+  swatches.size = static_cast<float>(kSwatch);
+  double top = 10.0;  // pixel row of the top of the current line
+  for (std::size_t i = 0; i < picture.legend.size(); ++i) {
+    const LegendLine& line = picture.legend[i];
+    const int height = i == 0 ? kTitleHeight : kLineHeight;
+    double left = 8.0;
+    if (line.has_swatch) {
+      swatches.positions.push_back(
+          unproject_pixel(camera, left + kSwatch / 2, top + height / 2.0, depth).cast<float>());
+      swatches.colors.push_back(line.swatch);
+      left += kSwatch + 6.0;
+    }
+    TextLabel label;
+    label.position = unproject_pixel(camera, left, top + height, depth);
+    label.text = line.text;
+    label.color = line.color;
+    label.pixel_height = height;
+    label.offset_x = 0;
+    label.offset_y = 0;
+    legend.add(std::move(label));
+    top += height + (i == 0 ? 10 : 8);
+  }
+  if (!swatches.positions.empty()) legend.add(std::move(swatches));
+  scene.root.add_child(std::move(legend));
+  return scene;
+}
+
+Node make_link_node(const HandModel& hand, int link, const Pose& X_PL, const Color& color,
+                    float opacity, const std::string& name) {
+  Node node(name, X_PL);
+  const HandLink& l = hand.link(link);
+  bool has_visual = false;
+  for (const Shape& s : l.visual) has_visual = has_visual || s.has_geometry();
+  for (const Shape& s : has_visual ? l.visual : l.collision) {
+    TriangleMesh m = shape_mesh(s, color, Tessellation{24, 12});
+    if (m.triangles.empty()) continue;
+    m.opacity = opacity;
+    node.add(std::move(m));
+  }
+  return node;
+}
+
+Color link_color(int link) {
+  // Skip the palette's grey (7): nine distinct hues.
+  const int i = ((link % 9) + 9) % 9;
+  return categorical_color(i >= 7 ? i + 1 : i);
+}
+
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+void extend_box(Eigen::AlignedBox3d& box, const std::vector<Eigen::Vector3f>& p) {
+  for (const auto& q : p)
+    if (std::isfinite(q.x()) && std::isfinite(q.y()) && std::isfinite(q.z())) box.extend(q.cast<double>());
+}
+
+}  // namespace gengrasp::render
