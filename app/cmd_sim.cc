@@ -114,7 +114,7 @@ void run_trial_command(const TrialArgs& a) {
                 o.initial_penetration_m, o.hand_table_contact ? "yes" : "no", o.wrist_error_m);
     std::printf("  %.2f s simulated in %.2f s\n", o.simulated_time_s, secs);
   }
-  for (const auto& w : o.warnings) std::cerr << "gengrasp: warning: MuJoCo: " << w << "\n";
+  for (const auto& w : o.warnings) std::cerr << "gengrasp: warning: " << w << "\n";
   set_exit_code(0);
 }
 

@@ -24,7 +24,7 @@ json read_json(const std::string& path) {
 Eigen::VectorXd joint_values(const json& j, const std::string& key, const std::string& where,
                              const HandModel& hand) {
   const int n = hand.num_dof();
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd q = reference_configuration(hand);  // unnamed joints: 0 within the limits
   if (j.is_array()) {
     if (static_cast<int>(j.size()) != n)
       throw InputError(where, "'" + key + "' has " + std::to_string(j.size()) + " joint values; hand '" +
@@ -96,7 +96,9 @@ Grasp grasp_from_json(const json& j, const std::string& where, const HandModel& 
     g.wrist_path.push_back(read_pose(j["wrist_path"][i], where, "wrist_path[" + std::to_string(i) + "]"));
   if (!j.contains("grasp")) throw InputError(where, "'grasp' joint values are missing");
   g.grasp = joint_values(j["grasp"], "grasp", where, hand);
-  g.pregrasp = j.contains("pregrasp") ? joint_values(j["pregrasp"], "pregrasp", where, hand) : g.grasp;
+  // Without a pre-shape the fingers start relaxed (the hand's reference configuration).
+  g.pregrasp = j.contains("pregrasp") ? joint_values(j["pregrasp"], "pregrasp", where, hand)
+                                      : reference_configuration(hand);
   g.squeeze = j.contains("squeeze") ? joint_values(j["squeeze"], "squeeze", where, hand)
                                     : extrapolate_squeeze(hand, g.pregrasp, g.grasp);
   return g;

@@ -8,8 +8,11 @@
 //                                         //   optional, checked when given
 //     "wrist_path": [{"p": [x, y, z], "q": [w, x, y, z]}, ...],
 //                                         // first the pre-grasp, last the grasp; >= 1 pose
-//     "pregrasp": {"index_mcp": 0.1, ...} // joint values by actuated joint name (unnamed: 0),
-//     "grasp": {...},                     //   or arrays in the hand's dof order
+//     "pregrasp": {"index_mcp": 0.1, ...} // joint values by actuated joint name (unnamed: 0,
+//                                         //   clamped into the limits),
+//                                         //   or arrays in the hand's dof order; optional,
+//                                         //   default: relaxed (reference configuration)
+//     "grasp": {...},                     // required
 //     "squeeze": {...}                    // optional; default: grasp + 2 (grasp - pregrasp),
 //                                         //   clamped to the joint limits
 //   }

@@ -256,7 +256,8 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
                        out.push_displacement_m < params.max_displacement &&
                        out.push_rotation_deg < params.max_rotation_deg;
   out.simulated_time_s = w.time();
-  out.warnings = w.mj().warnings();
+  out.warnings = parts.notes;
+  for (const std::string& warning : w.mj().warnings()) out.warnings.push_back("MuJoCo: " + warning);
   return out;
 }
 

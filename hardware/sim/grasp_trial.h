@@ -70,7 +70,7 @@ struct TrialOutcome {
   Pose X_W_wrist_reached = Pose::Identity();  // wrist pose reached at the end of closing
   double wrist_error_m = 0.0;            // its distance from the commanded grasp pose
   double simulated_time_s = 0.0;
-  std::vector<std::string> warnings;     // MuJoCo warnings raised during the trial
+  std::vector<std::string> warnings;     // notes on the model (balanced inertias) and MuJoCo warnings
   std::vector<TrialSample> trace;        // the motion, every trace_period
 };
 

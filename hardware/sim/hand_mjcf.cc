@@ -1,5 +1,6 @@
 #include "hardware/sim/hand_mjcf.h"
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <sstream>
 
@@ -53,11 +54,17 @@ void add_geoms(const HandModel& hand, int link, const HandMjcfOptions& o, std::o
   }
 }
 
-void add_inertial(const HandLink& L, const HandMjcfOptions& o, std::ostringstream& body) {
+void add_inertial(const HandLink& L, const HandMjcfOptions& o, std::ostringstream& body,
+                  std::vector<std::string>& notes) {
   const Inertial& I = L.inertial;
   const double mass = std::max(I.mass, o.min_mass);
   Eigen::Matrix3d J = I.inertia * (I.mass > 0 ? mass / I.mass : 1.0);
   if (J.diagonal().maxCoeff() <= 0) J = Eigen::Matrix3d::Identity() * (mass * 1e-4);  // a 1 cm ball's order
+  // Real URDFs carry inertias that break A + B >= C (the Allegro's link_1.0);
+  // MuJoCo refuses them unless told to balance them, which the compiler is.
+  const Eigen::Vector3d e = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(J).eigenvalues();  // ascending
+  if (e[0] + e[1] < e[2] * (1.0 - 1e-9))
+    notes.push_back("link '" + L.name + "': inertia breaks the triangle inequality; MuJoCo balanced it");
   // MJCF takes a full inertia only without an orientation: express it in the link frame.
   const Eigen::Matrix3d R = I.X_LI.rotation();
   J = R * J * R.transpose();
@@ -75,7 +82,7 @@ int parent_joint(const HandModel& hand, int link) {
 
 // The subtree of `link` (its body, joint, geoms and children), recursively.
 void add_link(const HandModel& hand, int link, const HandMjcfOptions& o, const Pose& X_parent_link,
-              std::ostringstream& body, std::ostringstream& asset) {
+              std::ostringstream& body, std::ostringstream& asset, std::vector<std::string>& notes) {
   body << "<body name=\"" << hand_body_name(hand, link) << "\" " << pose_attributes(X_parent_link) << ">\n";
   const HandLink& L = hand.link(link);
   const int pj = parent_joint(hand, link);
@@ -98,9 +105,9 @@ void add_link(const HandModel& hand, int link, const HandMjcfOptions& o, const P
   } else {
     body << "<freejoint name=\"" << hand_body_name(hand, link) << "/free\"/>\n";
   }
-  add_inertial(L, o, body);
+  add_inertial(L, o, body, notes);
   add_geoms(hand, link, o, body, asset);
-  for (int c : L.children) add_link(hand, c, o, hand.joint(parent_joint(hand, c)).X_PJ, body, asset);
+  for (int c : L.children) add_link(hand, c, o, hand.joint(parent_joint(hand, c)).X_PJ, body, asset, notes);
   body << "</body>\n";
 }
 
@@ -115,7 +122,7 @@ std::string hand_actuator_name(const HandModel& hand, int dof) {
 void add_hand(const HandModel& hand, const Pose& X_W_wrist, const HandMjcfOptions& o, MjcfParts& parts) {
   std::ostringstream body, asset, equality, actuator;
   body << "<body name=\"" << kHandMocapBody << "\" mocap=\"true\" " << pose_attributes(X_W_wrist) << "/>\n";
-  add_link(hand, hand.wrist_link(), o, X_W_wrist, body, asset);
+  add_link(hand, hand.wrist_link(), o, X_W_wrist, body, asset, parts.notes);
   equality << "<weld name=\"hand/wrist_weld\" body1=\"" << kHandMocapBody << "\" body2=\""
            << hand_body_name(hand, hand.wrist_link()) << "\" solref=\"" << mjcf_numbers(&o.weld_timeconst, 1)
            << " 1\"/>\n";

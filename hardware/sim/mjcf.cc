@@ -64,7 +64,7 @@ void add_table_and_object(const Scene& scene, const ObjectModel& object, const P
 std::string assemble_mjcf(const MjcfParts& parts, const PhysicsOptions& physics, const std::string& model_name) {
   std::ostringstream x;
   x << "<mujoco model=\"" << model_name << "\">\n"
-    << "<compiler angle=\"radian\" inertiafromgeom=\"auto\" boundmass=\"1e-5\" boundinertia=\"1e-10\"/>\n"
+    << "<compiler angle=\"radian\" inertiafromgeom=\"auto\" boundmass=\"1e-5\" boundinertia=\"1e-10\" balanceinertia=\"true\"/>\n"
     << "<option timestep=\"" << mjcf_numbers(&physics.timestep, 1) << "\" impratio=\""
     << mjcf_numbers(&physics.impratio, 1) << "\" noslip_iterations=\"" << physics.noslip_iterations
     << "\" cone=\"" << (physics.elliptic_cones ? "elliptic" : "pyramidal") << "\" gravity=\"0 0 "

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "hardware/sim/object_model.h"
 #include "hardware/sim/scene.h"
@@ -32,6 +33,7 @@ struct MjcfParts {
   std::string equality;
   std::string actuator;
   std::string sensor;
+  std::vector<std::string> notes;  // what the writer changed or noticed, for the user
 };
 
 // Names used in the generated models.

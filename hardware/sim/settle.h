@@ -31,7 +31,7 @@ void check_placement(const Scene& scene, const ObjectModel& object, const Settle
 
 // Checks the placement, then simulates table and object (physics of
 // `physics`) until the object rests. Deterministic. Throws InputError when
-// the object falls off the table.
+// the object rolls off the table.
 SettledObject settle_object(const Scene& scene, const ObjectModel& object,
                             const PhysicsOptions& physics = {}, const SettleParams& params = {});
 

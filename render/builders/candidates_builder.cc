@@ -86,13 +86,9 @@ CandidateInputs load_candidate_inputs(const std::string& grasps_json) {
 
 Picture make_candidates_picture(const CandidateInputs& in, const CandidateStyle& style) {
   Picture pic;
-  PointSet cloud;
-  cloud.size = style.point_size;
-  cloud.color = kCloudGrey;
-  for (const auto& p : in.cloud.points)
-    if (is_finite_point(p)) cloud.positions.push_back(p);
-  extend_box(pic.focus, cloud.positions);
-  pic.scene.root.add_child(Node("cloud", Pose::Identity(), "cloud")).add(std::move(cloud));
+  pic.fit = view_fit(in.cloud);
+  pic.scene.root.add_child(Node("cloud", Pose::Identity(), "cloud"))
+      .add(grey_cloud(in.cloud.points, pic.fit.up, style.point_size));
   const std::string file = fs::path(in.path).filename().string();
   const int shown = std::min<int>(static_cast<int>(in.candidates.size()), 1 + std::max(0, style.count));
   pic.legend.push_back({std::to_string(in.candidates.size()) + " candidates in " + file +
@@ -113,6 +109,8 @@ Picture make_candidates_picture(const CandidateInputs& in, const CandidateStyle&
     label.text = "#" + std::to_string(c.rank);
     label.color = hs.color;
     label.anchor = TextAnchor::kCenter;
+    label.offset_x = 34 * i - 17 * (shown - 1);  // side by side where hands overlap
+    label.offset_y = 8;
     node.add(label);
     pic.scene.root.add_child(std::move(node));
     pic.legend.push_back(key_line("#" + std::to_string(c.rank) + "  log L = " + fixed(c.log_likelihood, 2) +
@@ -120,8 +118,11 @@ Picture make_candidates_picture(const CandidateInputs& in, const CandidateStyle&
                                   hs.color));
   }
   if (shown == 0) pic.legend.push_back({"no candidate in the file", colors::kRed});
-  pic.fit = view_fit(in.cloud);
-  pic.fit.margin = 0.95;
+  if (!pic.focus.isEmpty()) {
+    const Eigen::Vector3d pad = Eigen::Vector3d::Constant(0.015);
+    pic.focus = Eigen::AlignedBox3d(pic.focus.min() - pad, pic.focus.max() + pad);
+  }
+  pic.fit.margin = 1.0;
   return pic;
 }
 

@@ -30,7 +30,7 @@ Eigen::Vector3d panel_view(const Eigen::Vector3d& link_centre, const Eigen::Vect
   dir.cwiseAbs().minCoeff(&axis);
   Eigen::Vector3d a = Eigen::Vector3d::Unit(axis);
   a = (a - a.dot(dir) * dir).normalized();
-  return (dir + 0.55 * a + 0.35 * dir.cross(a)).normalized();
+  return (dir + 0.9 * a + 0.6 * dir.cross(a)).normalized();
 }
 
 // The longest axis of the link's bounds, unless nearly along the view.
@@ -101,7 +101,8 @@ Panel make_panel(const GraspModel& model, const HandModel* hand, int l, const Cl
   extend_box(patch_box, members.positions);
   extend_box(patch_box, exemplar.positions);
   panel.content.add_child(Node("members")).add(std::move(members));
-  panel.content.add_child(Node("exemplar")).add(std::move(exemplar));
+  Node& ex = panel.content.add_child(Node("exemplar"));
+  ex.add(std::move(exemplar));
   panel.box_L = link_box;
   panel.box_L.extend(patch_box);
   if (panel.box_L.isEmpty()) panel.box_L = Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-0.01), Eigen::Vector3d::Constant(0.01));
@@ -109,6 +110,9 @@ Panel make_panel(const GraspModel& model, const HandModel* hand, int l, const Cl
   const Eigen::Vector3d patch_centre = patch_box.isEmpty() ? link_centre : patch_box.center();
   panel.view_L = panel_view(link_centre, patch_centre);
   panel.up_L = panel_up(link_box, panel.view_L);
+  // A millimetre towards the eye: where a member's kernel coincides with the
+  // exemplar's, the black one wins the depth test inside the red rim.
+  panel.content.find("exemplar")->X_PN = make_pose(Eigen::Vector3d(0.001 * panel.view_L), Eigen::Quaterniond::Identity());
   return panel;
 }
 
@@ -119,17 +123,19 @@ TextLabel panel_label(const Eigen::Vector3d& at, const std::string& text, int li
   label.anchor = TextAnchor::kCenter;
   label.pixel_height = 14;
   label.offset_x = 0;
-  label.offset_y = -line * 20;
+  label.offset_y = -line * 18;
   return label;
 }
 
 std::string member_text(const GraspModel& model, const ContactPrototype& proto) {
-  std::string s = std::to_string(proto.members.size()) + (proto.members.size() == 1 ? " member" : " members");
-  if (proto.exemplar >= 0 && proto.exemplar < static_cast<int>(model.contact_models.size())) {
-    const ContactModel& e = model.contact_models[static_cast<std::size_t>(proto.exemplar)];
-    s += ", ex. g" + std::to_string(e.grasp) + (e.view >= 0 ? " v" + std::to_string(e.view) : "");
-  }
-  return s;
+  (void)model;
+  return std::to_string(proto.members.size()) + (proto.members.size() == 1 ? " member" : " members");
+}
+
+std::string exemplar_text(const GraspModel& model, const ContactPrototype& proto) {
+  if (proto.exemplar < 0 || proto.exemplar >= static_cast<int>(model.contact_models.size())) return "";
+  const ContactModel& e = model.contact_models[static_cast<std::size_t>(proto.exemplar)];
+  return "ex. g" + std::to_string(e.grasp) + (e.view >= 0 ? " v" + std::to_string(e.view) : "");
 }
 
 }  // namespace
@@ -164,27 +170,28 @@ Picture make_clusters_picture(const GraspModel& model, const HandModel* hand, co
     const Eigen::Vector3d offset((i % cols) * pitch, 0.0, -(i / cols) * pitch);
     Node cell("cluster_" + std::to_string(p.cluster), make_pose(offset, Eigen::Quaterniond::Identity()));
     const Eigen::Matrix3d R = panel_rotation(p.view_L, p.up_L);
-    p.content.X_PN = make_pose(Eigen::Vector3d(-(R * p.box_L.center())), Eigen::Quaterniond(R));
+    // Content a little below the cell's centre, under its three label lines.
+    p.content.X_PN = make_pose(Eigen::Vector3d(-(R * p.box_L.center()) - Eigen::Vector3d(0, 0, 0.1 * pitch)),
+                               Eigen::Quaterniond(R));
     cell.add_child(std::move(p.content));
     Node& label = cell.add_child(Node("label", Pose::Identity(), "labels"));
-    const Eigen::Vector3d top(0.0, 0.0, 0.5 * pitch);
-    label.add(panel_label(top, "cluster " + std::to_string(p.cluster) + ": " + link_name(model, p.link), 0));
+    const Eigen::Vector3d top(0.0, 0.0, 0.5 * pitch);  // three lines down from the cell's top
+    label.add(panel_label(top, "C" + std::to_string(p.cluster) + " " + link_name(model, p.link), 0));
     label.add(panel_label(top, member_text(model, proto), 1));
+    label.add(panel_label(top, exemplar_text(model, proto), 2));
     pic.scene.root.add_child(std::move(cell));
     pic.focus.extend(offset + Eigen::Vector3d(-0.5 * pitch, -0.5 * diameter, -0.5 * pitch));
     pic.focus.extend(offset + Eigen::Vector3d(0.5 * pitch, 0.5 * diameter, 0.5 * pitch));
   }
-  // Room above the first row for the legend.
-  if (!pic.focus.isEmpty()) pic.focus.max().z() += 0.45 * pitch;
   pic.legend.push_back({std::to_string(model.contact_models.size()) + " contact models in " +
                         std::to_string(n_proto) + " clusters" + (n < n_proto ? " (" + std::to_string(n) + " shown)" : "")});
-  pic.legend.push_back(key_line("exemplar's surface kernels (link frame)", style.exemplar_color));
-  pic.legend.push_back(key_line("other members' kernels", style.member_color));
+  pic.legend.push_back(key_line("exemplar's kernels, in the link frame", style.exemplar_color));
+  pic.legend.push_back(key_line("members' kernels (ex. gN vM: exemplar's", style.member_color));
+  pic.legend.push_back({"    grasp and view)"});
   pic.fit.view_direction = -Eigen::Vector3d::UnitY();
   pic.fit.up = Eigen::Vector3d::UnitZ();
   pic.fit.vertical_fov_deg = 20.0;  // nearly orthographic: panels side by side look alike
   pic.fit.margin = 1.0;
-  pic.tight = true;
   return pic;
 }
 

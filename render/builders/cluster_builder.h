@@ -15,12 +15,12 @@
 namespace gengrasp::render {
 
 struct ClusterStyle {
-  float member_point_size = 3.0f;
+  float member_point_size = 6.0f;   // larger: a red rim shows around coinciding black kernels
   float exemplar_point_size = 4.0f;
   Color member_color = colors::kRed;
   Color exemplar_color = colors::kBlack;
   float link_opacity = 0.3f;
-  double spacing = 1.35;   // panel pitch as a multiple of the largest panel's diameter
+  double spacing = 1.3;   // panel pitch as a multiple of the largest panel's diameter
   int max_columns = 0;     // 0: about square (ceil(sqrt(panels)))
 };
 

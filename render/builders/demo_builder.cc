@@ -122,42 +122,40 @@ std::string view_title(const DemoInputs& in) {
 Picture make_demo_picture(const DemoInputs& in, const DemoStyle& style) {
   Picture pic;
   const Contacts contacts = find_contacts(in, style.field);
-  PointSet rest, touched;
-  rest.size = style.point_size;
-  rest.color = kCloudGrey;
+  std::vector<Eigen::Vector3f> rest;
+  PointSet touched;
   touched.size = style.contact_point_size;
   for (std::size_t j = 0; j < in.cloud.points.size(); ++j) {
     const Eigen::Vector3f& p = in.cloud.points[j];
     if (!is_finite_point(p)) continue;
     if (contacts.owner[j] < 0) {
-      rest.positions.push_back(p);
+      rest.push_back(p);
     } else {
       touched.positions.push_back(p);
       touched.colors.push_back(link_color(contacts.owner[j]));
     }
   }
-  pic.scene.root.add_child(Node("cloud", Pose::Identity(), "cloud")).add(std::move(rest));
+  pic.fit = view_fit(in.cloud);
+  pic.scene.root.add_child(Node("cloud", Pose::Identity(), "cloud")).add(grey_cloud(rest, pic.fit.up, style.point_size));
   pic.scene.root.add_child(Node("contacts", Pose::Identity(), "contacts")).add(std::move(touched));
 
   HandStyle hs;
   hs.color = {0.82f, 0.80f, 0.76f};
   hs.opacity = style.hand_opacity;
   Node hand = make_hand_node(in.hand, in.ws, in.demo.grasp().X_WH, hs);
-  pic.legend.push_back({"demonstration " + view_title(in) + " at the grasp"});
+  pic.legend.push_back({"demo " + view_title(in) + ", grasp"});
   int n_contact_links = 0;
   for (int i = 0; i < in.hand.num_links(); ++i) {
     const int n = contacts.count[static_cast<std::size_t>(i)];
     if (n == 0) continue;
     ++n_contact_links;
     recolour(hand.children[static_cast<std::size_t>(i)], link_color(i));
-    pic.legend.push_back(key_line(in.hand.link(i).name + ": " + std::to_string(n) + " contact points",
+    pic.legend.push_back(key_line(in.hand.link(i).name + ": " + std::to_string(n) + " points",
                                   link_color(i)));
   }
   if (n_contact_links == 0) pic.legend.push_back({"no point within " + fixed(style.field.delta * 1000, 0) + " mm of a link"});
-  pic.legend.push_back(key_line("other points (delta = " + fixed(style.field.delta * 1000, 0) + " mm)", kCloudGrey));
+  pic.legend.push_back(key_line("farther than " + fixed(style.field.delta * 1000, 0) + " mm", kCloudGrey));
   pic.scene.root.add_child(std::move(hand));
-
-  pic.fit = view_fit(in.cloud);
   pic.fit.margin = 1.0;
   return pic;
 }
@@ -170,9 +168,8 @@ Picture make_receptive_field_picture(const DemoInputs& in, const std::string& li
   // Inside the field F runs from exp(-lambda delta^2) (at delta) to 1 (on the surface).
   const double w_min = std::exp(-style.field.lambda * style.field.delta * style.field.delta);
   const double range = 1.0 - w_min > 1e-12 ? 1.0 - w_min : 1.0;
-  PointSet rest, inside;
-  rest.size = style.point_size;
-  rest.color = kCloudGrey;
+  std::vector<Eigen::Vector3f> rest;
+  PointSet inside;
   inside.size = style.contact_point_size;
   for (std::size_t j = 0; j < in.cloud.points.size(); ++j) {
     const Eigen::Vector3f& p = in.cloud.points[j];
@@ -182,11 +179,12 @@ Picture make_receptive_field_picture(const DemoInputs& in, const std::string& li
       inside.colors.push_back(colormap((w[j] - w_min) / range));
       pic.focus.extend(p.cast<double>());
     } else {
-      rest.positions.push_back(p);
+      rest.push_back(p);
     }
   }
   const std::size_t n_inside = inside.positions.size();
-  pic.scene.root.add_child(Node("cloud", Pose::Identity(), "cloud")).add(std::move(rest));
+  pic.fit = view_fit(in.cloud);
+  pic.scene.root.add_child(Node("cloud", Pose::Identity(), "cloud")).add(grey_cloud(rest, pic.fit.up, style.point_size));
   pic.scene.root.add_child(Node("field", Pose::Identity(), "field")).add(std::move(inside));
   Scene link_only;
   link_only.root.add_child(make_link_node(in.hand, link, in.ws.X_WL[static_cast<std::size_t>(link)],
@@ -196,14 +194,13 @@ Picture make_receptive_field_picture(const DemoInputs& in, const std::string& li
   pic.focus = Eigen::AlignedBox3d(pic.focus.min() - pad, pic.focus.max() + pad);
   pic.scene.root.add_child(std::move(link_only.root.children.front()));
 
-  pic.legend.push_back({"receptive field of " + link_name + " (Eq. 10), " + view_title(in)});
-  pic.legend.push_back({std::to_string(n_inside) + " points within delta = " + fixed(style.field.delta * 1000, 0) +
-                        " mm, lambda = " + fixed(style.field.lambda, 0)});
-  pic.legend.push_back(key_line("F = 1 (on the link surface)", colormap(1.0)));
+  pic.legend.push_back({"field of " + link_name + " (" + view_title(in) + ")"});
+  pic.legend.push_back({std::to_string(n_inside) + " points within " + fixed(style.field.delta * 1000, 0) +
+                        " mm, lambda " + fixed(style.field.lambda, 0)});
+  pic.legend.push_back(key_line("F = 1 (on the link)", colormap(1.0)));
   pic.legend.push_back(key_line("F = " + fixed(0.5 * (1.0 + w_min), 4), colormap(0.5)));
   pic.legend.push_back(key_line("F = " + fixed(w_min, 4) + " (at delta)", colormap(0.0)));
-  pic.legend.push_back(key_line("outside the field: F = 0", kCloudGrey));
-  pic.fit = view_fit(in.cloud);
+  pic.legend.push_back(key_line("F = 0 (outside)", kCloudGrey));
   pic.fit.margin = 1.0;
   return pic;
 }

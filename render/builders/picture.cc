@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "render/builders/hand_builder.h"
 #include "render/scene/draw_list.h"
@@ -45,7 +46,18 @@ Camera frame_picture(const Picture& picture, int width, int height) {
   fit.width = width;
   fit.height = height;
   const Eigen::AlignedBox3d box = picture.focus.isEmpty() ? scene_bounds(picture.scene) : picture.focus;
-  return picture.tight ? tight_camera(box, fit) : fit_camera(box, fit);
+  const int lines = static_cast<int>(picture.legend.size());
+  const double band = lines == 0 ? 0.0 : std::min(0.45, (16.0 + 22.0 * lines) / height);
+  Camera c = tight_camera(box, fit);
+  // Step back so the fit fills the image below the band, then move the view up by half the band.
+  const Eigen::Vector3d back = c.from - c.at;
+  const double d = back.norm() / (1.0 - band);
+  c.from = c.at + back.normalized() * d;
+  const Eigen::Vector3d up_eye = (c.up - c.up.dot(back.normalized()) * back.normalized()).normalized();
+  const double shift = 0.5 * band * 2.0 * d * std::tan(c.vertical_fov_deg * M_PI / 360.0);
+  c.from += up_eye * shift;
+  c.at += up_eye * shift;
+  return c;
 }
 
 Eigen::Vector3d unproject_pixel(const Camera& camera, double px, double py, double depth) {
@@ -127,6 +139,25 @@ std::string fixed(double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
   return buf;
+}
+
+PointSet grey_cloud(const std::vector<Eigen::Vector3f>& p_W, const Eigen::Vector3d& up, float size) {
+  PointSet out;
+  out.size = size;
+  const Eigen::Vector3f u = up.normalized().cast<float>();
+  float lo = std::numeric_limits<float>::max(), hi = std::numeric_limits<float>::lowest();
+  for (const auto& p : p_W)
+    if (std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z())) {
+      out.positions.push_back(p);
+      lo = std::min(lo, u.dot(p));
+      hi = std::max(hi, u.dot(p));
+    }
+  const float range = hi - lo > 1e-6f ? hi - lo : 1.0f;
+  for (const auto& p : out.positions) {
+    const float g = 0.72f - 0.42f * (u.dot(p) - lo) / range;
+    out.colors.push_back({g, g, g * 1.02f});
+  }
+  return out;
 }
 
 void extend_box(Eigen::AlignedBox3d& box, const std::vector<Eigen::Vector3f>& p) {

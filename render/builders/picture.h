@@ -13,6 +13,7 @@
 #include "core/hand/hand_model.h"
 #include "render/scene/camera.h"
 #include "render/scene/color.h"
+#include "render/scene/point_set.h"
 #include "render/scene/scene.h"
 
 namespace gengrasp::render {
@@ -34,16 +35,16 @@ struct Picture {
   Scene scene;
   FitCameraParams fit;          // view direction, up, margin (size set by frame_picture)
   Eigen::AlignedBox3d focus;    // what the camera is fitted to; empty: the whole scene
-  // Fit the corners of the box seen from fit.view_direction (a frontal grid of
-  // panels) instead of its bounding sphere.
-  bool tight = false;
   std::vector<LegendLine> legend;  // first line is the title
 };
 
 // Neutral grey for cloud points that carry no other meaning.
 inline constexpr Color kCloudGrey{0.55f, 0.55f, 0.55f};
 
-// The camera that fits `picture` (its focus, else the scene's bounds) at w x h.
+// The camera that fits `picture` (its focus, else the scene's bounds) at w x h
+// from fit.view_direction: just far enough for every corner of the box to be
+// in the image (times fit.margin),
+// leaving a band at the top of the image free for the legend.
 Camera frame_picture(const Picture& picture, int width, int height);
 
 // The scene with the legend added as a node "legend" (layer "legend"): lines
@@ -66,6 +67,10 @@ Color link_color(int link);
 
 // "%.*f" of v with `digits` after the point.
 std::string fixed(double v, int digits);
+
+// Cloud points shaded by height along `up`: light grey low (the table), dark
+// grey high, so the object stands out without taking a colour of meaning.
+PointSet grey_cloud(const std::vector<Eigen::Vector3f>& p_W, const Eigen::Vector3d& up, float size);
 
 // Adds `p` (in world) to `box` for each finite point.
 void extend_box(Eigen::AlignedBox3d& box, const std::vector<Eigen::Vector3f>& p);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 #include "core/cloud/features.h"
@@ -84,13 +85,8 @@ Eigen::Vector3d contact_direction(const ContactPrototype& proto) {
 Picture make_query_picture(const GraspModel& model, const HandModel& hand, int hand_link, const PointCloud& view,
                            const QueryDensity& qd, int grasp_view, const QueryStyle& style) {
   Picture pic;
-  PointSet cloud;
-  cloud.size = 3.0f;
-  cloud.color = kCloudGrey;
-  for (const auto& p : view.points)
-    if (is_finite_point(p)) cloud.positions.push_back(p);
-  extend_box(pic.focus, cloud.positions);
-  pic.scene.root.add_child(Node("cloud", Pose::Identity(), "cloud")).add(std::move(cloud));
+  pic.fit = view_fit(view);
+  pic.scene.root.add_child(Node("cloud", Pose::Identity(), "cloud")).add(grey_cloud(view.points, pic.fit.up, 3.0f));
 
   const KernelDensity& d = qd.density;
   const ContactPrototype* proto = qd.prototype >= 0 && qd.prototype < static_cast<int>(model.prototypes.size())
@@ -100,10 +96,12 @@ Picture make_query_picture(const GraspModel& model, const HandModel& hand, int h
   std::vector<std::size_t> order(d.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return d.weight(a) < d.weight(b); });
-  const double w_max = order.empty() ? 1.0 : d.weight(order.back());
+  // Colour by rank: weights span many decades, and ranks spread the colours evenly.
   Node& kernels = pic.scene.root.add_child(Node("kernels", Pose::Identity(), "kernels"));
-  for (std::size_t i : order) {
-    const double t = 1.0 + std::log10(std::max(d.weight(i) / w_max, 1e-12)) / style.colour_decades;
+  const double last = order.size() > 1 ? static_cast<double>(order.size() - 1) : 1.0;
+  for (std::size_t r = 0; r < order.size(); ++r) {
+    const std::size_t i = order[r];
+    const double t = static_cast<double>(r) / last;
     Arrow arrow;
     arrow.tail = d.position(i);
     arrow.head = arrow.tail + d.orientation(i) * a_L * style.arrow_length;
@@ -112,6 +110,11 @@ Picture make_query_picture(const GraspModel& model, const HandModel& hand, int h
     arrow.head_length_ratio = 5.0;
     kernels.add(arrow);
     pic.focus.extend(arrow.tail);
+    pic.focus.extend(arrow.head);
+  }
+  if (!pic.focus.isEmpty()) {
+    const Eigen::Vector3d pad = Eigen::Vector3d::Constant(0.005);
+    pic.focus = Eigen::AlignedBox3d(pic.focus.min() - pad, pic.focus.max() + pad);
   }
   const std::string link_name = hand.link(hand_link).name;
   if (!order.empty()) {
@@ -119,17 +122,22 @@ Picture make_query_picture(const GraspModel& model, const HandModel& hand, int h
     const Pose X_WL = make_pose(d.position(best), d.orientation(best));
     pic.scene.root.add_child(make_link_node(hand, hand_link, X_WL, link_color(hand_link), style.link_opacity, "best_link"));
   }
-  pic.legend.push_back({"query density of " + link_name + " (prototype " + std::to_string(qd.prototype) +
-                        (grasp_view >= 0 ? ", grasp view " + std::to_string(grasp_view) : "") + ")"});
-  pic.legend.push_back({std::to_string(d.size()) + " kernels (link poses), arrows towards the contact"});
-  const double low = std::pow(10.0, -style.colour_decades);
-  pic.legend.push_back(key_line("weight w_max", colormap(1.0)));
-  pic.legend.push_back(key_line("w_max / " + fixed(std::sqrt(1.0 / low), 0), colormap(0.5)));
-  pic.legend.push_back(key_line("w_max / " + fixed(1.0 / low, 0) + " or less", colormap(0.0)));
-  if (!order.empty()) pic.legend.push_back(key_line(link_name + " at the heaviest kernel", link_color(hand_link)));
+  pic.legend.push_back({"query density: " + link_name + ", proto " + std::to_string(qd.prototype) +
+                        (grasp_view >= 0 ? ", gv " + std::to_string(grasp_view) : "")});
+  pic.legend.push_back({std::to_string(d.size()) + " link poses, arrow: to contact"});
+  if (!order.empty()) {
+    auto w_text = [&](std::size_t r) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.2e", d.weight(order[r]));
+      return std::string(buf);
+    };
+    pic.legend.push_back(key_line("heaviest: w = " + w_text(order.size() - 1), colormap(1.0)));
+    pic.legend.push_back(key_line("median:   w = " + w_text(order.size() / 2), colormap(0.5)));
+    pic.legend.push_back(key_line("lightest: w = " + w_text(0), colormap(0.0)));
+  }
+  if (!order.empty()) pic.legend.push_back(key_line(link_name + " at the heaviest", link_color(hand_link)));
   if (d.empty()) pic.legend.push_back({"(empty: no kernel matched this view)", colors::kRed});
-  pic.fit = view_fit(view);
-  pic.fit.margin = 0.95;
+  pic.fit.margin = 1.0;
   return pic;
 }
 

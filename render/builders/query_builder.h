@@ -33,8 +33,7 @@ int query_prototype(const GraspModel& model, int link, int grasp_view,
 
 struct QueryStyle {
   double arrow_length = 0.012;     // m
-  double shaft_radius = 0.0005;    // m
-  double colour_decades = 3.0;     // weights from w_max / 10^decades (dark) to w_max (yellow)
+  double shaft_radius = 0.0007;    // m; colours follow the weight's rank (lightest dark, heaviest yellow)
   float link_opacity = 0.35f;      // the link drawn at the heaviest kernel
 };
 

@@ -152,7 +152,7 @@ TEST(ConvexDecomposition, CupKeepsItsOpening) {
   ASSERT_TRUE(check_edges(cup).watertight());
   const auto pieces = convex_decomposition(cup, "cup");
   EXPECT_GT(pieces.size(), 1u);
-  EXPECT_LE(pieces.size(), 24u);
+  EXPECT_LE(static_cast<int>(pieces.size()), DecompositionParams{}.max_pieces);
   // The opening stays open: its centre is inside no piece (the hull would fill it).
   const Eigen::Vector3d cavity(0, 0, 0.06);
   for (const auto& p : pieces) EXPECT_FALSE(inside_convex(p, cavity));

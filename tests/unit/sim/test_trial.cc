@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.h"
@@ -140,4 +141,21 @@ TEST(Trial, SameSeedSameOutcome) {
   const TrialOutcome a = run_trial(f.scene, f.object, f.settled, five_finger(), g, 3, p);
   const TrialOutcome b = run_trial(f.scene, f.object, f.settled, five_finger(), g, 3, p);
   EXPECT_EQ(outcome_json(a).dump(), outcome_json(b).dump());
+}
+
+TEST(Trial, AllegroHandBuildsAndRuns) {
+  // Meshes become hull geoms; its URDF's unbalanced inertias are balanced and reported.
+  const std::string urdf = test::shared_dir() + "/assets/hands/allegro_right/allegro_hand_right.urdf";
+  if (!std::filesystem::exists(urdf)) GTEST_SKIP() << "no ../shared Allegro hand";
+  const HandModel allegro = load_hand(urdf);
+  const Grasp g = parse_grasp(R"({"wrist_path": [{"p": [-0.3, 0.0, 0.2]}], "grasp": {}})", "g.json", allegro);
+  TrialParams p;
+  p.pushes = false;
+  Fixture& f = fixture();
+  const TrialOutcome o = run_trial(f.scene, f.object, f.settled, allegro, g, 0, p);
+  EXPECT_FALSE(o.lift_success);
+  EXPECT_LT(o.wrist_error_m, 0.01);
+  bool balanced = false;
+  for (const auto& w : o.warnings) balanced = balanced || w.find("link_1.0") != std::string::npos;
+  EXPECT_TRUE(balanced);
 }
