@@ -33,7 +33,6 @@ HandConfigModel::HandConfigModel(const Eigen::VectorXd& h_grasp, const Eigen::Ve
   }
   cumulative_.resize(weights_.size());
   double running = 0.0;
-  log_total_ = std::log(total);
   for (size_t j = 0; j < weights_.size(); ++j) {
     weights_[j] /= total;
     running += weights_[j];
@@ -60,33 +59,23 @@ double HandConfigModel::log_density(const Eigen::VectorXd& h) const {
   const double across2 = std::max(0.0, d.squaredNorm() - t * t);
   const double step = length_ * 2.0 * params_.beta / (params_.num_kernels - 1);
   // Kernel j sits at t_j = gamma_j * length along the line; weight times
-  // Gaussian is itself Gaussian in t_j, log = -alpha t_j^2 - (t - t_j)^2 / (2 s2) + const,
-  // centred at t / k with standard deviation sigma / sqrt(k), k = 1 + 2 alpha s2.
+  // Gaussian is itself Gaussian in t_j, log = -alpha t_j^2 - (t - t_j)^2 / (2 s2),
+  // centred at t / (1 + 2 alpha s2) with standard deviation sigma / sqrt(1 + 2 alpha s2).
   const double shrink = 1.0 + 2.0 * params_.alpha * s2;
   const double centre = t / shrink;
+  const double reach = params_.cutoff_sigmas * params_.sigma / std::sqrt(shrink);
   const double t0 = -params_.beta * length_;
-  const double t1 = params_.beta * length_;
-  const double sigma_eff = params_.sigma / std::sqrt(shrink);
-  if (step < 0.25 * sigma_eff) {
-    // Kernels far denser than their width: the sum is the integral over the
-    // segment divided by the spacing, plus the trapezoid end terms (exact to
-    // O(step^2); the tests compare it with the full sum).
-    const double A = shrink / (2.0 * s2);
-    const double C = params_.alpha * t * t / shrink;
-    const double ra = std::sqrt(A);
-    const double mass = std::erf(ra * (t1 - centre)) - std::erf(ra * (t0 - centre));
-    if (mass > 1e-12) {
-      const double integral = 0.5 * std::sqrt(M_PI / A) * mass;
-      const auto f = [&](double tj) {
-        return std::exp(-params_.alpha * tj * tj - (t - tj) * (t - tj) / (2.0 * s2) + C);
-      };
-      const double sum = integral / step + 0.5 * (f(t0) + f(t1));
-      return log_norm - 0.5 * across2 / s2 - log_total_ - C + std::log(sum);
-    }
-  }
-  const double reach = params_.cutoff_sigmas * sigma_eff;
   int lo = static_cast<int>(std::floor((centre - reach - t0) / step));
   int hi = static_cast<int>(std::ceil((centre + reach - t0) / step));
+  // Beyond either end of the line the terms fall off from the end kernel
+  // inwards, so keep a window's width of kernels there.
+  const int width = std::max(1, hi - lo);
+  lo = std::clamp(lo, 0, params_.num_kernels - 1);
+  hi = std::clamp(hi, 0, params_.num_kernels - 1);
+  if (hi - lo < width) {
+    if (lo == 0) hi = std::min(params_.num_kernels - 1, width);
+    if (hi == params_.num_kernels - 1) lo = std::max(0, hi - width);
+  }
   double acc = -INFINITY;
   for (int j = lo; j <= hi; ++j) {
     const double dt = t - (t0 + step * j);

@@ -56,7 +56,6 @@ class HandConfigModel {
   HandConfigParams params_;
   Eigen::VectorXd h_grasp_, h_approach_, direction_;  // direction_ = h^t - h^g
   double length_ = 0.0;                               // ||h^t - h^g||
-  double log_total_ = 0.0;                            // log of the unnormalised weights' sum
   std::vector<double> weights_, cumulative_;
 };
 
