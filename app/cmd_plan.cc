@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/param_args.h"
 #include "core/cloud/cloud_io.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -27,30 +28,8 @@ struct PlanArgs {
 
 int run_plan(const PlanArgs& a) {
   PlanParams params;
-  if (!a.config.empty()) {
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(read_file(a.config));
-    } catch (const nlohmann::json::parse_error& e) {
-      throw InputError(a.config, std::string("malformed JSON: ") + e.what());
-    }
-    apply_plan_json(j, params, a.config);
-  }
-  for (const auto& s : a.sets) {
-    const auto eq = s.find('=');
-    if (eq == std::string::npos) throw InputError("--set", "expected NAME=VALUE, got '" + s + "'");
-    nlohmann::json v;
-    try {
-      v = nlohmann::json::parse(s.substr(eq + 1));
-    } catch (const nlohmann::json::parse_error&) {
-      v = s.substr(eq + 1);
-    }
-    std::string path = s.substr(0, eq);
-    for (auto& c : path) if (c == '.') c = '/';
-    nlohmann::json j = nlohmann::json::object();
-    j[nlohmann::json::json_pointer("/" + path)] = v;
-    apply_plan_json(j, params, "--set " + s);
-  }
+  if (!a.config.empty()) apply_plan_json(read_json_file(a.config), params, a.config);
+  for (const auto& s : a.sets) apply_plan_json(assignment_to_json(s), params, "--set " + s);
   params.seed = a.seed;
   params.threads = a.threads;
   const bool talk = !a.json && !a.quiet;

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/param_args.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/hand/hand_model.h"
@@ -27,36 +28,12 @@ struct TrainArgs {
   bool json = false;
 };
 
-nlohmann::json read_json_file(const std::string& path) {
-  try {
-    return nlohmann::json::parse(read_file(path));
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(path, std::string("malformed JSON: ") + e.what());
-  }
-}
-
 int run_train(const TrainArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   LearnParams params;
   params.variant = variant_preset(a.variant);
   if (!a.config.empty()) apply_json(read_json_file(a.config), params, a.config);
-  for (const auto& s : a.sets) {
-    nlohmann::json j = nlohmann::json::object();
-    const auto eq = s.find('=');
-    if (eq == std::string::npos) throw InputError("--set", "expected NAME=VALUE, got '" + s + "'");
-    nlohmann::json v;
-    try {
-      v = nlohmann::json::parse(s.substr(eq + 1));
-    } catch (const nlohmann::json::parse_error&) {
-      v = s.substr(eq + 1);
-    }
-    j[nlohmann::json::json_pointer("/" + [&] {
-      std::string p = s.substr(0, eq);
-      for (auto& c : p) if (c == '.') c = '/';
-      return p;
-    }())] = v;
-    apply_json(j, params, "--set " + s);
-  }
+  for (const auto& s : a.sets) apply_json(assignment_to_json(s), params, "--set " + s);
   params.threads = a.threads;
   params.seed = a.seed;
 
