@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "core/common/error.h"
 #include "hardware/teach/teach.h"
 
 namespace gengrasp::app {
@@ -11,32 +12,41 @@ namespace gengrasp::app {
 void register_teach_command(CLI::App& app) {
   struct Args {
     std::string spec, out;
-    bool no_trial = false, json = false;
+    bool no_trial = false, json = false, try_only = false, trace = false;
   };
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("teach", "Teach a demonstration in simulation: close to contact, capture the views");
   cmd->add_option("SPEC", a->spec, "Teaching spec (JSON, see assets/demos/)")->required();
-  cmd->add_option("-o,--output", a->out, "Demonstration folder to write")->required();
+  auto* out = cmd->add_option("-o,--output", a->out, "Demonstration folder to write");
+  cmd->add_flag("--try", a->try_only, "Only close the hand and try the grasp in simulation; write nothing");
   cmd->add_flag("--no-trial", a->no_trial, "Do not try the taught grasp in simulation");
   cmd->add_flag("--json", a->json, "Print the result as JSON");
-  cmd->callback([a] {
+  cmd->add_flag("--trace", a->trace, "With --json: include the trial's motion trace and the taught joint values");
+  cmd->callback([a, out] {
+    if (!a->try_only && out->count() == 0) throw InputError("teach", "--output is required (or --try)");
+    if (a->try_only && a->no_trial) throw InputError("teach", "--try and --no-trial exclude each other");
     hardware::TeachOptions o;
     o.run_trial = !a->no_trial;
+    o.record = !a->try_only;
     const hardware::TeachResult r = hardware::teach(a->spec, a->out, o);
     if (a->json) {
       nlohmann::json j = {{"demonstration", r.demo.folder + "/demonstration.json"},
                           {"views", r.demo.views.size()},
                           {"touching_links", r.touching_links},
-                          {"trial", r.trial_run ? nlohmann::json{{"lift_success", r.lift_success},
-                                                                 {"object_rise_m", r.object_rise_m}}
-                                                : nlohmann::json(nullptr)}};
+                          {"trial", r.trial_run ? sim::outcome_json(r.trial, a->trace) : nlohmann::json(nullptr)}};
+      if (a->trace && r.demo.trajectory.size() >= 2) j["grasp_joints"] = r.demo.trajectory.back().joints;
+      if (a->try_only) j.erase("demonstration");
       std::cout << j.dump(2) << "\n";
     } else {
       std::cout << "taught '" << r.demo.name << "': " << r.demo.views.size() << " views, " << r.touching_links
                 << " links touching at the grasp";
       if (r.trial_run) std::cout << "; trial: " << (r.lift_success ? "lifted" : "not lifted") << " (object rose "
                                  << r.object_rise_m * 100 << " cm)";
-      std::cout << "\nwrote " << r.demo.folder << "/demonstration.json\n";
+      if (r.trial_run)
+        std::cout << "; robust " << (r.trial.robust_success ? "yes" : "no") << ", touching after the hold: "
+                  << r.trial.links_in_contact.size() << " links";
+      if (a->try_only) std::cout << "\n(--try: nothing written)\n";
+      else std::cout << "\nwrote " << r.demo.folder << "/demonstration.json\n";
     }
     set_exit_code(0);
   });

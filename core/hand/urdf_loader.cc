@@ -260,6 +260,7 @@ void HandModelBuilder::add_joint(const urdf::Joint& uj, int parent, int child) {
     j.lower = -kInf;
     j.upper = kInf;
   }
+  m_.links_[child].parent_joint = static_cast<int>(m_.joints_.size());
   m_.joints_.push_back(j);
 }
 

@@ -9,25 +9,6 @@ namespace gengrasp {
 
 using nlohmann::json;
 
-json pose_to_json(const Pose& X) {
-  const auto a = pose_to_array(X);
-  return {{"p", {a[0], a[1], a[2]}}, {"q", {a[3], a[4], a[5], a[6]}}};
-}
-
-Pose pose_from_json(const json& j, const std::string& where) {
-  if (!j.is_object() || !j.contains("p") || !j.contains("q") || !j["p"].is_array() || j["p"].size() != 3 ||
-      !j["q"].is_array() || j["q"].size() != 4)
-    throw InputError(where, "expected {\"p\": [x, y, z], \"q\": [w, x, y, z]}");
-  double v[7];
-  for (int i = 0; i < 3; ++i) v[i] = j["p"][static_cast<size_t>(i)].is_number() ? j["p"][static_cast<size_t>(i)].get<double>() : NAN;
-  for (int i = 0; i < 4; ++i) v[3 + i] = j["q"][static_cast<size_t>(i)].is_number() ? j["q"][static_cast<size_t>(i)].get<double>() : NAN;
-  for (double x : v)
-    if (!std::isfinite(x)) throw InputError(where, "pose holds a value that is not a finite number");
-  const double n = std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5] + v[6] * v[6]);
-  if (std::abs(n - 1.0) > 1e-3) throw InputError(where, "quaternion is not unit (norm " + std::to_string(n) + ")");
-  return make_pose(v[0], v[1], v[2], v[3], v[4], v[5], v[6]);
-}
-
 namespace {
 
 std::vector<ParamField> plan_fields(PlanParams& p) {

@@ -23,6 +23,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "core/common/pose_json.h"
 #include "core/inference/planner.h"
 
 namespace gengrasp {
@@ -39,9 +40,5 @@ void apply_plan_json(const nlohmann::json& j, PlanParams& p, const std::string& 
 
 nlohmann::json grasps_to_json(const PlanResult& result, const GraspModel& model, const HandModel& hand,
                               const PlanParams& params, const PlanSources& sources);
-
-nlohmann::json pose_to_json(const Pose& X);
-// Throws InputError naming `where` when malformed.
-Pose pose_from_json(const nlohmann::json& j, const std::string& where);
 
 }  // namespace gengrasp

@@ -7,6 +7,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/pose_json.h"
 
 namespace gengrasp {
 namespace fs = std::filesystem;
@@ -35,32 +36,6 @@ std::string require_string(const Context& c, const json& j, const char* key,
   return v.get<std::string>();
 }
 
-Pose parse_pose_json(const Context& c, const json& j, const std::string& where) {
-  const json& p = require(c, j, "p", where);
-  const json& q = require(c, j, "q", where);
-  if (!p.is_array() || p.size() != 3) c.fail(where + ".p", "must be [x, y, z]");
-  if (!q.is_array() || q.size() != 4) c.fail(where + ".q", "must be [w, x, y, z]");
-  double v[7];
-  for (int i = 0; i < 3; ++i) {
-    if (!p[static_cast<size_t>(i)].is_number()) c.fail(where + ".p", "must hold numbers");
-    v[i] = p[static_cast<size_t>(i)].get<double>();
-  }
-  for (int i = 0; i < 4; ++i) {
-    if (!q[static_cast<size_t>(i)].is_number()) c.fail(where + ".q", "must hold numbers");
-    v[3 + i] = q[static_cast<size_t>(i)].get<double>();
-  }
-  for (double d : v)
-    if (!std::isfinite(d)) c.fail(where, "non-finite value");
-  const double n = std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5] + v[6] * v[6]);
-  if (std::abs(n - 1.0) > 1e-3) c.fail(where + ".q", "not a unit quaternion (norm " + std::to_string(n) + ")");
-  return make_pose(v[0], v[1], v[2], v[3], v[4], v[5], v[6]);
-}
-
-json pose_json(const Pose& X) {
-  const auto a = pose_to_array(X);
-  return {{"p", {a[0], a[1], a[2]}}, {"q", {a[3], a[4], a[5], a[6]}}};
-}
-
 std::string resolve(const std::string& folder, const std::string& path) {
   const fs::path p(path);
   return (p.is_absolute() ? p : fs::path(folder) / p).lexically_normal().string();
@@ -73,7 +48,7 @@ std::string relative_to(const std::string& folder, const std::string& path) {
 
 Waypoint parse_waypoint(const Context& c, const json& j, const std::string& where) {
   Waypoint w;
-  w.X_WH = parse_pose_json(c, require(c, j, "wrist", where), where + ".wrist");
+  w.X_WH = pose_from_json(require(c, j, "wrist", where), c.file + ": " + where + ".wrist");
   const json& joints = require(c, j, "joints", where);
   if (!joints.is_object()) c.fail(where + ".joints", "must be an object {NAME: value}");
   for (auto it = joints.begin(); it != joints.end(); ++it) {
@@ -115,7 +90,7 @@ Demonstration load_demonstration(const std::string& path_in) {
                             " changed since this demonstration was recorded (hash mismatch)");
   if (j.contains("object")) {
     d.object_name = j["object"].value("name", "");
-    if (j["object"].contains("pose")) d.X_WO = parse_pose_json(c, j["object"]["pose"], "object.pose");
+    if (j["object"].contains("pose")) d.X_WO = pose_from_json(j["object"]["pose"], c.file + ": object.pose");
   }
   const json& traj = require(c, j, "trajectory", "top level");
   if (!traj.is_array() || traj.empty()) c.fail("trajectory", "must be a non-empty array of waypoints");
@@ -131,7 +106,7 @@ Demonstration load_demonstration(const std::string& path_in) {
     DemonstrationView v;
     v.cloud_path = resolve(d.folder, require_string(c, views[i], "cloud", where));
     if (!fs::exists(v.cloud_path)) c.fail(where + ".cloud", "cloud file " + v.cloud_path + " not found");
-    if (views[i].contains("camera")) v.X_WC = parse_pose_json(c, views[i]["camera"], where + ".camera");
+    if (views[i].contains("camera")) v.X_WC = pose_from_json(views[i]["camera"], c.file + ": " + where + ".camera");
     d.views.push_back(v);
   }
   return d;
@@ -145,14 +120,14 @@ void save_demonstration(const Demonstration& d) {
   j["hand"] = {{"urdf", relative_to(d.folder, d.hand_urdf)}, {"hash", d.hand_hash}};
   if (!d.wrist_link.empty()) j["hand"]["wrist_link"] = d.wrist_link;
   j["object"] = {{"name", d.object_name}};
-  if (d.X_WO) j["object"]["pose"] = pose_json(*d.X_WO);
+  if (d.X_WO) j["object"]["pose"] = pose_to_json(*d.X_WO);
   j["trajectory"] = json::array();
-  for (const Waypoint& w : d.trajectory) j["trajectory"].push_back({{"wrist", pose_json(w.X_WH)}, {"joints", w.joints}});
+  for (const Waypoint& w : d.trajectory) j["trajectory"].push_back({{"wrist", pose_to_json(w.X_WH)}, {"joints", w.joints}});
   j["approach_index"] = d.approach_index;
   j["views"] = json::array();
   for (const DemonstrationView& v : d.views) {
     json jv = {{"cloud", relative_to(d.folder, v.cloud_path)}};
-    if (v.X_WC) jv["camera"] = pose_json(*v.X_WC);
+    if (v.X_WC) jv["camera"] = pose_to_json(*v.X_WC);
     j["views"].push_back(jv);
   }
   fs::create_directories(d.folder);

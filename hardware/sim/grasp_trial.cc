@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/common/error.h"
+#include "core/common/pose_json.h"
 #include "core/common/random.h"
 #include "hardware/sim/mujoco_handle.h"
 
@@ -261,13 +262,6 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
   return out;
 }
 
-namespace {
-nlohmann::json pose_json(const Pose& X) {
-  const auto a = pose_to_array(X);
-  return {{"p", {a[0], a[1], a[2]}}, {"q", {a[3], a[4], a[5], a[6]}}};
-}
-}  // namespace
-
 nlohmann::json outcome_json(const TrialOutcome& o, bool trace) {
   nlohmann::json j = {{"lift_success", o.lift_success},
           {"robust_success", o.robust_success},
@@ -279,15 +273,15 @@ nlohmann::json outcome_json(const TrialOutcome& o, bool trace) {
           {"push_displacement_m", o.push_displacement_m},
           {"push_rotation_deg", o.push_rotation_deg},
           {"hand_table_contact", o.hand_table_contact},
-          {"wrist_reached", pose_json(o.X_W_wrist_reached)},
+          {"wrist_reached", pose_to_json(o.X_W_wrist_reached)},
           {"wrist_error_m", o.wrist_error_m},
           {"simulated_time_s", o.simulated_time_s},
           {"warnings", o.warnings}};
   if (trace) {
     nlohmann::json t = nlohmann::json::array();
     for (const TrialSample& s : o.trace)
-      t.push_back({{"t", s.time}, {"phase", s.phase}, {"wrist", pose_json(s.X_W_wrist)},
-                   {"object", pose_json(s.X_WO)}, {"contacts", s.hand_object_contacts}});
+      t.push_back({{"t", s.time}, {"phase", s.phase}, {"wrist", pose_to_json(s.X_W_wrist)},
+                   {"object", pose_to_json(s.X_WO)}, {"contacts", s.hand_object_contacts}});
     j["trace"] = t;
   }
   return j;

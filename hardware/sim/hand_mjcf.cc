@@ -73,19 +73,12 @@ void add_inertial(const HandLink& L, const HandMjcfOptions& o, std::ostringstrea
        << "\" fullinertia=\"" << mjcf_numbers(full, 6) << "\"/>\n";
 }
 
-// The joint whose child is `link`, -1 for the wrist.
-int parent_joint(const HandModel& hand, int link) {
-  for (int j = 0; j < hand.num_joints(); ++j)
-    if (hand.joint(j).child_link == link) return j;
-  return -1;
-}
-
 // The subtree of `link` (its body, joint, geoms and children), recursively.
 void add_link(const HandModel& hand, int link, const HandMjcfOptions& o, const Pose& X_parent_link,
               std::ostringstream& body, std::ostringstream& asset, std::vector<std::string>& notes) {
   body << "<body name=\"" << hand_body_name(hand, link) << "\" " << pose_attributes(X_parent_link) << ">\n";
   const HandLink& L = hand.link(link);
-  const int pj = parent_joint(hand, link);
+  const int pj = L.parent_joint;
   if (pj >= 0) {
     const HandJoint& j = hand.joint(pj);
     if (j.moves()) {
@@ -107,7 +100,7 @@ void add_link(const HandModel& hand, int link, const HandMjcfOptions& o, const P
   }
   add_inertial(L, o, body, notes);
   add_geoms(hand, link, o, body, asset);
-  for (int c : L.children) add_link(hand, c, o, hand.joint(parent_joint(hand, c)).X_PJ, body, asset, notes);
+  for (int c : L.children) add_link(hand, c, o, hand.joint(hand.link(c).parent_joint).X_PJ, body, asset, notes);
   body << "</body>\n";
 }
 

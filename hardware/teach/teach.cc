@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "core/cloud/cloud_io.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/pose_json.h"
 #include "core/common/random.h"
 #include "core/hand/hand_model.h"
 #include "core/learning/close_to_contact.h"
@@ -22,19 +24,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-Pose pose_of(const json& j, const std::string& file, const std::string& key) {
-  try {
-    const auto& p = j.at("p");
-    const auto& q = j.at("q");
-    const Pose X = make_pose(p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>(), q.at(0).get<double>(),
-                             q.at(1).get<double>(), q.at(2).get<double>(), q.at(3).get<double>());
-    if (!X.matrix().allFinite()) throw InputError(file, key + ": non-finite pose");
-    return X;
-  } catch (const json::exception&) {
-    throw InputError(file, key + ": expected {\"p\": [x, y, z], \"q\": [w, x, y, z]}");
-  }
-}
 
 std::map<std::string, double> joints_of(const json& j, const std::string& file, const std::string& key) {
   std::map<std::string, double> out;
@@ -88,7 +77,7 @@ TeachResult teach(const std::string& spec_path, const std::string& out_dir, cons
   const std::string urdf = path_of("hand");
   const HandModel hand = load_hand(urdf);
   if (!spec.contains("wrist_in_object")) throw InputError(spec_path, "missing \"wrist_in_object\"");
-  const Pose X_OH = pose_of(spec["wrist_in_object"], spec_path, "wrist_in_object");
+  const Pose X_OH = pose_from_json(spec.at("wrist_in_object"), spec_path + ": wrist_in_object");
   const auto preshape = joints_of(spec.value("preshape", json::object()), spec_path, "preshape");
   const auto closed = joints_of(spec.value("closed", json::object()), spec_path, "closed");
   Eigen::Vector3d axis(-1, 0, 0);
@@ -103,6 +92,10 @@ TeachResult teach(const std::string& spec_path, const std::string& out_dir, cons
   const int views = spec.value("views", 7);
   const double distance = spec.value("view_distance", 0.7);
   if (views < 1 || views > 32) throw InputError(spec_path, "views: expected 1 to 32");
+  const double squeeze = spec.value("squeeze", 0.3);
+  const double crop = spec.value("crop_radius", 0.3);
+  if (!(crop > 0.0)) throw InputError(spec_path, "crop_radius: expected a positive distance [m]");
+  if (!(squeeze >= 0.0 && squeeze <= 3.0)) throw InputError(spec_path, "squeeze: expected 0 to 3");
 
   // The object as the camera and the hand find it: settled on the table.
   sim::Scene scene = scene_in;
@@ -126,8 +119,10 @@ TeachResult teach(const std::string& spec_path, const std::string& out_dir, cons
   result.touching_links = static_cast<int>(contact.touching_links.size());
   Demonstration& d = result.demo;
   d.name = spec.value("name", fs::path(spec_path).stem().string());
-  d.folder = fs::absolute(out_dir).lexically_normal().string();
-  fs::create_directories(d.folder);
+  if (options.record) {
+    d.folder = fs::absolute(out_dir).lexically_normal().string();
+    fs::create_directories(d.folder);
+  }
   d.hand_urdf = fs::absolute(urdf).lexically_normal().string();
   d.hand_hash = file_hash(urdf);
   d.object_name = object.name;
@@ -153,13 +148,19 @@ TeachResult teach(const std::string& spec_path, const std::string& out_dir, cons
     cam.look_at = centre;
     scene.cameras.push_back(cam);
   }
-  for (int k = 0; k < views; ++k) {
-    const Capture cap = capture_view(scene, object, settled, k);
+  for (int k = 0; k < views && options.record; ++k) {
+    Capture cap = capture_view(scene, object, settled, k);
+    // Keep the object's neighbourhood (organised, far points NaN) and compress: small files to bundle.
+    const Eigen::Vector3f c = centre.cast<float>();
+    for (Eigen::Vector3f& p : cap.cloud.points)
+      if (is_finite_point(p) && (p - c).norm() > crop) p.setConstant(std::numeric_limits<float>::quiet_NaN());
     const std::string file = (fs::path(d.folder) / ("view" + std::to_string(k) + ".pcd")).string();
-    save_pcd(file, cap.cloud);
+    PcdWriteOptions compressed;
+    compressed.encoding = PcdEncoding::kBinaryCompressed;
+    save_pcd(file, cap.cloud, compressed);
     d.views.push_back({file, cap.cloud.X_WC});
   }
-  save_demonstration(d);
+  if (options.record) save_demonstration(d);
 
   if (options.run_trial) {
     sim::Grasp g;
@@ -167,8 +168,9 @@ TeachResult teach(const std::string& spec_path, const std::string& out_dir, cons
     g.wrist_path = {w_t.X_WH, w_g.X_WH};
     g.pregrasp = q_open;
     g.grasp = contact.q;
-    g.squeeze = sim::extrapolate_squeeze(hand, q_open, contact.q, 0.3);
+    g.squeeze = sim::extrapolate_squeeze(hand, q_open, contact.q, squeeze);
     const sim::TrialOutcome out = sim::run_trial(scene, object, settled, hand, g, scene.seed);
+    result.trial = out;
     result.trial_run = true;
     result.lift_success = out.lift_success;
     result.object_rise_m = out.object_rise_m;

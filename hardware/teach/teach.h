@@ -13,7 +13,9 @@
 //     "closed": {"JOINT": rad, ...},      // where closing heads (unnamed: their pre-shape)
 //     "approach_axis": [-1, 0, 0],        // hand-frame direction the wrist backs off along
 //     "approach_distance": 0.10,          // m
-//     "views": 7, "view_distance": 0.7    // cameras on a ring around the object
+//     "views": 7, "view_distance": 0.7,   // cameras on a ring around the object
+//     "squeeze": 0.3,                     // squeeze = grasp + squeeze (grasp - preshape)
+//     "crop_radius": 0.3                  // m: view points farther from the object are dropped
 //   }
 #pragma once
 
@@ -21,11 +23,13 @@
 #include <string>
 
 #include "core/learning/demonstration.h"
+#include "hardware/sim/grasp_trial.h"
 
 namespace gengrasp::hardware {
 
 struct TeachOptions {
   bool run_trial = true;  // try the taught grasp in simulation and record the outcome
+  bool record = true;     // capture the views and write the demonstration (false: only try it)
 };
 
 struct TeachResult {
@@ -34,6 +38,7 @@ struct TeachResult {
   bool trial_run = false;
   bool lift_success = false;
   double object_rise_m = 0.0;
+  sim::TrialOutcome trial;  // the whole outcome when trial_run
 };
 
 // Teaches the spec into `out_dir` (created; demonstration.json and view*.pcd).

@@ -7,6 +7,9 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/pose.h"
+#include "core/common/pose_json.h"
+
+#include <nlohmann/json.hpp>
 #include "core/common/random.h"
 
 using namespace gengrasp;
@@ -80,4 +83,25 @@ TEST(AtomicFile, WriteReadHash) {
   std::remove(path.c_str());
   EXPECT_THROW(read_file("/nonexistent/file"), InputError);
   EXPECT_THROW(write_file_atomic("/nonexistent/dir/file", "x"), InputError);
+}
+
+TEST(PoseJson, RoundTripAndMessages) {
+  using nlohmann::json;
+  const Pose X = make_pose(0.1, -0.2, 0.3, 0.5, 0.5, -0.5, 0.5);
+  const Pose Y = pose_from_json(pose_to_json(X), "t");
+  EXPECT_TRUE(X.isApprox(Y, 1e-12));
+  auto message = [](const json& j) {
+    try {
+      pose_from_json(j, "f.json: wrist");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(json::parse(R"({"q": [1, 0, 0, 0]})")), "f.json: wrist: missing \"p\" (expected [x, y, z])");
+  EXPECT_EQ(message(json::parse(R"({"p": [0, 0], "q": [1, 0, 0, 0]})")), "f.json: wrist.p: must be [x, y, z]");
+  EXPECT_EQ(message(json::parse(R"({"p": [0, 0, "a"], "q": [1, 0, 0, 0]})")), "f.json: wrist.p: must hold numbers");
+  EXPECT_NE(message(json::parse(R"({"p": [0, 0, 0], "q": [2, 0, 0, 0]})")).find("not a unit quaternion"),
+            std::string::npos);
+  EXPECT_NE(message(json::parse("[1, 2]")).find("expected {"), std::string::npos);
 }

@@ -417,3 +417,17 @@ TEST(BadUrdf, CorruptedFilesNeverCrash) {
     }
   }
 }
+
+// Every link but the wrist names the joint that leads to it, and that joint names it back.
+TEST(HandTree, ParentJointOfEveryLinkIsConsistent) {
+  for (const std::string& path : {test::allegro_path(), test::bundled_hand_path()}) {
+    const HandModel m = load_hand(path);
+    EXPECT_EQ(m.link(0).parent_joint, -1) << path;
+    for (int l = 1; l < m.num_links(); ++l) {
+      const int j = m.link(l).parent_joint;
+      ASSERT_GE(j, 0) << path << " link " << m.link(l).name;
+      EXPECT_EQ(m.joint(j).child_link, l) << path;
+      EXPECT_EQ(m.joint(j).parent_link, m.link(l).parent) << path;
+    }
+  }
+}

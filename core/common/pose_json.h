@@ -1,0 +1,20 @@
+// Poses in JSON files: {"p": [x, y, z], "q": [w, x, y, z]}, the one form every file of the
+// project uses (demonstrations, GRASPS.json, teaching specs, trial records, approvals).
+#pragma once
+
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+
+#include "core/common/pose.h"
+
+namespace gengrasp {
+
+// {"p": [x, y, z], "q": [w, x, y, z]} with w >= 0.
+nlohmann::json pose_to_json(const Pose& X);
+
+// Parses {"p": [x, y, z], "q": [w, x, y, z]}. `where` prefixes every message and should name
+// the file and the field, e.g. "demo.json: trajectory[2].wrist". Throws InputError when a
+// member is missing, not a number, not finite, or the quaternion is not unit (within 1e-3).
+Pose pose_from_json(const nlohmann::json& j, const std::string& where);
+
+}  // namespace gengrasp
