@@ -43,6 +43,7 @@ struct DemoArgs {
   int steps = 200;                  // the demo's K (the paper's 500)
   int threads = 0;
   std::uint64_t seed = 1;
+  bool teach = false;               // teach the bundled specs afresh instead of loading assets/demos/NAME/
 };
 
 double since(std::chrono::steady_clock::time_point t) {
@@ -82,25 +83,37 @@ int run_demo(const DemoArgs& a) {
   nlohmann::json report;
   std::cout << "gengrasp demo: the whole pipeline on the bundled defaults (outputs in " << a.out << ")\n";
 
-  // 1. Teach the bundled demonstrations in simulation.
+  // 1. The bundled demonstrations (assets/demos/NAME/, taught from assets/demos/NAME.json), or
+  //    taught afresh in simulation with --teach.
   std::vector<std::string> specs;
   for (const auto& e : fs::directory_iterator(fs::path(assets) / "demos"))
     if (e.path().extension() == ".json") specs.push_back(e.path().string());
   std::sort(specs.begin(), specs.end());
   if (specs.empty()) throw InputError(assets + "/demos", "holds no teaching spec");
-  const fs::path demos_dir = fs::path(a.out) / "demos";
-  fs::remove_all(demos_dir);
-  std::cout << "1. teaching " << specs.size() << " demonstrations in simulation\n";
-  for (const auto& s : specs) {
-    const hardware::TeachResult r = hardware::teach(s, (demos_dir / fs::path(s).stem()).string());
-    std::cout << "   " << r.demo.name << ": " << r.demo.views.size() << " views, " << r.touching_links
-              << " links touching; trial " << (r.lift_success ? "lifted" : "did not lift") << "\n";
-    report["demonstrations"].push_back({{"name", r.demo.name}, {"touching_links", r.touching_links},
-                                        {"lift_success", r.lift_success}});
+  fs::path demos_dir = fs::path(assets) / "demos";
+  if (a.teach) {
+    demos_dir = fs::path(a.out) / "demos";
+    fs::remove_all(demos_dir);
+    std::cout << "1. teaching " << specs.size() << " demonstrations in simulation\n";
+    for (const auto& s : specs) {
+      const hardware::TeachResult r = hardware::teach(s, (demos_dir / fs::path(s).stem()).string());
+      std::cout << "   " << r.demo.name << ": " << r.demo.views.size() << " views, " << r.touching_links
+                << " links touching; trial " << (r.lift_success ? "lifted" : "did not lift") << "\n";
+      report["demonstrations"].push_back({{"name", r.demo.name}, {"touching_links", r.touching_links},
+                                          {"lift_success", r.lift_success}});
+    }
+  } else {
+    std::cout << "1. the " << specs.size() << " bundled demonstrations in " << demos_dir.string()
+              << " (--teach teaches them afresh)\n";
   }
 
   // 2. Train A4.
   const std::vector<Demonstration> demos = load_demonstrations(demos_dir.string());
+  if (!a.teach)
+    for (const Demonstration& d : demos) {
+      std::cout << "   " << d.name << ": " << d.views.size() << " views of the " << d.object_name << "\n";
+      report["demonstrations"].push_back({{"name", d.name}, {"folder", d.folder}, {"views", d.views.size()}});
+    }
   HandLoadOptions ho;
   ho.load_visual_meshes = false;
   const HandModel hand = load_hand(demos.front().hand_urdf, ho);
@@ -190,6 +203,7 @@ void register_demo_command(CLI::App& app) {
   cmd->add_option("--steps", a->steps, "Annealing steps K for the demo")->capture_default_str();
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str();
   cmd->add_option("--seed", a->seed, "Random seed")->capture_default_str();
+  cmd->add_flag("--teach", a->teach, "Teach the bundled demonstrations afresh in simulation (into OUT/demos)");
   cmd->callback([a] { set_exit_code(run_demo(*a)); });
 }
 

@@ -14,6 +14,7 @@ void register_render_commands(CLI::App& app);
 void register_learning_commands(CLI::App& app);
 void register_plan_command(CLI::App& app);
 void register_teach_command(CLI::App& app);
+void register_evaluate_command(CLI::App& app);
 
 void set_exit_code(int code);
 int exit_code();

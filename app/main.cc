@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   gengrasp::app::register_learning_commands(app);
   gengrasp::app::register_plan_command(app);
   gengrasp::app::register_teach_command(app);
+  gengrasp::app::register_evaluate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -59,20 +59,55 @@ std::vector<Eigen::Vector3d> sample_mesh(const sim::TriMesh& mesh, const Pose& X
   return out;
 }
 
-}  // namespace
 
-TeachResult teach(const std::string& spec_path, const std::string& out_dir, const TeachOptions& options) {
-  json spec;
+json read_spec(const std::string& spec_path) {
   try {
-    spec = json::parse(read_file(spec_path));
+    json spec = json::parse(read_file(spec_path));
+    if (!spec.is_object()) throw InputError(spec_path, "a teaching spec must be a JSON object");
+    return spec;
   } catch (const json::parse_error& e) {
     throw InputError(spec_path, std::string("malformed JSON: ") + e.what());
   }
+}
+
+// The spec's `key`, a path relative to the spec's folder, made absolute.
+std::string spec_path_of(const json& spec, const std::string& spec_path, const char* key) {
+  if (!spec.contains(key) || !spec[key].is_string()) throw InputError(spec_path, std::string("missing \"") + key + "\"");
   const fs::path base = fs::absolute(spec_path).parent_path();
-  const auto path_of = [&](const char* key) {
-    if (!spec.contains(key) || !spec[key].is_string()) throw InputError(spec_path, std::string("missing \"") + key + "\"");
-    return (base / spec[key].get<std::string>()).lexically_normal().string();
-  };
+  return (base / spec[key].get<std::string>()).lexically_normal().string();
+}
+
+double spec_squeeze(const json& spec, const std::string& spec_path) {
+  const json& v = spec.contains("squeeze") ? spec["squeeze"] : json(0.3);
+  if (!v.is_number() || !(v.get<double>() >= 0.0 && v.get<double>() <= 3.0))
+    throw InputError(spec_path, "squeeze: expected a number from 0 to 3");
+  return v.get<double>();
+}
+
+}  // namespace
+
+sim::TrialOutcome replay_demonstration(const std::string& spec_path, const std::string& demo_dir) {
+  const json spec = read_spec(spec_path);
+  const sim::Scene scene = sim::load_scene(spec_path_of(spec, spec_path, "scene"));
+  const double squeeze = spec_squeeze(spec, spec_path);
+  const Demonstration demo = load_demonstration(demo_dir);
+  const HandModel hand = load_hand(demo.hand_urdf);
+  const sim::ObjectModel object = sim::build_object(scene.object);
+  const sim::SettledObject settled = sim::settle_object(scene, object);
+  sim::Grasp g;
+  g.where = demo.folder;
+  const std::string where = demo.folder + "/demonstration.json: trajectory";
+  for (size_t i = static_cast<size_t>(demo.approach_index); i < demo.trajectory.size(); ++i)
+    g.wrist_path.push_back(demo.trajectory[i].X_WH);
+  g.pregrasp = clamp_to_limits(hand, joint_vector(hand, demo.trajectory[static_cast<size_t>(demo.approach_index)].joints, where));
+  g.grasp = clamp_to_limits(hand, joint_vector(hand, demo.trajectory.back().joints, where));
+  g.squeeze = sim::extrapolate_squeeze(hand, g.pregrasp, g.grasp, squeeze);
+  return sim::run_trial(scene, object, settled, hand, g, scene.seed);
+}
+
+TeachResult teach(const std::string& spec_path, const std::string& out_dir, const TeachOptions& options) {
+  const json spec = read_spec(spec_path);
+  const auto path_of = [&](const char* key) { return spec_path_of(spec, spec_path, key); };
   const sim::Scene scene_in = sim::load_scene(path_of("scene"));
   const std::string urdf = path_of("hand");
   const HandModel hand = load_hand(urdf);
@@ -92,10 +127,9 @@ TeachResult teach(const std::string& spec_path, const std::string& out_dir, cons
   const int views = spec.value("views", 7);
   const double distance = spec.value("view_distance", 0.7);
   if (views < 1 || views > 32) throw InputError(spec_path, "views: expected 1 to 32");
-  const double squeeze = spec.value("squeeze", 0.3);
+  const double squeeze = spec_squeeze(spec, spec_path);
   const double crop = spec.value("crop_radius", 0.3);
   if (!(crop > 0.0)) throw InputError(spec_path, "crop_radius: expected a positive distance [m]");
-  if (!(squeeze >= 0.0 && squeeze <= 3.0)) throw InputError(spec_path, "squeeze: expected 0 to 3");
 
   // The object as the camera and the hand find it: settled on the table.
   sim::Scene scene = scene_in;

@@ -45,4 +45,9 @@ struct TeachResult {
 // Throws InputError naming the spec file and the key for bad input.
 TeachResult teach(const std::string& spec_path, const std::string& out_dir, const TeachOptions& options = {});
 
+// Replays the demonstration in `demo_dir`, taught from `spec_path`, in simulation: the spec's
+// scene and squeeze, the demonstration's recorded approach and grasp (not re-closed). This is how
+// a bundled demonstration is checked to still lift its object.
+sim::TrialOutcome replay_demonstration(const std::string& spec_path, const std::string& demo_dir);
+
 }  // namespace gengrasp::hardware

@@ -1,0 +1,154 @@
+// `gengrasp evaluate`: success rates in simulation. For each test scene: settle the object, see it
+// once with the simulated depth camera, plan with the model, try the best grasp(s) in the MuJoCo
+// trial (simulation.md), and tabulate lift and robust success. This is the experiment behind the
+// README's results table; it tries grasps directly in simulation (like `sim trial`), so it is for
+// experiments, never for a real hand (that goes through `approve` and `execute`).
+#include <chrono>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "app/param_args.h"
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "core/hand/hand_model.h"
+#include "core/inference/grasp_io.h"
+#include "core/inference/planner.h"
+#include "core/learning/model_io.h"
+#include "hardware/camera/sim_capture.h"
+#include "hardware/sim/grasp.h"
+#include "hardware/sim/grasp_trial.h"
+#include "hardware/sim/object_model.h"
+#include "hardware/sim/scene.h"
+#include "hardware/sim/settle.h"
+
+namespace gengrasp::app {
+namespace fs = std::filesystem;
+namespace {
+
+struct EvaluateArgs {
+  std::string model, config, output;
+  std::vector<std::string> scenes, sets;
+  int tries = 1;  // candidates tried per scene, best first; success at rank 1 is the headline
+  int camera = 0;
+  std::uint64_t seed = 1;
+  int threads = 0;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// The trial's grasp from a ranked candidate: pre-grasp and grasp waypoints, then the squeeze.
+sim::Grasp grasp_of(const RankedGrasp& g, const std::string& where) {
+  sim::Grasp s;
+  s.where = where;
+  for (const TrajectoryPoint& t : g.trajectory)
+    if (t.label != "squeeze") s.wrist_path.push_back(t.X_WH);
+  s.pregrasp = g.trajectory.front().q;
+  s.grasp = g.q;
+  s.squeeze = g.trajectory.back().q;
+  return s;
+}
+
+nlohmann::json evaluate_scene(const std::string& scene_path, const GraspModel& model, const HandModel& hand,
+                              const PlanParams& params, const EvaluateArgs& a) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const sim::Scene scene = sim::load_scene(scene_path);
+  if (a.camera < 0 || a.camera >= static_cast<int>(scene.cameras.size()))
+    throw InputError(scene_path, "has no camera " + std::to_string(a.camera));
+  const sim::ObjectModel object = sim::build_object(scene.object);
+  const sim::SettledObject settled = sim::settle_object(scene, object);
+  const hardware::Capture cap = hardware::capture_view(scene, object, settled, a.camera);
+  const PlanResult plan = plan_grasps(model, hand, cap.cloud, params);
+  nlohmann::json row = {{"scene", scene_path}, {"object", object.name}, {"candidates", plan.candidates.size()},
+                        {"plan_s", plan.timing.total}};
+  row["lift_success"] = false;
+  row["robust_success"] = false;
+  row["first_lift_rank"] = nullptr;
+  for (int k = 0; k < std::min<int>(a.tries, static_cast<int>(plan.candidates.size())); ++k) {
+    const RankedGrasp& g = plan.candidates[static_cast<size_t>(k)];
+    const sim::TrialOutcome out =
+        sim::run_trial(scene, object, settled, hand, grasp_of(g, scene_path + " rank " + std::to_string(k + 1)), scene.seed);
+    nlohmann::json t = sim::outcome_json(out);
+    t["rank"] = k + 1;
+    t["log_likelihood"] = g.log_likelihood;
+    if (g.grasp_view >= 0 && g.grasp_view < static_cast<int>(model.grasp_views.size())) {
+      const GraspView& gv = model.grasp_views[static_cast<size_t>(g.grasp_view)];
+      t["grasp_view"] = {{"grasp", gv.grasp}, {"view", gv.view}};
+      if (gv.grasp >= 0 && gv.grasp < static_cast<int>(model.demonstrations.size()))
+        t["demonstration"] = model.demonstrations[static_cast<size_t>(gv.grasp)].name;
+    }
+    row["trials"].push_back(t);
+    if (k == 0) {
+      row["lift_success"] = out.lift_success;
+      row["robust_success"] = out.robust_success;
+      row["object_rise_m"] = out.object_rise_m;
+    }
+    if (out.lift_success && row["first_lift_rank"].is_null()) row["first_lift_rank"] = k + 1;
+  }
+  row["total_s"] = seconds_since(t0);
+  return row;
+}
+
+int run_evaluate(const EvaluateArgs& a) {
+  PlanParams params;
+  if (!a.config.empty()) apply_plan_json(read_json_file(a.config), params, a.config);
+  for (const auto& s : a.sets) apply_plan_json(assignment_to_json(s), params, "--set " + s);
+  params.seed = a.seed;
+  params.threads = a.threads;
+  const GraspModel model = load_grasp_model(a.model);
+  if (!fs::exists(model.hand_urdf)) throw InputError(a.model, "names hand " + model.hand_urdf + ", which is not there");
+  const HandModel hand = load_hand(model.hand_urdf);
+
+  nlohmann::json report = {{"model", fs::absolute(a.model).string()}, {"variant", describe(model.variant)},
+                           {"seed", a.seed}, {"tries", a.tries}, {"params", plan_params_json(params)}};
+  int lifted = 0, robust = 0, lifted_any = 0;
+  std::cout << std::left << std::setw(28) << "scene" << std::setw(18) << "object" << std::setw(8) << "lift"
+            << std::setw(8) << "robust" << std::setw(12) << "rise [cm]" << "first lift (rank)\n";
+  for (const std::string& s : a.scenes) {
+    const nlohmann::json row = evaluate_scene(s, model, hand, params, a);
+    lifted += row["lift_success"].get<bool>();
+    robust += row["robust_success"].get<bool>();
+    lifted_any += !row["first_lift_rank"].is_null();
+    std::cout << std::left << std::setw(28) << fs::path(s).stem().string() << std::setw(18)
+              << row["object"].get<std::string>() << std::setw(8) << (row["lift_success"].get<bool>() ? "yes" : "no")
+              << std::setw(8) << (row["robust_success"].get<bool>() ? "yes" : "no") << std::setw(12) << std::fixed
+              << std::setprecision(1) << 100.0 * row.value("object_rise_m", 0.0)
+              << (row["first_lift_rank"].is_null() ? std::string("-") : std::to_string(row["first_lift_rank"].get<int>()))
+              << "\n"
+              << std::defaultfloat;
+    report["scenes"].push_back(row);
+  }
+  const int n = static_cast<int>(a.scenes.size());
+  report["summary"] = {{"scenes", n}, {"lifted", lifted}, {"robust", robust}, {"lifted_within_tries", lifted_any}};
+  std::cout << "best grasp lifted " << lifted << " of " << n << " (robust " << robust << "); some grasp of the best "
+            << a.tries << " lifted " << lifted_any << " of " << n << "\n";
+  if (!a.output.empty()) {
+    write_file_atomic(a.output, report.dump(2) + "\n");
+    std::cout << "report -> " << a.output << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_evaluate_command(CLI::App& app) {
+  auto a = std::make_shared<EvaluateArgs>();
+  auto* cmd = app.add_subcommand("evaluate", "Plan on test scenes seen once and try the grasps in simulation: success rates");
+  cmd->add_option("--model", a->model, "Grasp model (from `gengrasp train`)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("SCENE", a->scenes, "Test scenes (JSON, see assets/scenes/)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--tries", a->tries, "Candidates tried per scene, best first")->capture_default_str()->check(CLI::Range(1, 100));
+  cmd->add_option("--camera", a->camera, "The scene's camera that sees the object")->capture_default_str();
+  cmd->add_option("--config", a->config, "Planner parameters (JSON, as GRASPS.json's params)");
+  cmd->add_option("--set", a->sets, "Override a planner parameter, e.g. --set initial_grasps=5000");
+  cmd->add_option("--seed", a->seed, "Random seed")->capture_default_str();
+  cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str();
+  cmd->add_option("-o,--output", a->output, "Write the report (JSON)");
+  cmd->callback([a] { set_exit_code(run_evaluate(*a)); });
+}
+
+}  // namespace gengrasp::app

@@ -1,0 +1,103 @@
+// Teaching in simulation and the bundled demonstrations (issue 7).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "core/learning/demonstration.h"
+#include "hardware/teach/teach.h"
+#include "sim_test_util.h"
+
+using namespace gengrasp;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kBundled[] = {"handle", "pinch", "pinch-support", "power-box", "power-tube"};
+
+std::string demos_dir() { return sim::test::source_dir() + "/assets/demos"; }
+
+// The bundled spec with its relative paths made absolute, written into `dir`, with `edit` applied.
+std::string edited_spec(const std::string& dir, const std::string& name, const std::function<void(nlohmann::json&)>& edit) {
+  nlohmann::json spec = nlohmann::json::parse(read_file(demos_dir() + "/" + name + ".json"));
+  for (const char* key : {"scene", "hand"})
+    spec[key] = (fs::path(demos_dir()) / spec[key].get<std::string>()).lexically_normal().string();
+  edit(spec);
+  const std::string path = dir + "/" + name + ".json";
+  sim::test::write_text(path, spec.dump(2));
+  return path;
+}
+
+std::string teach_error(const std::string& spec) {
+  try {
+    hardware::TeachOptions o;
+    o.record = false;
+    o.run_trial = false;
+    hardware::teach(spec, "", o);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+// Every bundled demonstration, replayed as recorded (approach, grasp, the spec's squeeze), lifts its
+// object and survives the pushes.
+TEST(BundledDemonstrations, EachLiftsItsObjectWhenReplayed) {
+  for (const char* name : kBundled) {
+    const std::string folder = demos_dir() + "/" + name;
+    const Demonstration d = load_demonstration(folder);
+    EXPECT_EQ(d.views.size(), 7u) << name;
+    EXPECT_EQ(d.trajectory.size(), 2u) << name;
+    const sim::TrialOutcome out = hardware::replay_demonstration(demos_dir() + "/" + name + ".json", folder);
+    EXPECT_TRUE(out.lift_success) << name << " rose " << out.object_rise_m;
+    EXPECT_TRUE(out.robust_success) << name;
+    EXPECT_FALSE(out.hand_table_contact) << name;
+    EXPECT_GE(out.links_in_contact.size(), 2u) << name;
+  }
+}
+
+// --try closes and tries the grasp but writes nothing; a real teach writes a loadable demonstration
+// whose views are cropped around the object and compressed.
+TEST(Teach, TryWritesNothingAndTeachWritesADemonstration) {
+  const std::string dir = sim::test::temp_dir("teach_try");
+  const std::string spec = edited_spec(dir, "pinch", [](nlohmann::json& s) { s["views"] = 2; });
+  hardware::TeachOptions try_only;
+  try_only.record = false;
+  const hardware::TeachResult t = hardware::teach(spec, dir + "/never", try_only);
+  EXPECT_TRUE(t.trial_run);
+  EXPECT_TRUE(t.lift_success);
+  EXPECT_FALSE(fs::exists(dir + "/never"));
+
+  hardware::TeachOptions no_trial;
+  no_trial.run_trial = false;
+  const hardware::TeachResult r = hardware::teach(spec, dir + "/demo", no_trial);
+  EXPECT_FALSE(r.trial_run);
+  const Demonstration d = load_demonstration(dir + "/demo");
+  ASSERT_EQ(d.views.size(), 2u);
+  EXPECT_EQ(d.name, "pinch");
+  EXPECT_EQ(d.object_name, "peg");
+  EXPECT_LT(fs::file_size(d.views[0].cloud_path), 600000u);  // cropped and compressed, not 3.7 MB
+  EXPECT_GE(r.touching_links, 2);
+}
+
+TEST(Teach, BadSpecsAreNamed) {
+  const std::string dir = sim::test::temp_dir("teach_bad");
+  EXPECT_NE(teach_error(edited_spec(dir, "pinch", [](nlohmann::json& s) { s.erase("wrist_in_object"); }))
+                .find("missing \"wrist_in_object\""),
+            std::string::npos);
+  EXPECT_NE(teach_error(edited_spec(dir, "pinch", [](nlohmann::json& s) { s["squeeze"] = -1; })).find("squeeze"),
+            std::string::npos);
+  EXPECT_NE(teach_error(edited_spec(dir, "pinch", [](nlohmann::json& s) { s["closed"]["wrist_roll"] = 1.0; }))
+                .find("'wrist_roll' is not an actuated joint"),
+            std::string::npos);
+  EXPECT_NE(teach_error(edited_spec(dir, "pinch", [](nlohmann::json& s) { s["wrist_in_object"]["q"] = {2, 0, 0, 0}; }))
+                .find("not a unit quaternion"),
+            std::string::npos);
+  sim::test::write_text(dir + "/broken.json", "{ not json");
+  EXPECT_NE(teach_error(dir + "/broken.json").find("malformed JSON"), std::string::npos);
+}
