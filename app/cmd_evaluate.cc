@@ -17,6 +17,9 @@
 #include "core/hand/hand_model.h"
 #include "core/inference/grasp_io.h"
 #include "core/inference/planner.h"
+#include "core/inference/self_training.h"
+#include "core/cloud/cloud_io.h"
+#include "core/learning/demonstration.h"
 #include "core/learning/model_io.h"
 #include "hardware/camera/sim_capture.h"
 #include "hardware/sim/grasp.h"
@@ -30,7 +33,7 @@ namespace fs = std::filesystem;
 namespace {
 
 struct EvaluateArgs {
-  std::string model, config, output;
+  std::string model, config, output, learn;
   std::vector<std::string> scenes, sets;
   int tries = 1;  // candidates tried per scene, best first; success at rank 1 is the headline
   int camera = 0;
@@ -52,6 +55,23 @@ sim::Grasp grasp_of(const RankedGrasp& g, const std::string& where) {
   s.grasp = g.q;
   s.squeeze = g.trajectory.back().q;
   return s;
+}
+
+// Autonomous training (Sec. 7, Exp. 3): the lifting grasp and its single view as a demonstration.
+std::string save_self_demonstration(const std::string& dir, const std::string& scene_path, const std::string& object,
+                                    const hardware::Capture& cap, const RankedGrasp& g, const HandModel& hand) {
+  SelfDemonstrationSource src;
+  src.name = "self-" + fs::path(scene_path).stem().string();
+  src.folder = fs::absolute(fs::path(dir) / src.name).lexically_normal().string();
+  src.view_path = src.folder + "/view0.pcd";
+  src.X_WC = cap.cloud.X_WC;
+  src.object_name = object;
+  fs::create_directories(src.folder);
+  PcdWriteOptions compressed;
+  compressed.encoding = PcdEncoding::kBinaryCompressed;
+  save_pcd(src.view_path, cap.cloud, compressed);
+  save_demonstration(demonstration_from_grasp(g, hand, src));
+  return src.folder;
 }
 
 nlohmann::json evaluate_scene(const std::string& scene_path, const GraspModel& model, const HandModel& hand,
@@ -88,7 +108,10 @@ nlohmann::json evaluate_scene(const std::string& scene_path, const GraspModel& m
       row["robust_success"] = out.robust_success;
       row["object_rise_m"] = out.object_rise_m;
     }
-    if (out.lift_success && row["first_lift_rank"].is_null()) row["first_lift_rank"] = k + 1;
+    if (out.lift_success && row["first_lift_rank"].is_null()) {
+      row["first_lift_rank"] = k + 1;
+      if (!a.learn.empty()) row["self_demonstration"] = save_self_demonstration(a.learn, scene_path, object.name, cap, g, hand);
+    }
   }
   row["total_s"] = seconds_since(t0);
   return row;
@@ -148,6 +171,9 @@ void register_evaluate_command(CLI::App& app) {
   cmd->add_option("--seed", a->seed, "Random seed")->capture_default_str();
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str();
   cmd->add_option("-o,--output", a->output, "Write the report (JSON)");
+  cmd->add_option("--learn", a->learn,
+                  "Autonomous training: write each scene's first lifting grasp, with its view, as a demonstration "
+                  "into DIR/self-SCENE/ (train on them with `gengrasp train`)");
   cmd->callback([a] { set_exit_code(run_evaluate(*a)); });
 }
 

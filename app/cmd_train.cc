@@ -17,8 +17,8 @@ namespace gengrasp::app {
 namespace {
 
 struct TrainArgs {
-  std::string demos;
-  std::string output;
+  std::vector<std::string> demos;
+  std::string output, report;
   std::string variant = "A4";
   std::string config;
   std::vector<std::string> sets;
@@ -37,19 +37,35 @@ int run_train(const TrainArgs& a) {
   params.threads = a.threads;
   params.seed = a.seed;
 
-  const std::vector<Demonstration> demos = load_demonstrations(a.demos);
+  // Each argument is a demonstration folder or a folder of them.
+  std::vector<Demonstration> demos;
+  std::string sources;
+  for (const std::string& path : a.demos) {
+    if (std::filesystem::exists(std::filesystem::path(path) / "demonstration.json")) {
+      demos.push_back(load_demonstration(path));
+    } else {
+      for (Demonstration& d : load_demonstrations(path)) demos.push_back(std::move(d));
+    }
+    sources += (sources.empty() ? "" : ", ") + path;
+  }
   const std::string urdf = a.hand.empty() ? demos.front().hand_urdf : a.hand;
   HandLoadOptions ho;
   ho.wrist_link = demos.front().wrist_link;
   ho.load_visual_meshes = false;
   const HandModel hand = load_hand(urdf, ho);
   if (!a.json)
-    std::cout << "training " << describe(params.variant) << " on " << demos.size() << " demonstration(s) in "
-              << a.demos << " with hand '" << hand.name() << "' (" << hand.num_dof() << " dof)\n";
-  const GraspModel model = learn_grasp_model(hand, demos, params, [&](const std::string& s) {
-    if (!a.json) std::cout << "  " << s << "\n";
-  });
+    std::cout << "training " << describe(params.variant) << " on " << demos.size() << " demonstration(s) from "
+              << sources << " with hand '" << hand.name() << "' (" << hand.num_dof() << " dof)\n";
+  LearnReport report;
+  const GraspModel model = learn_grasp_model(
+      hand, demos, params, [&](const std::string& s) { if (!a.json) std::cout << "  " << s << "\n"; }, &report);
   save_grasp_model(a.output, model);
+  if (!a.report.empty()) {
+    nlohmann::json r = learn_report_json(report, model);
+    r["output"] = a.output;
+    r["variant"] = describe(params.variant);
+    write_file_atomic(a.report, r.dump(1) + "\n");
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (a.json) {
     nlohmann::json j = model_metadata(model);
@@ -100,7 +116,8 @@ int run_model_info(const std::string& path, bool json) {
 void register_learning_commands(CLI::App& app) {
   auto a = std::make_shared<TrainArgs>();
   auto* train = app.add_subcommand("train", "Learn a grasp model from demonstrations (Kopicki 2019, Sec. 5)");
-  train->add_option("DEMOS", a->demos, "Folder whose sub-folders hold demonstration.json files")->required();
+  train->add_option("DEMOS", a->demos, "Demonstration folders, or folders whose sub-folders hold them")->required();
+  train->add_option("--report", a->report, "Write what training did (models, distances, clusters; JSON)");
   train->add_option("-o,--output", a->output, "Model file to write")->required();
   train->add_option("--variant", a->variant, "A1..A6 (the paper's Table 6)")->capture_default_str();
   train->add_option("--config", a->config, "JSON file of learning parameters (see README)");

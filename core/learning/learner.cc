@@ -1,5 +1,7 @@
 #include "core/learning/learner.h"
 
+#include <chrono>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -65,8 +67,15 @@ struct Candidate {
 GraspModel learn_grasp_model_from_views(const HandModel& hand,
                                         const std::vector<Demonstration>& demos,
                                         const std::vector<std::vector<LearnedView>>& views,
-                                        const LearnParams& params, const LearnProgress& progress) {
+                                        const LearnParams& params, const LearnProgress& progress,
+                                        LearnReport* report) {
   auto say = [&](const std::string& s) { if (progress) progress(s); };
+  auto stage_start = std::chrono::steady_clock::now();
+  auto end_stage = [&](const char* name) {
+    const auto now = std::chrono::steady_clock::now();
+    if (report) report->stage_s[name] += std::chrono::duration<double>(now - stage_start).count();
+    stage_start = now;
+  };
   GraspModel model;
   model.variant = params.variant;
   model.hand_urdf = hand.source_path();
@@ -116,6 +125,7 @@ GraspModel learn_grasp_model_from_views(const HandModel& hand,
         std::to_string(feature_sets.size()) + " view(s), " + std::to_string(made) + " non-empty contact models");
   }
 
+  end_stage("contact_models");
   // Eqs. 15-17.
   std::vector<NormEntry> entries;
   for (const auto& c : candidates) entries.push_back(c.entry);
@@ -123,8 +133,12 @@ GraspModel learn_grasp_model_from_views(const HandModel& hand,
       entries, static_cast<int>(hand.contact_links().size()), views_per_grasp, params.selection);
   model.candidate_contact_models = 0;
   for (const auto& c : candidates) model.candidate_contact_models += c.model.norm > 0;
-  for (size_t k = 0; k < candidates.size(); ++k)
+  for (size_t k = 0; k < candidates.size(); ++k) {
+    const ContactModel& c = candidates[k].model;
+    if (report) report->models.push_back({c.link, c.view, c.grasp, c.norm, static_cast<bool>(sel.kept[k])});
     if (sel.kept[k]) model.contact_models.push_back(std::move(candidates[k].model));
+  }
+  end_stage("selection");
   say("selection: kept " + std::to_string(model.contact_models.size()) + " of " +
       std::to_string(model.candidate_contact_models) + " contact models (eta " +
       std::to_string(params.selection.eta) + ", zeta " + std::to_string(params.selection.zeta) + ")");
@@ -139,6 +153,12 @@ GraspModel learn_grasp_model_from_views(const HandModel& hand,
   distance.threads = params.threads;
   ClusteringResult clusters = cluster_contact_models(model.contact_models, params.variant.merging, distance,
                                                      params.clustering, params.prototype, rng);
+  end_stage("clustering");
+  if (report) {
+    report->distance_matrix = clusters.distances;
+    report->ap = clusters.ap;
+    report->damping = params.clustering.damping;
+  }
   model.prototype_of = std::move(clusters.prototype_of);
   model.prototypes = std::move(clusters.prototypes);
   if (params.variant.merging)
@@ -160,7 +180,8 @@ GraspModel learn_grasp_model_from_views(const HandModel& hand,
 }
 
 GraspModel learn_grasp_model(const HandModel& hand, const std::vector<Demonstration>& demos,
-                             const LearnParams& params, const LearnProgress& progress) {
+                             const LearnParams& params, const LearnProgress& progress, LearnReport* report) {
+  const auto t0 = std::chrono::steady_clock::now();
   const std::string hash = hand.source_path().empty() ? "" : file_hash(hand.source_path());
   std::vector<std::vector<LearnedView>> views(demos.size());
   FeatureParams fp = params.features;
@@ -185,7 +206,13 @@ GraspModel learn_grasp_model(const HandModel& hand, const std::vector<Demonstrat
       views[g].push_back(std::move(lv));
     }
   }
-  return learn_grasp_model_from_views(hand, demos, views, params, progress);
+  const double features_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  GraspModel model = learn_grasp_model_from_views(hand, demos, views, params, progress, report);
+  if (report) {
+    report->stage_s["features"] = features_s;
+    report->stage_s["total"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  return model;
 }
 
 }  // namespace gengrasp

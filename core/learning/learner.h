@@ -14,6 +14,7 @@
 #include "core/learning/contact_selection.h"
 #include "core/learning/demonstration.h"
 #include "core/learning/grasp_model.h"
+#include "core/learning/learn_report.h"
 #include "core/learning/hand_config_model.h"
 #include "core/learning/model_distance.h"
 #include "core/learning/prototype.h"
@@ -55,15 +56,18 @@ using LearnProgress = std::function<void(const std::string&)>;
 // Learns a grasp model from demonstrations that all use `hand`. Throws
 // InputError when a demonstration names another hand, a joint the hand does
 // not have, or a view that cannot be prepared.
+// `report`, when given, receives what training did (learn_report.h).
 GraspModel learn_grasp_model(const HandModel& hand, const std::vector<Demonstration>& demos,
-                             const LearnParams& params, const LearnProgress& progress = {});
+                             const LearnParams& params, const LearnProgress& progress = {},
+                             LearnReport* report = nullptr);
 
 // The same from views already turned into features (tests, autonomous
 // training): views[g] are grasp g's views, in the world frame.
 GraspModel learn_grasp_model_from_views(const HandModel& hand,
                                         const std::vector<Demonstration>& demos,
                                         const std::vector<std::vector<LearnedView>>& views,
-                                        const LearnParams& params, const LearnProgress& progress = {});
+                                        const LearnParams& params, const LearnProgress& progress = {},
+                                        LearnReport* report = nullptr);
 
 // Actuated joint values of a waypoint in the hand's q order (unnamed joints 0).
 // Throws InputError naming `where` for a joint the hand does not have.

@@ -5,7 +5,10 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/random.h"
+#include "core/learning/learn_report.h"
 #include "core/learning/model_io.h"
+
+#include <nlohmann/json.hpp>
 #include "learning_fixture.h"
 
 using namespace gengrasp;
@@ -125,4 +128,33 @@ TEST_F(ModelFile, InterruptedSaveLeavesTheOldModel) {
   EXPECT_EQ(read_file(path_), bytes_);
   for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(path_).parent_path()))
     EXPECT_EQ(e.path().string().find("gg_test.model.tmp"), std::string::npos);
+}
+
+// The training report accounts for every candidate model, the kept ones in order, a symmetric
+// distance matrix over them, and clusters that partition them.
+TEST(LearnReport, AccountsForModelsDistancesAndClusters) {
+  const LearningWorld w = make_learning_world(2);
+  LearnReport report;
+  const GraspModel m = learn_grasp_model_from_views(w.hand, w.demos, w.views, gripper_params("A4"), {}, &report);
+  const nlohmann::json j = learn_report_json(report, m);
+  ASSERT_EQ(j["kept"].size(), m.contact_models.size());
+  EXPECT_GE(j["models"].size(), j["kept"].size());
+  int kept = 0;
+  for (const auto& e : j["models"]) kept += e["kept"].get<bool>();
+  EXPECT_EQ(kept, static_cast<int>(m.contact_models.size()));
+  const size_t n = m.contact_models.size();
+  ASSERT_EQ(j["distance_matrix"].size(), n);
+  for (size_t a = 0; a < n; ++a) {
+    ASSERT_EQ(j["distance_matrix"][a].size(), n);
+    EXPECT_NEAR(j["distance_matrix"][a][a].get<double>(), 0.0, 1e-9);
+    for (size_t b = 0; b < n; ++b)
+      EXPECT_NEAR(j["distance_matrix"][a][b].get<double>(), j["distance_matrix"][b][a].get<double>(), 1e-9);
+  }
+  std::vector<int> seen(n, 0);
+  for (const auto& c : j["clusters"])
+    for (const auto& i : c["members"]) ++seen[i.get<size_t>()];
+  for (size_t k = 0; k < n; ++k) EXPECT_EQ(seen[k], 1) << "model " << k;
+  EXPECT_TRUE(j["affinity_propagation"]["converged"].get<bool>());
+  EXPECT_DOUBLE_EQ(j["affinity_propagation"]["damping"].get<double>(), 0.9);
+  EXPECT_TRUE(j["stage_s"].contains("clustering"));
 }

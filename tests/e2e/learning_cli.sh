@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# End-to-end: train on bundled demonstrations with a report, inspect the model, plan on a simulated
+# view of a novel object, evaluate in simulation with autonomous training (--learn), retrain with
+# the self-generated demonstration, and bad inputs.
+# Usage: bash learning_cli.sh GENGRASP_EXE SOURCE_ROOT SHARED_DIR
+set -u
+exe=$1; src=$2; shared=$3
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+fails=0
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+
+# run CODE NEEDLE ARGS...: exit code CODE and NEEDLE in stdout or stderr.
+run() {
+  local code=$1 needle=$2; shift 2
+  "$exe" "$@" >"$tmp/out" 2>"$tmp/err"; local rc=$?
+  [ "$rc" -eq "$code" ] || fail "gengrasp $* exited $rc, expected $code: $(head -c 400 "$tmp/err")"
+  grep -q -F -- "$needle" "$tmp/out" "$tmp/err" || fail "gengrasp $* did not say '$needle': $(head -c 300 "$tmp/out" "$tmp/err")"
+}
+
+# check FILE EXPR: a Python expression over j, the JSON in FILE.
+check() {
+  python3 - "$1" "$2" <<'PY' || fail "check failed: $2"
+import json, sys
+j = json.load(open(sys.argv[1]))
+if not eval(sys.argv[2]):
+    print(json.dumps(j, indent=1)[:1500]); sys.exit(1)
+PY
+}
+
+demos=$src/assets/demos
+small=(--set initial_grasps=800 --set annealing.steps=40 --set 'annealing.selection_steps=[1,8]' --set query.kernels=1500)
+
+run 0 "wrote $tmp/m.ggm" train "$demos/pinch" "$demos/power-tube" --variant A4 -o "$tmp/m.ggm" --report "$tmp/report.json"
+check "$tmp/report.json" "len(j['kept']) == len(j['distance_matrix']) > 0 and j['affinity_propagation']['converged'] and sorted(i for c in j['clusters'] for i in c['members']) == list(range(len(j['kept'])))"
+check "$tmp/report.json" "set(j['views_kept']) == {'pinch', 'power-tube'} and all(m['norm'] >= 0 for m in j['models'])"
+run 0 "demonstrations: 2" model info "$tmp/m.ggm"
+
+run 0 "wrote $tmp/view.pcd" sim capture "$src/assets/scenes/ball.json" -o "$tmp/view.pcd"
+run 0 "query densities" plan --model "$tmp/m.ggm" --cloud "$tmp/view.pcd" "${small[@]}" -o "$tmp/grasps.json"
+check "$tmp/grasps.json" "len(j['candidates']) > 0 and j['candidates'][0]['rank'] == 1 and [t['label'] for t in j['candidates'][0]['trajectory']] == ['pregrasp', 'grasp', 'squeeze']"
+
+# Evaluate the bundled ball and can scenes, trying three grasps each; lifting grasps become demonstrations.
+run 0 "best grasp lifted" evaluate --model "$tmp/m.ggm" "$src/assets/scenes/ball.json" "$src/assets/scenes/can_lying.json" \
+  --tries 3 "${small[@]}" --learn "$tmp/self" -o "$tmp/eval.json"
+check "$tmp/eval.json" "j['summary']['scenes'] == 2 and all(len(s['trials']) >= 1 for s in j['scenes'])"
+check "$tmp/eval.json" "all(('self_demonstration' in s) == (s['first_lift_rank'] is not None) for s in j['scenes'])"
+if ls "$tmp"/self/*/demonstration.json >/dev/null 2>&1; then
+  n=$(ls -d "$tmp"/self/*/ | wc -l)
+  run 0 "demonstration(s) from" train "$demos/pinch" "$tmp/self" -o "$tmp/m2.ggm"
+  run 0 "demonstrations: $((n + 1))" model info "$tmp/m2.ggm"
+else
+  echo "note: no grasp lifted with the small test settings; autonomous retraining not exercised"
+fi
+
+# Bad input.
+run 2 "not a folder of demonstrations" train "$tmp/nowhere" -o "$tmp/x.ggm"
+printf 'GGMODEL' > "$tmp/short.ggm"
+run 2 "short.ggm" model info "$tmp/short.ggm"
+run 2 "short.ggm" evaluate --model "$tmp/short.ggm" "$src/assets/scenes/ball.json"
+
+[ "$fails" -eq 0 ] && echo "learning_cli: all passed" || { echo "learning_cli: $fails failure(s)"; exit 1; }
