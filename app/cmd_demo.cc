@@ -1,7 +1,7 @@
 // `gengrasp demo`: the whole pipeline on the bundled defaults, end to end:
 // teach the bundled demonstrations in simulation, train A4, see a novel object
 // once with the simulated depth camera, plan, draw the result headless, try the
-// best grasp in simulation, report.
+// best grasp in simulation through the approval gate, report.
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -20,6 +20,9 @@
 #include "core/learning/learner.h"
 #include "core/learning/model_io.h"
 #include "hardware/camera/sim_capture.h"
+#include "hardware/driver/sim_driver.h"
+#include "hardware/gate/approval.h"
+#include "hardware/gate/gate.h"
 #include "hardware/sim/grasp.h"
 #include "hardware/sim/grasp_trial.h"
 #include "hardware/sim/object_model.h"
@@ -172,19 +175,31 @@ int run_demo(const DemoArgs& a) {
     std::cout << "5. no picture: " << why << "\n";
   }
 
-  // 6. Try the best grasp in simulation (the demo approves it explicitly).
-  const RankedGrasp& best = plan.candidates.front();
-  sim::Grasp g;
-  g.where = grasps_path + " rank 1";
-  for (const auto& t : best.trajectory)
-    if (t.label != "squeeze") g.wrist_path.push_back(t.X_WH);
-  g.pregrasp = best.trajectory.front().q;
-  g.grasp = best.q;
-  g.squeeze = best.trajectory.back().q;
-  const sim::TrialOutcome out = sim::run_trial(scene, object, settled, hand, g, scene.seed);
-  std::cout << "6. simulated trial of the best grasp (approved by --demo): " << (out.lift_success ? "LIFTED" : "not lifted")
-            << ", object rose " << out.object_rise_m * 100 << " cm, robust " << (out.robust_success ? "yes" : "no") << "\n";
-  report["trial"] = sim::outcome_json(out);
+  // 6. Approve the best grasp explicitly (the headless --approve, operator
+  // gengrasp-demo) and try it in simulation through the approval gate.
+  const std::string approval_path = (fs::path(a.out) / "approval.json").string();
+  const hardware::AuditLog audit((fs::path(a.out) / "audit.jsonl").string());
+  try {
+    hardware::ApprovalRequest req;
+    req.grasps_path = grasps_path;
+    req.rank = 1;
+    req.view_path = view_path;
+    req.out_path = approval_path;
+    req.operator_name = "gengrasp-demo";
+    hardware::approve_grasp(req, audit);
+    hardware::SimDriver driver(scene, object, settled);
+    const nlohmann::json out = driver.execute(hardware::Gate(audit).check(approval_path, view_path, driver.name()));
+    std::cout << "6. simulated trial of the best grasp (approved by gengrasp-demo -> " << approval_path << "): "
+              << (out["lift_success"].get<bool>() ? "LIFTED" : "not lifted") << ", object rose "
+              << out["object_rise_m"].get<double>() * 100 << " cm, robust "
+              << (out["robust_success"].get<bool>() ? "yes" : "no") << "\n";
+    report["trial"] = out;
+  } catch (const hardware::GateRefusal& e) {
+    std::cout << "6. the approval gate refused the best grasp, nothing was tried: " << e.what() << "\n";
+    report["trial"] = {{"refused", e.reason()}, {"message", e.what()}};
+  }
+  report["approval"] = approval_path;
+  report["audit_log"] = audit.path();
   report["total_s"] = since(t0);
   const std::string report_path = (fs::path(a.out) / "report.json").string();
   write_file_atomic(report_path, report.dump(2) + "\n");

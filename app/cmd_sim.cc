@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -10,7 +11,9 @@
 
 #include "app/commands.h"
 #include "core/cloud/cloud_io.h"
+#include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/trial_record.h"
 #include "core/hand/hand_model.h"
 #include "hardware/camera/sim_capture.h"
 #include "hardware/sim/grasp.h"
@@ -74,7 +77,33 @@ struct TrialArgs {
   bool seed_given = false;
   bool no_pushes = false;
   bool json = false;
+  std::string record;  // TRIAL.json to write (the trial at its named moments)
 };
+
+// `path` as seen from the folder of `from_file` (absolute when that fails).
+std::string relative_to_file(const std::string& path, const std::string& from_file) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path target = fs::absolute(path, ec);
+  const fs::path base = fs::absolute(fs::path(from_file), ec).parent_path();
+  const fs::path rel = fs::relative(target, base, ec);
+  return ec || rel.empty() ? target.string() : rel.string();
+}
+
+// Writes the recorded trial as TRIAL.json (core/common/trial_record.h), with the full outcome.
+void write_trial_record(const TrialArgs& a, const sim::TrialOutcome& o, const sim::Scene& scene,
+                        const sim::ObjectModel& object, const HandModel& hand, const std::string& urdf,
+                        const nlohmann::json& outcome) {
+  const TrialRecord r = sim::make_trial_record(o, scene, object, hand, relative_to_file(urdf, a.record));
+  nlohmann::json j = trial_record_to_json(r);
+  j["outcome"] = outcome;
+  const std::filesystem::path out(a.record);
+  if (out.has_parent_path()) {
+    std::error_code ec;
+    std::filesystem::create_directories(out.parent_path(), ec);
+  }
+  write_file_atomic(a.record, j.dump() + "\n");  // compact: the mesh makes it long
+}
 
 void run_trial_command(const TrialArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -88,6 +117,7 @@ void run_trial_command(const TrialArgs& a) {
   const sim::SettledObject settled = sim::settle_object(scene, object);
   sim::TrialParams params;
   params.pushes = !a.no_pushes;
+  params.record_snapshots = !a.record.empty();
   const std::uint64_t seed = a.seed_given ? a.seed : scene.seed;
   const sim::TrialOutcome o = sim::run_trial(scene, object, settled, hand, grasp, seed, params);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -98,6 +128,10 @@ void run_trial_command(const TrialArgs& a) {
   j["hand"] = hand.name();
   j["seed"] = seed;
   j["wall_s"] = secs;
+  if (!a.record.empty()) {
+    write_trial_record(a, o, scene, object, hand, urdf, j);
+    j["record"] = a.record;
+  }
   if (a.json) {
     std::cout << j.dump(2) << "\n";
   } else {
@@ -113,6 +147,8 @@ void run_trial_command(const TrialArgs& a) {
     std::printf("  initial penetration %.4f m, hand touched the table: %s, wrist error %.4f m\n",
                 o.initial_penetration_m, o.hand_table_contact ? "yes" : "no", o.wrist_error_m);
     std::printf("  %.2f s simulated in %.2f s\n", o.simulated_time_s, secs);
+    if (!a.record.empty())
+      std::printf("  recorded %zu moments in %s\n", o.snapshots.size(), a.record.c_str());
   }
   for (const auto& w : o.warnings) std::cerr << "gengrasp: warning: " << w << "\n";
   set_exit_code(0);
@@ -148,6 +184,9 @@ void register_sim_commands(CLI::App& app) {
       ->each([trial](const std::string&) { trial->seed_given = true; });
   t->add_flag("--no-pushes", trial->no_pushes, "skip the six pushes (lift success only)");
   t->add_flag("--json", trial->json, "print the outcome as JSON");
+  t->add_option("--record", trial->record,
+                "write TRIAL.json: the hand's links and the object at pregrasp, grasp, closed, lifted "
+                "and pushed, with the object's mesh (for `gengrasp render trial`)");
   t->callback([trial]() { run_trial_command(*trial); });
 }
 

@@ -11,10 +11,13 @@ void register_cloud_commands(CLI::App& app);
 void register_demo_command(CLI::App& app);
 void register_sim_commands(CLI::App& app);
 void register_render_commands(CLI::App& app);
+void register_view_command(CLI::App& app);
 void register_learning_commands(CLI::App& app);
 void register_plan_command(CLI::App& app);
 void register_teach_command(CLI::App& app);
 void register_evaluate_command(CLI::App& app);
+void register_approve_command(CLI::App& app);
+void register_execute_command(CLI::App& app);
 
 void set_exit_code(int code);
 int exit_code();

@@ -41,10 +41,13 @@ int main(int argc, char** argv) {
   gengrasp::app::register_cloud_commands(app);
   gengrasp::app::register_sim_commands(app);
   gengrasp::app::register_render_commands(app);
+  gengrasp::app::register_view_command(app);
   gengrasp::app::register_learning_commands(app);
   gengrasp::app::register_plan_command(app);
   gengrasp::app::register_teach_command(app);
   gengrasp::app::register_evaluate_command(app);
+  gengrasp::app::register_approve_command(app);
+  gengrasp::app::register_execute_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,5 +1,7 @@
 # gengrasp::render — scene graph, VTK and OSMesa backends, image comparison.
 file(GLOB_RECURSE GENGRASP_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+# The VTK window is a library of its own (viewer/), so that this one links no VTK.
+list(FILTER GENGRASP_RENDER_SOURCES EXCLUDE REGEX "/render/viewer/")
 add_library(gengrasp_render STATIC ${GENGRASP_RENDER_SOURCES})
 add_library(gengrasp::render ALIAS gengrasp_render)
 target_link_libraries(gengrasp_render PUBLIC gengrasp::core PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
@@ -19,3 +21,5 @@ foreach(_lib IN LISTS _render_libs)
     message(FATAL_ERROR "gengrasp_render must not link ${_lib}: libOSMesa is loaded with dlopen")
   endif()
 endforeach()
+
+add_subdirectory(viewer)

@@ -23,6 +23,11 @@ foreach(_dir IN LISTS _unit_dirs)
   endif()
 endforeach()
 
+# The viewer's tests open VTK windows (under their own Xvfb): they link the viewer too.
+if(TARGET gengrasp_viewer_tests)
+  target_link_libraries(gengrasp_viewer_tests PRIVATE gengrasp::viewer)
+endif()
+
 # core stays free of graphics and simulation: a program linked with core alone
 # must not load VTK, GL, OSMesa, MuJoCo or OpenCV, and core's sources must not include them.
 add_executable(gengrasp_core_only core_only_main.cc)
@@ -39,5 +44,9 @@ foreach(_script IN LISTS _e2e)
            COMMAND bash ${_script} $<TARGET_FILE:gengrasp> ${GENGRASP_SOURCE_ROOT} ${GENGRASP_SHARED_DIR})
   set_tests_properties(e2e.${_name} PROPERTIES TIMEOUT 300)
 endforeach()
+# Skipped (exit 77) where Xvfb is not installed.
+if(TEST e2e.view_cli)
+  set_tests_properties(e2e.view_cli PROPERTIES SKIP_RETURN_CODE 77)
+endif()
 
 add_subdirectory(bench)

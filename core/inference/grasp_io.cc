@@ -111,6 +111,8 @@ json grasps_to_json(const PlanResult& result, const GraspModel& model, const Han
           {"candidates", cands},
           {"timing_s", {{"preparation", t.preparation}, {"query_densities", t.query_densities},
                         {"generation", t.generation}, {"optimisation", t.optimisation}, {"total", t.total}}},
+          {"cpu_s", {{"query_densities", t.cpu_query_densities}, {"generation", t.cpu_generation},
+                     {"optimisation", t.cpu_optimisation}}},
           {"stats", {{"view_points", s.view_points}, {"object_points", s.object_points}, {"features", s.features},
                      {"query_densities", s.query_densities}, {"empty_query_densities", s.empty_query_densities},
                      {"generated", s.generated}, {"table_pruned", s.table_pruned}}},

@@ -15,6 +15,7 @@
 //     "seed_link": NAME
 //   }, ...],
 //   "timing_s": {"preparation", "query_densities", "generation", "optimisation", "total"},
+//   "cpu_s": {"query_densities", "generation", "optimisation"}   (process CPU seconds, all threads),
 //   "stats": {...}, "params": {...}, "seed": N,
 //   "model": {"path", "hash", "variant"}, "hand": {"urdf", "hash"}, "cloud": {"path", "hash", "camera": {...}}
 // }

@@ -1,10 +1,13 @@
 #include "core/inference/planner.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <numeric>
 #include <thread>
+
+#include <time.h>
 
 #include "core/cloud/features.h"
 #include "core/cloud/view_prep.h"
@@ -34,21 +37,29 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+// CPU seconds used by this process so far (all its threads).
+double process_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 int thread_count(int requested, std::size_t work) {
   int t = requested > 0 ? requested : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   return std::max(1, std::min<int>(t, static_cast<int>(std::max<std::size_t>(work, 1))));
 }
 
-// Contiguous static chunks: which thread does which item never changes a result,
-// because every item carries its own random stream.
+// Items handed out in blocks of `block` to whichever thread is free: which
+// thread does which item never changes a result, because every item carries
+// its own random stream and each thread its own workspace.
 template <class Worker, class F>
-void parallel_for(std::size_t n, std::vector<Worker>& workers, F&& f) {
-  const std::size_t T = workers.size();
+void parallel_for(std::size_t n, std::vector<Worker>& workers, F&& f, std::size_t block = 64) {
+  std::atomic<std::size_t> next{0};
   auto run = [&](std::size_t t) {
-    const std::size_t b = n * t / T, e = n * (t + 1) / T;
-    for (std::size_t i = b; i < e; ++i) f(i, workers[t]);
+    for (std::size_t b = next.fetch_add(block); b < n; b = next.fetch_add(block))
+      for (std::size_t i = b, e = std::min(n, b + block); i < e; ++i) f(i, workers[t]);
   };
+  const std::size_t T = std::min(workers.size(), std::max<std::size_t>(1, (n + block - 1) / block));
   std::vector<std::thread> pool;
   for (std::size_t t = 1; t < T; ++t) pool.emplace_back(run, t);
   run(0);
@@ -60,9 +71,11 @@ struct Chain {
   Pose X = Pose::Identity(), best_X = Pose::Identity();
   Eigen::VectorXd q, best_q;
   double objective = -INFINITY, best_objective = -INFINITY;
+  double best_log_c = 0.0;   // log C^g(best_q), the hand-configuration part of best_objective
   double score = -INFINITY;  // Eq. 36 at the last selection
   double depth = 0.0, log_collision = 0.0;
-  bool pruned = false;
+  bool pruned = false;        // the path hits the table (or generation failed)
+  bool depth_known = false;   // depth, log_collision and score are those of the current best state
   Rng rng;
 };
 
@@ -78,6 +91,7 @@ class Optimiser {
       : in_(in), p_(p), model_(*in.model), hand_(*in.hand), qds_(*in.query_densities),
         penetration_(hand_, in.object_points), collision_(hand_) {
     for (const auto& gv : model_.grasp_views) n_max_ = std::max(n_max_, static_cast<int>(gv.links.size()));
+    for (const auto& h : model_.hand_configs) approach_delta_.push_back(h.approach() - h.grasp());
     if (in.table) {
       // Frame P with the table plane as z = 0 and +z towards the camera side.
       const Eigen::Vector3d n = in.table->coefficients.head<3>();
@@ -108,23 +122,21 @@ class Optimiser {
     c.gv = grasp_view;
     c.X = c.best_X = X_WH;
     c.q = c.best_q = q;
-    c.objective = c.best_objective = objective(c, X_WH, q, workers_[0]);
-    evaluate_path(c, workers_[0]);
+    c.objective = c.best_objective = objective(c, X_WH, q, workers_[0], &c.best_log_c);
+    evaluate_path(c, workers_[0], true);
     if (table) *table = c.pruned;
     return describe(c, workers_[0]);
   }
 
  private:
-  double objective(const Chain& c, const Pose& X, const Eigen::VectorXd& q, Worker& w) const;
+  double objective(const Chain& c, const Pose& X, const Eigen::VectorXd& q, Worker& w, double* log_c) const;
   void generate(std::size_t j, Chain& c, Worker& w) const;
   void anneal_step(Chain& c, int step, Worker& w) const;
-  void evaluate_path(Chain& c, Worker& w) const;
+  void evaluate_path(Chain& c, Worker& w, bool depth_if_pruned) const;
+  double score_bound(const Chain& c) const;
   void select(std::vector<Chain>& chains, std::size_t keep);
   RankedGrasp describe(const Chain& c, Worker& w) const;
-  Eigen::VectorXd approach_delta(int grasp) const {
-    const HandConfigModel& h = model_.hand_configs[static_cast<std::size_t>(grasp)];
-    return h.approach() - h.grasp();
-  }
+  const Eigen::VectorXd& approach_delta(int grasp) const { return approach_delta_[static_cast<std::size_t>(grasp)]; }
 
   const InferenceInputs& in_;
   const PlanParams& p_;
@@ -134,21 +146,24 @@ class Optimiser {
   PenetrationQuery penetration_;
   HandCollision collision_;
   std::vector<Worker> workers_;
+  std::vector<Eigen::VectorXd> approach_delta_;  // per grasp: h^t - h^g
   int n_max_ = 1;
   bool has_table_ = false;
   Pose X_PW_ = Pose::Identity();
 };
 
 // Eq. 34 (log): log C^g(h_c) + sum_i log Q_l(i)(kin_i(h_w, h_c)).
-double Optimiser::objective(const Chain& c, const Pose& X, const Eigen::VectorXd& q, Worker& w) const {
+// *log_c receives the first term.
+double Optimiser::objective(const Chain& c, const Pose& X, const Eigen::VectorXd& q, Worker& w, double* log_c) const {
   const GraspView& gv = model_.grasp_views[static_cast<std::size_t>(c.gv)];
   forward_kinematics(hand_, X, q, w.ws);
-  double sum = model_.hand_configs[static_cast<std::size_t>(gv.grasp)].log_density(q);
+  *log_c = model_.hand_configs[static_cast<std::size_t>(gv.grasp)].log_density(q);
+  double sum = *log_c;
   for (std::size_t k = 0; k < gv.links.size(); ++k) {
     const QueryDensity& qd = qds_[static_cast<std::size_t>(gv.prototypes[k])];
     const Pose& X_WL = w.ws.X_WL[static_cast<std::size_t>(gv.links[k])];
     double lq = p_.experts.log_query_floor;
-    if (!qd.empty()) lq = std::max(lq, qd.density.log_pdf_pose(X_WL.translation(), Eigen::Quaterniond(X_WL.rotation())));
+    if (!qd.empty()) lq = std::max(lq, qd.index.log_pdf(X_WL.translation(), X_WL.linear()));
     sum += lq;
   }
   return sum;
@@ -172,11 +187,11 @@ void Optimiser::generate(std::size_t j, Chain& c, Worker& w) const {
     c.seed_link = gv.links[k];
     c.q = model_.hand_configs[static_cast<std::size_t>(gv.grasp)].sample(c.rng, &lo, &hi);
     c.X = wrist_pose_for_link(hand_, c.seed_link, make_pose(p, q), c.q, w.ws);
-    c.objective = objective(c, c.X, c.q, w);
+    c.objective = objective(c, c.X, c.q, w, &c.best_log_c);
     c.best_X = c.X, c.best_q = c.q, c.best_objective = c.objective;
     return;
   }
-  c.gv = 0, c.q = Eigen::VectorXd::Zero(hand_.num_dof()), c.best_q = c.q, c.pruned = true;
+  c.gv = 0, c.q = Eigen::VectorXd::Zero(hand_.num_dof()), c.best_q = c.q, c.pruned = true, c.depth_known = true;
 }
 
 // One step of simulated annealing (Eq. 34): perturb the wrist and the joints,
@@ -192,61 +207,109 @@ void Optimiser::anneal_step(Chain& c, int step, Worker& w) const {
   if (omega.norm() > 0) X.linear() = X.linear() * Eigen::AngleAxisd(omega.norm(), omega.normalized()).toRotationMatrix();
   for (Eigen::Index i = 0; i < c.q.size(); ++i)
     w.q_prop[i] = std::clamp(c.q[i] + c.rng.normal() * a.joint_step * s, hand_.lower_limits()[i], hand_.upper_limits()[i]);
-  const double L = objective(c, X, w.q_prop, w);
+  double log_c;
+  const double L = objective(c, X, w.q_prop, w, &log_c);
   const double delta = L - c.objective;
   if (delta >= 0 || c.rng.uniform() < std::exp(delta / (a.temperature * s))) {
     c.X = X;
     c.q = w.q_prop;
     c.objective = L;
-    if (L > c.best_objective) c.best_X = X, c.best_q = c.q, c.best_objective = L;
+    if (L > c.best_objective) c.best_X = X, c.best_q = c.q, c.best_objective = L, c.best_log_c = log_c;
   }
 }
 
-// The collision expert over the reach-to-grasp path of the chain's best state,
-// and the table check; sets depth, log_collision, pruned and score.
-void Optimiser::evaluate_path(Chain& c, Worker& w) const {
-  if (c.pruned) return;
+// The soft collision expert of Eq. 35 over the reach-to-grasp path of the
+// chain's best state, and the table check: sets pruned, and depth,
+// log_collision and the Eq. 36 score unless the path hits the table and
+// !depth_if_pruned (then depth_known = false and score = -inf).
+void Optimiser::evaluate_path(Chain& c, Worker& w, bool depth_if_pruned) const {
+  if (c.pruned && (c.depth_known || !depth_if_pruned)) return;
   const GraspView& gv = model_.grasp_views[static_cast<std::size_t>(c.gv)];
   const Pose X_pre = c.best_X * model_.approach_offsets[static_cast<std::size_t>(gv.grasp)];
-  const Eigen::VectorXd dq = approach_delta(gv.grasp);
+  const Eigen::VectorXd& dq = approach_delta(gv.grasp);
   const int S = std::max(2, p_.experts.path_samples);
   const Eigen::Quaterniond q0(X_pre.rotation()), q1(c.best_X.rotation());
-  double depth = 0.0;
-  bool table = false;
-  for (int t = 0; t < S; ++t) {
-    const double alpha = static_cast<double>(t) / (S - 1);  // 0: pre-grasp, 1: grasp
+  // Configuration t of S along the path, 0: pre-grasp, S - 1: grasp.
+  auto at = [&](int t) {
+    const double alpha = static_cast<double>(t) / (S - 1);
     Pose X = Pose::Identity();
     X.linear() = q0.slerp(alpha, q1).toRotationMatrix();
     X.translation() = (1 - alpha) * X_pre.translation() + alpha * c.best_X.translation();
     for (Eigen::Index i = 0; i < c.best_q.size(); ++i)
       w.q_path[i] = std::clamp(c.best_q[i] + (1 - alpha) * dq[i], hand_.lower_limits()[i], hand_.upper_limits()[i]);
-    forward_kinematics(hand_, X, w.q_path, w.ws);
-    penetration_.evaluate(w.ws, w.pen);
-    depth = std::max(depth, w.pen.max_depth);
-    if (has_table_ && !table) {
-      forward_kinematics(hand_, X_PW_ * X, w.q_path, w.ws_table);
-      table = collision_.table_collision(w.ws_table, p_.experts.table_clearance);
+    return X;
+  };
+  // The table first: it is cheap, and a pruned chain needs no depth unless
+  // too few chains are left unpruned to fill a selection.
+  if (!c.pruned && has_table_) {
+    for (int t = 0; t < S && !c.pruned; ++t) {
+      forward_kinematics(hand_, X_PW_ * at(t), w.q_path, w.ws_table);
+      c.pruned = collision_.table_collision(w.ws_table, p_.experts.table_clearance);
     }
   }
+  c.depth_known = false;
+  c.score = -INFINITY;
+  if (c.pruned && !depth_if_pruned) return;
+  double depth = 0.0;
+  for (int t = 0; t < S; ++t) {
+    forward_kinematics(hand_, at(t), w.q_path, w.ws);
+    penetration_.evaluate(w.ws, w.pen);
+    depth = std::max(depth, w.pen.max_depth);
+  }
   c.depth = depth;
+  c.depth_known = true;
   c.log_collision = log_collision_expert(depth, p_.experts);
-  c.pruned = table;
-  const double log_c = model_.hand_configs[static_cast<std::size_t>(gv.grasp)].log_density(c.best_q);
-  c.score = normalised_log_likelihood(c.log_collision, log_c, c.best_objective - log_c, n_max_,
+  c.score = normalised_log_likelihood(c.log_collision, c.best_log_c, c.best_objective - c.best_log_c, n_max_,
                                       static_cast<int>(gv.links.size()));
 }
 
+// Eq. 36 with L_W = 1: an upper bound on the chain's score, since log L_W <= 0
+// (and the sum is monotone under rounding, so the bound holds in floating point).
+double Optimiser::score_bound(const Chain& c) const {
+  if (c.pruned) return -INFINITY;
+  const GraspView& gv = model_.grasp_views[static_cast<std::size_t>(c.gv)];
+  return normalised_log_likelihood(0.0, c.best_log_c, c.best_objective - c.best_log_c, n_max_,
+                                   static_cast<int>(gv.links.size()));
+}
+
+// Selection (Sec. 6.4): keeps the `keep` best chains by Eq. 36, table-pruned
+// ones last, ties by position. The collision expert's path check is the
+// costly part, so chains are checked best bound first (score_bound), in
+// batches, until `keep` checked chains score strictly above every unchecked
+// chain's bound: the kept list is then exactly the one checking all would give.
 void Optimiser::select(std::vector<Chain>& chains, std::size_t keep) {
-  parallel_for(chains.size(), workers_, [&](std::size_t i, Worker& w) { evaluate_path(chains[i], w); });
-  std::vector<std::size_t> order(chains.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+  const std::size_t n = chains.size();
+  std::vector<double> bound(n);
+  for (std::size_t i = 0; i < n; ++i) bound[i] = score_bound(chains[i]);
+  std::vector<std::size_t> by_bound(n);
+  std::iota(by_bound.begin(), by_bound.end(), 0);
+  std::stable_sort(by_bound.begin(), by_bound.end(), [&](std::size_t a, std::size_t b) { return bound[a] > bound[b]; });
+  std::vector<std::size_t> checked;
+  std::size_t done = 0;
+  while (done < n) {
+    const std::size_t batch = std::min(n - done, done == 0 ? keep + keep / 4 + 16 : keep / 2 + 16);
+    parallel_for(batch, workers_, [&](std::size_t i, Worker& w) { evaluate_path(chains[by_bound[done + i]], w, false); });
+    for (std::size_t i = done; i < done + batch; ++i) checked.push_back(by_bound[i]);
+    done += batch;
+    if (done == n) break;
+    const double next = bound[by_bound[done]];
+    std::size_t settled = 0;
+    for (std::size_t i : checked) settled += !chains[i].pruned && chains[i].score > next;
+    if (settled >= keep) break;
+  }
+  std::sort(checked.begin(), checked.end());
+  // Too few unpruned chains: pruned ones fill the selection, ranked by their scores.
+  std::size_t unpruned = 0;
+  for (std::size_t i : checked) unpruned += !chains[i].pruned;
+  if (unpruned < keep)
+    parallel_for(checked.size(), workers_, [&](std::size_t k, Worker& w) { evaluate_path(chains[checked[k]], w, true); });
+  std::stable_sort(checked.begin(), checked.end(), [&](std::size_t a, std::size_t b) {
     if (chains[a].pruned != chains[b].pruned) return !chains[a].pruned;
     return chains[a].score > chains[b].score;
   });
   std::vector<Chain> kept;
-  kept.reserve(std::min(keep, chains.size()));
-  for (std::size_t k = 0; k < order.size() && kept.size() < keep; ++k) kept.push_back(std::move(chains[order[k]]));
+  kept.reserve(std::min(keep, checked.size()));
+  for (std::size_t k = 0; k < checked.size() && kept.size() < keep; ++k) kept.push_back(std::move(chains[checked[k]]));
   chains = std::move(kept);
 }
 
@@ -263,7 +326,7 @@ RankedGrasp Optimiser::describe(const Chain& c, Worker& w) const {
     const QueryDensity& qd = qds_[static_cast<std::size_t>(gv.prototypes[k])];
     const Pose& X_WL = w.ws.X_WL[static_cast<std::size_t>(gv.links[k])];
     double lq = p_.experts.log_query_floor;
-    if (!qd.empty()) lq = std::max(lq, qd.density.log_pdf_pose(X_WL.translation(), Eigen::Quaterniond(X_WL.rotation())));
+    if (!qd.empty()) lq = std::max(lq, qd.index.log_pdf(X_WL.translation(), X_WL.linear()));
     g.links.push_back({gv.links[k], gv.prototypes[k], lq});
     g.log_query += lq;
   }
@@ -274,7 +337,7 @@ RankedGrasp Optimiser::describe(const Chain& c, Worker& w) const {
                                                static_cast<int>(gv.links.size()));
   // The reach-to-grasp trajectory: pre-grasp (back along the demonstrated
   // approach, fingers at the approach shape), grasp, squeeze (Eq. 25, gamma < 0).
-  const Eigen::VectorXd dq = approach_delta(gv.grasp);
+  const Eigen::VectorXd& dq = approach_delta(gv.grasp);
   const Eigen::VectorXd& lo = hand_.lower_limits();
   const Eigen::VectorXd& hi = hand_.upper_limits();
   TrajectoryPoint pre{"pregrasp", c.best_X * model_.approach_offsets[static_cast<std::size_t>(gv.grasp)],
@@ -287,16 +350,30 @@ RankedGrasp Optimiser::describe(const Chain& c, Worker& w) const {
 
 std::vector<RankedGrasp> Optimiser::run(PlanTiming* timing, PlanStats* stats) {
   auto t0 = Clock::now();
+  const double c0 = process_cpu_seconds();
   std::vector<Chain> chains(static_cast<std::size_t>(std::max(1, p_.initial_grasps)));
   parallel_for(chains.size(), workers_, [&](std::size_t j, Worker& w) { generate(j, chains[j], w); });
-  if (timing) timing->generation = seconds_since(t0);
+  if (timing) timing->generation = seconds_since(t0), timing->cpu_generation = process_cpu_seconds() - c0;
   if (stats) stats->generated = chains.size();
 
   auto t1 = Clock::now();
+  const double c1 = process_cpu_seconds();
+  // Between two selection steps the chains do not interact: each runs the
+  // whole segment at once (its state stays in cache), then all are ranked.
   const AnnealingParams& a = p_.annealing;
-  for (int step = 1; step <= a.steps; ++step) {
-    parallel_for(chains.size(), workers_, [&](std::size_t j, Worker& w) { anneal_step(chains[j], step, w); });
-    if (std::find(a.selection_steps.begin(), a.selection_steps.end(), step) != a.selection_steps.end()) {
+  std::vector<int> stops;
+  for (int s : a.selection_steps)
+    if (s >= 1 && s <= a.steps) stops.push_back(s);
+  std::sort(stops.begin(), stops.end());
+  stops.erase(std::unique(stops.begin(), stops.end()), stops.end());
+  if (stops.empty() || stops.back() != a.steps) stops.push_back(a.steps);
+  int first = 1;
+  for (int stop : stops) {
+    parallel_for(chains.size(), workers_, [&](std::size_t j, Worker& w) {
+      for (int step = first; step <= stop; ++step) anneal_step(chains[j], step, w);
+    }, 16);
+    first = stop + 1;
+    if (std::find(a.selection_steps.begin(), a.selection_steps.end(), stop) != a.selection_steps.end()) {
       const std::size_t keep = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(chains.size() * a.keep_fraction)));
       select(chains, keep);
     }
@@ -313,7 +390,7 @@ std::vector<RankedGrasp> Optimiser::run(PlanTiming* timing, PlanStats* stats) {
     out.push_back(describe(c, workers_[0]));
     out.back().rank = static_cast<int>(out.size());
   }
-  if (timing) timing->optimisation = seconds_since(t1);
+  if (timing) timing->optimisation = seconds_since(t1), timing->cpu_optimisation = process_cpu_seconds() - c1;
   if (stats) stats->table_pruned = pruned;
   return out;
 }
@@ -367,8 +444,10 @@ PlanResult plan_grasps(const GraspModel& model, const HandModel& hand, const Poi
 
   // 2. Query densities (Alg. 2).
   auto t1 = Clock::now();
+  const double c1 = process_cpu_seconds();
   result.query_densities = build_query_densities(model, test, lookup, params);
   result.timing.query_densities = seconds_since(t1);
+  result.timing.cpu_query_densities = process_cpu_seconds() - c1;
   result.stats.query_densities = result.query_densities.size();
   for (const auto& q : result.query_densities) result.stats.empty_query_densities += q.empty();
   say("query densities: " + std::to_string(result.query_densities.size()) + " (" +

@@ -51,8 +51,12 @@ struct RankedGrasp {
   std::vector<TrajectoryPoint> trajectory;
 };
 
+// Wall-clock seconds per stage, and the CPU seconds of the whole process
+// (all threads) in the same stages: on a shared machine the second says what
+// the work cost.
 struct PlanTiming {
   double preparation = 0, query_densities = 0, generation = 0, optimisation = 0, total = 0;
+  double cpu_query_densities = 0, cpu_generation = 0, cpu_optimisation = 0;
 };
 
 struct PlanStats {

@@ -97,6 +97,7 @@ QueryDensity build_one(const GraspModel& model, int l, const ObjectViewModel& te
     cut.position_sigmas = params.query.cutoff_position_sigmas;
     cut.orientation_log = params.query.cutoff_orientation_log;
     qd.density.finalize(bw, cut);
+    qd.index = QueryDensityIndex(qd.density);
   }
   return qd;
 }

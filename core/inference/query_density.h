@@ -7,6 +7,7 @@
 #include "core/density/kernel_density.h"
 #include "core/density/object_view_model.h"
 #include "core/inference/plan_params.h"
+#include "core/inference/query_index.h"
 #include "core/inference/surface_lookup.h"
 #include "core/learning/grasp_model.h"
 
@@ -15,6 +16,7 @@ namespace gengrasp {
 struct QueryDensity {
   int prototype = -1;
   KernelDensity density{0};  // over link poses in the world (Eq. 33), weights normalised
+  QueryDensityIndex index;   // the same density laid out for fast evaluation (annealing)
   int rejected = 0;          // draws whose descriptor matched no prototype kernel
   bool empty() const { return density.empty(); }
 };

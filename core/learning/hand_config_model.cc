@@ -31,6 +31,7 @@ HandConfigModel::HandConfigModel(const Eigen::VectorXd& h_grasp, const Eigen::Ve
     weights_[static_cast<size_t>(j)] = std::exp(-params.alpha * g * g * length_ * length_);
     total += weights_[static_cast<size_t>(j)];
   }
+  log_total_ = std::log(total);
   cumulative_.resize(weights_.size());
   double running = 0.0;
   for (size_t j = 0; j < weights_.size(); ++j) {
@@ -48,46 +49,74 @@ double HandConfigModel::kernel_gamma(int j) const {
   return -params_.beta + 2.0 * params_.beta * j / (params_.num_kernels - 1);
 }
 
+namespace {
+
+// sum_{m=1..n} T_m with T_m = r^m q^{m(m-1)/2}, for 0 <= r <= 1 and 0 < q <= 1:
+// the terms of a Gaussian over kernel indices, seen from its peak (T_0 = 1),
+// by four interleaved multiplicative recurrences (no exp per term). Stops once
+// the terms fall below 1e-18 of the peak: they only fall further.
+double gaussian_side_sum(double r, double q, int n) {
+  if (n <= 0 || r <= 0) return 0.0;
+  // Lane k holds T_{m+k}; T_{m+4} = T_m r^4 q^{4m+6}, and that factor gains q^16 a step.
+  const double q2 = q * q, q4 = q2 * q2, r4 = (r * r) * (r * r);
+  double T[4], R[4];
+  T[0] = r;
+  T[1] = T[0] * r * q;
+  T[2] = T[1] * r * q2;
+  T[3] = T[2] * r * q2 * q;
+  R[0] = r4 * q4 * q4 * q2;  // m = 1: r^4 q^10
+  for (int k = 1; k < 4; ++k) R[k] = R[k - 1] * q4;
+  const double Q = (q4 * q4) * (q4 * q4);
+  double s[4] = {0, 0, 0, 0};
+  int m = 1;
+  for (; m + 3 <= n; m += 4) {
+    for (int k = 0; k < 4; ++k) s[k] += T[k];
+    if (T[3] < 1e-18) return (s[0] + s[1]) + (s[2] + s[3]);
+    for (int k = 0; k < 4; ++k) T[k] *= R[k], R[k] *= Q;
+  }
+  for (int k = 0; m + k <= n; ++k) s[k] += T[k];
+  return (s[0] + s[1]) + (s[2] + s[3]);
+}
+
+}  // namespace
+
+// Eq. 26 (Kopicki 2019): log C^g(h) = log sum_j w_j N(h | h_c(gamma_j), sigma).
+// Kernel j sits at t_j = t0 + step j along the line; with d = h - h^g split
+// into t (along) and across, log(w_j N_j) = -alpha t_j^2 - log Z
+// - (t - t_j)^2 / (2 s2) - across^2 / (2 s2) + log norm, a quadratic in j. The
+// sum is taken exactly from its largest term outwards, each term from the last
+// by a product (gaussian_side_sum); no allocation.
 double HandConfigModel::log_density(const Eigen::VectorXd& h) const {
   assert(h.size() == h_grasp_.size());
   const double s2 = params_.sigma * params_.sigma;
   const double log_norm = -0.5 * dim() * std::log(2.0 * M_PI * s2);
-  const Eigen::VectorXd d = h - h_grasp_;
-  if (length_ < 1e-12) return log_norm - 0.5 * d.squaredNorm() / s2;
-  // Split d into its component along the line (t, in joint units) and across it.
-  const double t = d.dot(direction_) / length_;
-  const double across2 = std::max(0.0, d.squaredNorm() - t * t);
-  const double step = length_ * 2.0 * params_.beta / (params_.num_kernels - 1);
-  // Kernel j sits at t_j = gamma_j * length along the line; weight times
-  // Gaussian is itself Gaussian in t_j, log = -alpha t_j^2 - (t - t_j)^2 / (2 s2),
-  // centred at t / (1 + 2 alpha s2) with standard deviation sigma / sqrt(1 + 2 alpha s2).
-  const double shrink = 1.0 + 2.0 * params_.alpha * s2;
-  const double centre = t / shrink;
-  const double reach = params_.cutoff_sigmas * params_.sigma / std::sqrt(shrink);
+  double d2 = 0.0, t = 0.0;
+  for (Eigen::Index i = 0; i < h.size(); ++i) {
+    const double di = h[i] - h_grasp_[i];
+    d2 += di * di;
+    t += di * direction_[i];
+  }
+  if (length_ < 1e-12) return log_norm - 0.5 * d2 / s2;
+  t /= length_;
+  const double across2 = std::max(0.0, d2 - t * t);
+  const int N = params_.num_kernels;
+  const double step = length_ * 2.0 * params_.beta / (N - 1);
   const double t0 = -params_.beta * length_;
-  int lo = static_cast<int>(std::floor((centre - reach - t0) / step));
-  int hi = static_cast<int>(std::ceil((centre + reach - t0) / step));
-  // Beyond either end of the line the terms fall off from the end kernel
-  // inwards, so keep a window's width of kernels there.
-  const int width = std::max(1, hi - lo);
-  lo = std::clamp(lo, 0, params_.num_kernels - 1);
-  hi = std::clamp(hi, 0, params_.num_kernels - 1);
-  if (hi - lo < width) {
-    if (lo == 0) hi = std::min(params_.num_kernels - 1, width);
-    if (hi == params_.num_kernels - 1) lo = std::max(0, hi - width);
-  }
-  double acc = -INFINITY;
-  for (int j = lo; j <= hi; ++j) {
-    const double dt = t - (t0 + step * j);
-    acc = log_sum_exp_add(acc, std::log(weights_[static_cast<size_t>(j)]) - 0.5 * dt * dt / s2);
-  }
-  if (acc == -INFINITY) {
-    // Far from every kernel: use the nearest one so the value stays finite and ordered.
-    const int j = std::clamp(static_cast<int>(std::lround((t - t0) / step)), 0, params_.num_kernels - 1);
-    const double dt = t - (t0 + step * j);
-    acc = std::log(std::max(weights_[static_cast<size_t>(j)], 1e-300)) - 0.5 * dt * dt / s2;
-  }
-  return log_norm - 0.5 * across2 / s2 + acc;
+  const double alpha = params_.alpha;
+  // e(t_j) = -alpha t_j^2 - (t - t_j)^2 / (2 s2), largest at t / (1 + 2 alpha s2).
+  auto e = [&](double tj) { return -alpha * tj * tj - 0.5 * (t - tj) * (t - tj) / s2; };
+  const double a = alpha + 0.5 / s2;  // e(t_j) = -a t_j^2 + (t / s2) t_j - t^2 / (2 s2)
+  const double centre = t / (1.0 + 2.0 * alpha * s2);
+  const int j0 = static_cast<int>(std::clamp(std::round((centre - t0) / step), 0.0, static_cast<double>(N - 1)));
+  const double tj0 = t0 + step * j0;
+  // Ratios of neighbouring terms: exp(e(t_{j+1}) - e(t_j)) going up, the
+  // reverse going down; each next ratio is the last times exp(-2 a step^2).
+  const double q = std::exp(-2.0 * a * step * step);
+  const double up = std::exp(-a * step * (2.0 * tj0 + step) + t * step / s2);
+  const double down = std::exp(a * step * (2.0 * tj0 - step) - t * step / s2);
+  const double sum = 1.0 + gaussian_side_sum(std::min(up, 1.0), q, N - 1 - j0) +
+                     gaussian_side_sum(std::min(down, 1.0), q, j0);
+  return log_norm - 0.5 * across2 / s2 + e(tj0) - log_total_ + std::log(sum);
 }
 
 double HandConfigModel::log_density_brute_force(const Eigen::VectorXd& h) const {

@@ -4,8 +4,9 @@
 // regularly spaced gamma in [-beta, beta]; gamma < 0 extrapolates past the
 // grasp (a squeeze). Weights exp(-alpha ||h_c(gamma) - h^g||^2), normalised.
 // Because the kernels are collinear and isotropic, the density factors into a
-// Gaussian across the line times a 1-D sum along it, evaluated over the few
-// kernels within a cut-off: exact up to the cut-off, and no allocation.
+// Gaussian across the line times a 1-D sum along it; that sum is taken from
+// its largest term outwards by products, to 1e-18 of the largest term: exact
+// to rounding, no exp per kernel and no allocation.
 #pragma once
 
 #include <Eigen/Core>
@@ -20,7 +21,7 @@ struct HandConfigParams {
   double beta = 1.0;       // gamma range [-beta, beta]
   int num_kernels = 1000;  // N_C, kernels along the line
   double sigma = 0.0157;   // isotropic kernel standard deviation (rad), as in Golem
-  double cutoff_sigmas = 6.0;  // kernels further than this many sigma along the line are skipped
+  double cutoff_sigmas = 6.0;  // unused since log_density sums exactly; kept in the model format
 };
 
 class HandConfigModel {
@@ -56,6 +57,7 @@ class HandConfigModel {
   HandConfigParams params_;
   Eigen::VectorXd h_grasp_, h_approach_, direction_;  // direction_ = h^t - h^g
   double length_ = 0.0;                               // ||h^t - h^g||
+  double log_total_ = 0.0;                            // log of the weights' sum before normalising
   std::vector<double> weights_, cumulative_;
 };
 

@@ -67,7 +67,10 @@ class TrialWorld {
     wrist_joint_ = w_.joint(hand_body_name(hand, hand.wrist_link()) + "/free");
     mocap_ = w_.m->body_mocapid[w_.body(kHandMocapBody)];
     link_of_body_.assign(w_.m->nbody, -1);
-    for (int l = 0; l < hand.num_links(); ++l) link_of_body_[w_.body(hand_body_name(hand, l))] = l;
+    for (int l = 0; l < hand.num_links(); ++l) {
+      body_of_link_.push_back(w_.body(hand_body_name(hand, l)));
+      link_of_body_[body_of_link_.back()] = l;
+    }
     joint_id_.assign(hand.num_joints(), -1);
     for (int j = 0; j < hand.num_joints(); ++j)
       if (hand.joint(j).moves()) joint_id_[j] = w_.joint(hand_joint_name(hand, j));
@@ -116,6 +119,18 @@ class TrialWorld {
   Pose object_pose() const { return w_.body_pose(object_body_); }
   Pose wrist_pose() const { return w_.body_pose(wrist_body_); }
 
+  // Every link's pose in the world, with the object's, at this moment.
+  TrialSnapshot snapshot(const std::string& moment) const {
+    TrialSnapshot s;
+    s.moment = moment;
+    s.time = time();
+    s.X_W_wrist = wrist_pose();
+    s.X_WO = object_pose();
+    s.hand_object_contacts = contacts().object_points;
+    for (int l = 0; l < hand_.num_links(); ++l) s.links.emplace_back(hand_.link(l).name, w_.body_pose(body_of_link_[l]));
+    return s;
+  }
+
   struct Contacts {
     std::set<int> object_links;  // hand links touching the object
     int object_points = 0;       // hand-object contact points
@@ -147,7 +162,7 @@ class TrialWorld {
   MjHandle w_;
   const HandModel& hand_;
   int object_body_ = -1, object_joint_ = -1, table_geom_ = -1, wrist_body_ = -1, wrist_joint_ = -1, mocap_ = -1;
-  std::vector<int> link_of_body_, joint_id_, actuator_;
+  std::vector<int> link_of_body_, body_of_link_, joint_id_, actuator_;
 };
 
 // The object's pose in the palm (wrist) frame.
@@ -202,6 +217,10 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
       if (record) out.trace.push_back({w.time(), phase, w.wrist_pose(), w.object_pose(), c.object_points});
     }
   };
+  auto snapshot = [&](const char* moment) {
+    if (params.record_snapshots) out.snapshots.push_back(w.snapshot(moment));
+  };
+  snapshot("pregrasp");
   run_for("pregrasp", params.pregrasp_time, [&](double) {});
 
   // Reach along the path while the fingers move from the pre-grasp to the grasp shape.
@@ -211,12 +230,14 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
     const double s = smoothstep(f);
     w.command(path.at(s), grasp.pregrasp + s * (grasp.grasp - grasp.pregrasp));
   });
+  snapshot("grasp");
   const Pose X_grasp = grasp.wrist_path.back();
   // Close towards the squeeze configuration; the actuators' force bounds limit the grip.
   run_for("close", params.close_time, [&](double f) {
     w.command(X_grasp, grasp.grasp + smoothstep(f) * (grasp.squeeze - grasp.grasp));
   });
   run_for("grip", params.close_hold, [&](double) { w.command(X_grasp, grasp.squeeze); });
+  snapshot("closed");
   out.X_W_wrist_reached = w.wrist_pose();
   out.wrist_error_m = (out.X_W_wrist_reached.translation() - X_grasp.translation()).norm();
   const Pose X_PO_closed = object_in_palm(w);
@@ -229,6 +250,7 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
     w.command(X_lift, grasp.squeeze);
   });
   run_for("hold", params.hold_time, [&](double) { w.command(X_lift, grasp.squeeze); });
+  snapshot("lifted");
   const TrialWorld::Contacts held = w.contacts();
   for (int l : held.object_links) out.links_in_contact.push_back(hand.link(l).name);
   std::sort(out.links_in_contact.begin(), out.links_in_contact.end());
@@ -250,6 +272,7 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
       out.push_rotation_deg = std::max(out.push_rotation_deg, rot);
     }
     w.push(Eigen::Vector3d::Zero());
+    snapshot("pushed");
   }
   motion_between(X_PO_closed, object_in_palm(w), &out.object_displacement_m, &out.object_rotation_deg);
   const bool still_held = !w.contacts().object_links.empty();
@@ -285,6 +308,24 @@ nlohmann::json outcome_json(const TrialOutcome& o, bool trace) {
     j["trace"] = t;
   }
   return j;
+}
+
+TrialRecord make_trial_record(const TrialOutcome& o, const Scene& scene, const ObjectModel& object,
+                              const HandModel& hand, const std::string& hand_urdf) {
+  TrialRecord r;
+  r.hand_name = hand.name();
+  r.hand_urdf = hand_urdf;
+  r.object_name = object.name;
+  r.object_vertices = object.visual.vertices;
+  r.object_faces = object.visual.faces;
+  r.table_size = scene.table.size;
+  r.table_center = scene.table.center;
+  r.table_thickness = scene.table.thickness;
+  r.lift_success = o.lift_success;
+  r.robust_success = o.robust_success;
+  r.object_rise_m = o.object_rise_m;
+  r.snapshots = o.snapshots;
+  return r;
 }
 
 }  // namespace gengrasp::sim

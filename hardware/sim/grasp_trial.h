@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/common/pose.h"
+#include "core/common/trial_record.h"
 #include "core/hand/hand_model.h"
 #include "hardware/sim/grasp.h"
 #include "hardware/sim/hand_mjcf.h"
@@ -43,6 +44,7 @@ struct TrialParams {
   double max_rotation_deg = 15.0;   // deg, relative to the palm, for robust success
   double pose_jitter = 0.0;         // m (and rad / 10): seeded perturbation of the object's pose
   double trace_period = 0.1;        // s between recorded samples of the motion (0: none)
+  bool record_snapshots = false;    // keep every link's pose at the named moments (TrialOutcome::snapshots)
   PhysicsOptions physics;
   HandMjcfOptions hand;
 };
@@ -72,6 +74,9 @@ struct TrialOutcome {
   double simulated_time_s = 0.0;
   std::vector<std::string> warnings;     // notes on the model (balanced inertias) and MuJoCo warnings
   std::vector<TrialSample> trace;        // the motion, every trace_period
+  // With params.record_snapshots: the hand's links and the object at pregrasp,
+  // grasp, closed, lifted and (with pushes) pushed (core/common/trial_record.h).
+  std::vector<TrialSnapshot> snapshots;
 };
 
 // Runs one trial. `settled` is the object's pose on the table (settle.h).
@@ -84,5 +89,10 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
 // object_rotation_deg, links_in_contact, initial_penetration_m, and the rest;
 // with `trace`, the recorded motion too.
 nlohmann::json outcome_json(const TrialOutcome& outcome, bool trace = false);
+
+// The trial as a TRIAL.json record: the outcome's snapshots, the object's visual
+// mesh, the table and the hand (`hand_urdf` as it should be written).
+TrialRecord make_trial_record(const TrialOutcome& outcome, const Scene& scene, const ObjectModel& object,
+                              const HandModel& hand, const std::string& hand_urdf);
 
 }  // namespace gengrasp::sim

@@ -5,13 +5,14 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.h"
+#include "gate_test_util.h"
 #include "hardware/gate/audit_log.h"
 
 using gengrasp::hardware::AuditLog;
 
 TEST(AuditLog, AppendsOneJsonLinePerEvent) {
-  const std::string path = (std::filesystem::temp_directory_path() / "gg_audit.jsonl").string();
-  std::filesystem::remove(path);
+  const gengrasp::hardware::test::TempDir dir;
+  const std::string path = dir / "audit.jsonl";
   AuditLog log(path);
   log.append("approval", {{"who", "alice"}, {"rank", 1}});
   log.append("refusal", {{"why", "stale view"}});

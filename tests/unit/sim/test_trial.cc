@@ -159,3 +159,45 @@ TEST(Trial, AllegroHandBuildsAndRuns) {
   for (const auto& w : o.warnings) balanced = balanced || w.find("link_1.0") != std::string::npos;
   EXPECT_TRUE(balanced);
 }
+
+TEST(Trial, RecordsTheHandAndObjectAtItsMomentsForTrialJson) {
+  Fixture& f = fixture();
+  const Grasp g = parse_grasp(box_grasp_json(0), "g.json", five_finger());
+  TrialParams p;
+  p.pushes = false;
+  p.record_snapshots = true;
+  const TrialOutcome o = run_trial(f.scene, f.object, f.settled, five_finger(), g, 1, p);
+  ASSERT_EQ(o.snapshots.size(), 4u);  // no pushes: no "pushed"
+  const char* moments[] = {"pregrasp", "grasp", "closed", "lifted"};
+  for (int i = 0; i < 4; ++i) {
+    const TrialSnapshot& s = o.snapshots[static_cast<std::size_t>(i)];
+    EXPECT_EQ(s.moment, moments[i]);
+    ASSERT_EQ(static_cast<int>(s.links.size()), five_finger().num_links());
+    // The wrist link's pose is the wrist's.
+    const auto& wrist = s.links[static_cast<std::size_t>(five_finger().wrist_link())];
+    EXPECT_EQ(wrist.first, five_finger().link(five_finger().wrist_link()).name);
+    EXPECT_TRUE(wrist.second.isApprox(s.X_W_wrist, 1e-9));
+    if (i > 0) {
+      EXPECT_GT(s.time, o.snapshots[static_cast<std::size_t>(i - 1)].time);
+    }
+  }
+  EXPECT_TRUE(o.snapshots[0].X_WO.isApprox(f.settled.X_WO, 1e-6));  // placed, not yet moved
+  EXPECT_GT(o.snapshots[3].X_WO.translation().z() - o.snapshots[0].X_WO.translation().z(), 0.15);  // lifted
+  EXPECT_GT(o.snapshots[2].hand_object_contacts, 0);
+  // Without recording there are none (the default keeps outputs as they were).
+  EXPECT_TRUE(run_trial(f.scene, f.object, f.settled, five_finger(), g, 1, TrialParams{}).snapshots.empty());
+
+  // As TRIAL.json and back.
+  const TrialRecord r = make_trial_record(o, f.scene, f.object, five_finger(), "hand.urdf");
+  EXPECT_EQ(r.object_vertices.size(), f.object.visual.vertices.size());
+  const TrialRecord back = parse_trial_record(trial_record_to_json(r).dump(), "t.json", "/data");
+  EXPECT_EQ(back.hand_urdf, "/data/hand.urdf");
+  EXPECT_EQ(back.hand_name, "five_finger");
+  ASSERT_EQ(back.snapshots.size(), 4u);
+  EXPECT_EQ(back.snapshots[3].moment, "lifted");
+  EXPECT_TRUE(back.snapshots[3].X_WO.isApprox(o.snapshots[3].X_WO, 1e-6));
+  EXPECT_EQ(back.object_faces, r.object_faces);
+  EXPECT_NEAR(back.object_vertices[0].x(), r.object_vertices[0].x(), 1e-6);
+  ASSERT_NE(find_snapshot(back, "closed"), nullptr);
+  EXPECT_EQ(find_snapshot(back, "pushed"), nullptr);
+}

@@ -1,0 +1,72 @@
+// `gengrasp approve`: an operator's explicit approval of one grasp of a
+// GRASPS.json for one view, from the shell (the on-screen review writes the
+// same record). See hardware/gate/README.md for the record and the audit log.
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "app/audit_path.h"
+#include "app/commands.h"
+#include "hardware/gate/approval.h"
+#include "hardware/gate/audit_log.h"
+
+namespace gengrasp::app {
+namespace {
+
+struct ApproveArgs {
+  std::string grasps;
+  int rank = 1;
+  std::string view;
+  std::string out;
+  std::string operator_name;  // default: $USER
+  std::string audit_log;      // default: audit.jsonl beside the approval
+  bool json = false;
+};
+
+void run_approve(const ApproveArgs& a) {
+  hardware::ApprovalRequest req;
+  req.grasps_path = a.grasps;
+  req.rank = a.rank;
+  req.view_path = a.view;
+  req.out_path = a.out;
+  req.operator_name = a.operator_name;
+  if (req.operator_name.empty())
+    if (const char* user = std::getenv("USER")) req.operator_name = user;
+  const hardware::AuditLog log(a.audit_log.empty() ? default_audit_log(a.out) : a.audit_log);
+  const nlohmann::json record = hardware::approve_grasp(req, log);
+  if (a.json) {
+    nlohmann::json j = record;
+    j["approval"] = a.out;
+    j["audit_log"] = log.path();
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "approved rank " << a.rank << " of " << a.grasps << " for view " << a.view << " by "
+              << record["operator"].get<std::string>() << " at " << record["approved_at"].get<std::string>() << "\n"
+              << "  grasp hash " << record["grasp_hash"].get<std::string>() << ", view hash "
+              << record["view"]["hash"].get<std::string>() << ", record hash "
+              << record["record_hash"].get<std::string>() << "\n"
+              << "  -> " << a.out << " (audit log " << log.path() << ")\n";
+  }
+  set_exit_code(0);
+}
+
+}  // namespace
+
+void register_approve_command(CLI::App& app) {
+  auto a = std::make_shared<ApproveArgs>();
+  CLI::App* c = app.add_subcommand("approve",
+                                   "approve one grasp of a GRASPS.json for one view: writes the approval record that "
+                                   "`execute` requires (checks joint limits, velocities and the table first)");
+  c->add_option("GRASPS", a->grasps, "GRASPS.json from `gengrasp plan`")->required();
+  c->add_option("--rank", a->rank, "the candidate approved, from 1")->capture_default_str();
+  c->add_option("--view", a->view, "the view the grasp is approved for (the cloud it was planned on)")->required();
+  c->add_option("-o,--out", a->out, "approval record to write (JSON)")->required();
+  c->add_option("--operator", a->operator_name, "who approves (default: $USER)");
+  c->add_option("--audit-log", a->audit_log, "audit log (JSON lines; default: audit.jsonl beside the approval)");
+  c->add_flag("--json", a->json, "print the record as JSON");
+  c->callback([a] { run_approve(*a); });
+}
+
+}  // namespace gengrasp::app

@@ -1,0 +1,180 @@
+// `gengrasp view KIND ...`: the scenes of `gengrasp render KIND` (same kinds,
+// same arguments, same scene and camera; app/scene_kinds.h) in an interactive
+// VTK window (render/viewer/viewer.h): mouse camera, 1-9 layers, shift+click
+// picking, h help, q quit.
+//
+// `view candidates GRASPS.json` is the operator's review: n / p step through
+// the candidates, a approves the one shown and closes the window. With --view
+// VIEW.pcd and -o APPROVAL.json the approval record is written through the
+// approval gate (hardware/gate/approval.h, as `gengrasp approve` does);
+// without them the chosen rank and the `gengrasp approve` command are printed.
+//
+// For tests and screenshots: --exit-after SECONDS closes the window by itself,
+// --screenshot PATH writes what the window shows when it closes, --keys K,K,...
+// presses keys once the scene is shown.
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "app/audit_path.h"
+#include "app/commands.h"
+#include "app/scene_kinds.h"
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "hardware/gate/approval.h"
+#include "hardware/gate/audit_log.h"
+#include "render/image/png_io.h"
+#include "render/viewer/candidate_review.h"
+#include "render/viewer/viewer.h"
+
+namespace gengrasp::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ViewOptions {
+  double exit_after = -1.0;  // s; < 0: until the operator quits
+  std::string screenshot;    // PNG of the window, written when it closes
+  std::string keys;          // pressed once the scene is shown, comma-separated key symbols
+  bool help = false;         // the help shown from the start
+  // candidates: where the approval goes
+  std::string view;
+  std::string approval;
+  std::string operator_name;
+  std::string audit_log;
+};
+
+std::vector<std::string> split_keys(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  std::string k;
+  while (std::getline(ss, k, ','))
+    if (!k.empty()) out.push_back(k);
+  return out;
+}
+
+// The GRASPS.json's "cloud.path" (relative to the file), the view it was planned on.
+std::string planned_view(const std::string& grasps) {
+  try {
+    const nlohmann::json j = nlohmann::json::parse(read_file(grasps));
+    fs::path p(j.at("cloud").at("path").get<std::string>());
+    if (p.is_relative()) p = fs::path(grasps).parent_path() / p;
+    return p.lexically_normal().string();
+  } catch (const std::exception&) {
+    return "VIEW.pcd";
+  }
+}
+
+// After the review: the approval through the gate, or the command that makes it.
+void report_approval(const SceneArgs& args, const ViewOptions& o, std::optional<int> rank) {
+  if (!rank) {
+    std::cout << "no candidate approved\n";
+    return;
+  }
+  std::cout << "approved rank " << *rank << " of " << args.grasps << "\n";
+  if (o.view.empty() || o.approval.empty()) {
+    std::cout << "to write the approval record:\n  gengrasp approve " << args.grasps << " --rank " << *rank
+              << " --view " << (o.view.empty() ? planned_view(args.grasps) : o.view) << " -o "
+              << (o.approval.empty() ? "APPROVAL.json" : o.approval) << "\n";
+    return;
+  }
+  hardware::ApprovalRequest req;
+  req.grasps_path = args.grasps;
+  req.rank = *rank;
+  req.view_path = o.view;
+  req.out_path = o.approval;
+  req.operator_name = o.operator_name;
+  if (req.operator_name.empty())
+    if (const char* user = std::getenv("USER")) req.operator_name = user;
+  const hardware::AuditLog log(o.audit_log.empty() ? default_audit_log(o.approval) : o.audit_log);
+  const nlohmann::json record = hardware::approve_grasp(req, log);
+  std::cout << "  -> " << o.approval << " (record hash " << record.value("record_hash", std::string("?"))
+            << ", audit log " << log.path() << ")\n";
+}
+
+// Shows the review's current candidate, keeping the layers the operator hid.
+void show_candidate(render::Viewer& viewer, const render::CandidateReview& review) {
+  render::Picture pic = review.picture();
+  pic.scene.hidden_layers = viewer.scene().hidden_layers;
+  viewer.set_scene(pic.scene);
+  viewer.set_legend(pic.legend);
+  viewer.set_status(review.status());
+}
+
+void run_view(const std::string& kind, const SceneArgs& args, const ViewOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::string why;
+  if (!render::display_available(&why)) throw std::runtime_error("gengrasp view needs a window: " + why);
+  std::optional<render::CandidateReview> review;
+  BuiltScene built;
+  if (kind == "candidates") {
+    render::ReviewStyle style;
+    style.max_others = args.count;  // --count: the translucent candidates besides the one shown
+    review.emplace(render::load_candidate_inputs(args.grasps), style);
+    built = from_picture(review->picture(), args);
+  } else {
+    built = build_scene(kind, args);
+  }
+  render::ViewerOptions vo;
+  vo.title = "gengrasp view " + kind;
+  render::Viewer viewer(vo);
+  viewer.set_scene(built.scene);
+  viewer.set_camera(built.camera);
+  viewer.set_legend(built.legend);
+  if (review) {
+    viewer.set_status(review->status());
+    viewer.set_extra_help(render::CandidateReview::keys());
+    viewer.set_key_handler([&review](const render::KeyEvent& e, render::Viewer& v) {
+      const render::KeyAction a = review->handle(e);
+      if (a != render::KeyAction::kIgnored) show_candidate(v, *review);
+      return a;
+    });
+  } else {
+    viewer.set_status("h: help, q: quit, shift+click: pick");
+  }
+  viewer.set_help_visible(o.help);
+  viewer.grab();  // the first frame
+  const double open_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << "view " << kind << ": " << built.camera.width << "x" << built.camera.height << " window, first frame after "
+            << render::fixed(open_s, 2) << " s (h: help, q: quit)" << std::endl;
+  for (const std::string& k : split_keys(o.keys)) viewer.press_key({k});
+  viewer.run(o.exit_after);
+  if (!o.screenshot.empty()) {
+    render::write_png(viewer.grab(), o.screenshot);
+    std::cout << "wrote " << o.screenshot << "\n";
+  }
+  if (review) report_approval(args, o, review->approved_rank());
+  set_exit_code(0);
+}
+
+}  // namespace
+
+void register_view_command(CLI::App& app) {
+  auto* view_cmd = app.add_subcommand(
+      "view", "Open a scene in an interactive window (VTK): the kinds of `render`, keys 1-9, h, q; "
+              "`view candidates` to review and approve grasps (n, p, a)");
+  view_cmd->require_subcommand(1);
+  auto o = std::make_shared<ViewOptions>();
+  add_scene_kinds(
+      view_cmd,
+      [o](CLI::App* cmd) {
+        cmd->add_option("--exit-after", o->exit_after, "Close the window after this many seconds (0: at once)");
+        cmd->add_option("--screenshot", o->screenshot, "Write what the window shows as PNG when it closes");
+        cmd->add_option("--keys", o->keys, "Press these keys (X key names, comma-separated) once the scene is shown");
+        cmd->add_flag("--show-help", o->help, "Show the keys in the window from the start");
+        if (cmd->get_name() != "candidates") return;
+        cmd->add_option("--view", o->view, "With -o: the view the approved grasp is for (see `gengrasp approve`)");
+        cmd->add_option("-o,--out", o->approval, "With --view: approval record to write when a candidate is approved");
+        cmd->add_option("--operator", o->operator_name, "Who approves (default: $USER)");
+        cmd->add_option("--audit-log", o->audit_log, "Audit log (default: audit.jsonl beside the approval)");
+      },
+      [o](const std::string& kind, const SceneArgs& args) { run_view(kind, args, *o); });
+}
+
+}  // namespace gengrasp::app

@@ -1,0 +1,61 @@
+// A stand-in for a real hand controller, for tests: listens on 127.0.0.1 on
+// an ephemeral port and answers bridge requests (protocol.h) in one of a few
+// ways. It moves nothing; it counts what it would have executed.
+#pragma once
+
+#include <atomic>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace gengrasp::hardware {
+
+enum class FakeBehaviour {
+  kCorrect,        // checks the token and the request: ack + status, or reject
+  kGarbage,        // answers a line that is not JSON
+  kWrongReply,     // answers JSON for another request id
+  kSilent,         // never answers (never acknowledges)
+  kAckThenSilent,  // acknowledges, then never sends a status
+};
+
+struct FakeControllerParams {
+  std::string token = "fake-token";  // the token it expects
+  FakeBehaviour behaviour = FakeBehaviour::kCorrect;
+  std::string final_state = "succeeded";  // the status it reports
+  double execute_time_s = 0.0;            // s between ack and status ("moving")
+};
+
+class FakeController {
+ public:
+  // Starts listening (throws std::runtime_error when it cannot) and serving in a thread.
+  explicit FakeController(FakeControllerParams params = {});
+  ~FakeController();  // stops the thread and closes the socket
+  FakeController(const FakeController&) = delete;
+  FakeController& operator=(const FakeController&) = delete;
+
+  int port() const { return port_; }
+  std::string address() const { return "127.0.0.1:" + std::to_string(port_); }
+
+  int connections() const { return connections_; }
+  int executed() const { return executed_; }  // requests acknowledged and reported done
+  int rejected() const { return rejected_; }
+  int cancels() const { return cancels_; }
+  // Requests received (the token replaced by "***").
+  std::vector<nlohmann::json> requests() const;
+
+ private:
+  void serve();
+  void handle(int fd);
+  FakeControllerParams params_;
+  int listen_fd_ = -1;
+  int port_ = 0;
+  std::atomic<bool> stop_{false};
+  std::atomic<int> connections_{0}, executed_{0}, rejected_{0}, cancels_{0};
+  mutable std::mutex mutex_;
+  std::vector<nlohmann::json> requests_;
+  std::thread thread_;
+};
+
+}  // namespace gengrasp::hardware

@@ -1,0 +1,150 @@
+#include "hardware/bridge/protocol.h"
+
+#include <cmath>
+
+namespace gengrasp::hardware {
+using nlohmann::json;
+
+namespace {
+
+json ros_pose(const Pose& X) {
+  const Eigen::Quaterniond q(X.rotation());
+  const Eigen::Vector3d p = X.translation();
+  return {{"position", {{"x", p.x()}, {"y", p.y()}, {"z", p.z()}}},
+          {"orientation", {{"x", q.x()}, {"y", q.y()}, {"z", q.z()}, {"w", q.w()}}}};
+}
+
+json vector_json(const Eigen::VectorXd& v) {
+  json a = json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v[i]);
+  return a;
+}
+
+bool numbers(const json& a, size_t n) {
+  if (!a.is_array() || a.size() != n) return false;
+  for (const json& v : a)
+    if (!v.is_number() || !std::isfinite(v.get<double>())) return false;
+  return true;
+}
+
+bool is_duration(const json& d) {
+  return d.is_object() && d.contains("sec") && d["sec"].is_number_integer() && d.contains("nanosec") &&
+         d["nanosec"].is_number_integer() && d["nanosec"].get<long long>() >= 0 &&
+         d["nanosec"].get<long long>() < 1000000000LL;
+}
+
+}  // namespace
+
+json ros_duration(double seconds) {
+  long long sec = static_cast<long long>(std::floor(seconds));
+  long long ns = std::llround((seconds - static_cast<double>(sec)) * 1e9);
+  if (ns >= 1000000000LL) ++sec, ns -= 1000000000LL;
+  return {{"sec", sec}, {"nanosec", ns}};
+}
+
+double ros_duration_seconds(const json& d) {
+  return static_cast<double>(d["sec"].get<long long>()) + 1e-9 * static_cast<double>(d["nanosec"].get<long long>());
+}
+
+json execute_request(const GateTicket& ticket, const std::string& token) {
+  const HandModel& hand = ticket.hand();
+  json points = json::array();
+  json poses = json::array();
+  for (const TimedPoint& p : ticket.motion().points) {
+    points.push_back(
+        {{"positions", vector_json(p.q)}, {"velocities", vector_json(p.qd)}, {"time_from_start", ros_duration(p.t)}});
+    poses.push_back({{"pose", ros_pose(p.X_W_wrist)}, {"time_from_start", ros_duration(p.t)}});
+  }
+  const json& r = ticket.record();
+  return {
+      {"protocol", kBridgeProtocol},
+      {"version", kBridgeVersion},
+      {"type", "execute"},
+      {"id", r.value("record_hash", std::string())},
+      {"token", token},
+      {"hand", hand.name()},
+      {"approval",
+       {{"operator", r.value("operator", std::string())},
+        {"approved_at", r.value("approved_at", std::string())},
+        {"rank", r.value("rank", 0)},
+        {"grasp_hash", r.value("grasp_hash", std::string())},
+        {"record_hash", r.value("record_hash", std::string())}}},
+      {"duration_s", ticket.motion().duration},
+      {"joint_trajectory",
+       {{"header", {{"frame_id", "world"}}}, {"joint_names", hand.dof_names()}, {"points", points}}},
+      {"wrist_poses",
+       {{"header", {{"frame_id", "world"}}}, {"child_frame_id", hand.link(hand.wrist_link()).name}, {"poses", poses}}}};
+}
+
+static std::string check_execute_request_unguarded(const json& m) {
+  if (!m.is_object()) return "the request is not a JSON object";
+  if (m.value("protocol", std::string()) != kBridgeProtocol) return "not the gengrasp-bridge protocol";
+  if (!m.contains("version") || m["version"] != kBridgeVersion) return "protocol version other than 1";
+  if (m.value("type", std::string()) != "execute") return "not an execute request";
+  for (const char* key : {"id", "token", "hand"})
+    if (!m.contains(key) || !m[key].is_string() || m[key].get<std::string>().empty())
+      return std::string("'") + key + "' is missing";
+  const json jt = m.value("joint_trajectory", json());
+  if (!jt.is_object() || !jt.contains("joint_names") || !jt["joint_names"].is_array() || !jt.contains("points") ||
+      !jt["points"].is_array() || jt["points"].empty())
+    return "'joint_trajectory' needs joint_names and points";
+  const size_t n = jt["joint_names"].size();
+  double last = -1.0;
+  for (const json& p : jt["points"]) {
+    if (!p.is_object() || !numbers(p.value("positions", json()), n) || !numbers(p.value("velocities", json()), n))
+      return "a point's positions or velocities do not match joint_names";
+    if (!is_duration(p.value("time_from_start", json()))) return "a point's time_from_start is not {sec, nanosec}";
+    const double t = ros_duration_seconds(p["time_from_start"]);
+    if (t < last || (last >= 0 && t == last)) return "time_from_start does not increase";
+    last = t;
+  }
+  const json wp = m.value("wrist_poses", json());
+  if (!wp.is_object() || !wp.contains("poses") || !wp["poses"].is_array() || wp["poses"].size() != jt["points"].size())
+    return "'wrist_poses' needs one pose per point";
+  return "";
+}
+
+bool tokens_match(const std::string& a, const std::string& b) {
+  unsigned char diff = static_cast<unsigned char>(a.size() != b.size());
+  const size_t n = std::max(a.size(), b.size());
+  for (size_t i = 0; i < n; ++i) {
+    const unsigned char x = i < a.size() ? static_cast<unsigned char>(a[i]) : 0;
+    const unsigned char y = i < b.size() ? static_cast<unsigned char>(b[i]) : 0;
+    diff |= static_cast<unsigned char>(x ^ y);
+  }
+  return diff == 0;
+}
+
+static std::string check_reply_unguarded(const json& r, const std::string& id) {
+  if (!r.is_object() || !r.contains("type") || !r["type"].is_string()) return "not a reply object with a 'type'";
+  if (r.value("id", std::string()) != id)
+    return "a reply for another request (id " + r.value("id", std::string("?")) + ")";
+  const std::string type = r["type"].get<std::string>();
+  if (type == "ack") return "";
+  if (type == "reject") return r.contains("reason") && r["reason"].is_string() ? "" : "a reject without a reason";
+  if (type == "status") {
+    const std::string s = r.value("state", std::string());
+    return s == "succeeded" || s == "failed" || s == "aborted"
+               ? ""
+               : "a status whose state is not succeeded, failed or aborted";
+  }
+  return "an unknown reply type '" + type + "'";
+}
+
+std::string check_execute_request(const json& request) {
+  try {
+    return check_execute_request_unguarded(request);
+  } catch (const json::exception& e) {
+    return std::string("malformed request: ") + e.what();
+  }
+}
+
+std::string check_reply(const json& reply, const std::string& id) {
+  try {
+    return check_reply_unguarded(reply, id);
+  } catch (const json::exception& e) {
+    return std::string("malformed reply: ") + e.what();
+  }
+}
+
+}  // namespace gengrasp::hardware

@@ -1,0 +1,40 @@
+// The bridge protocol (hardware/bridge/README.md): JSON lines over TCP.
+//   client -> controller: {"type": "execute", ...}  the approved trajectory, with the shared token
+//   controller -> client: {"type": "ack"} or {"type": "reject", "reason"}
+//   controller -> client: {"type": "status", "state": "succeeded" | "failed" | "aborted"}
+//   client -> controller: {"type": "cancel"} when it gives up waiting (best effort)
+// The joint part is shaped like ROS trajectory_msgs/JointTrajectory (joint_names,
+// points with positions, velocities and time_from_start {sec, nanosec}); the
+// wrist poses like geometry_msgs/Pose, one per point.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "hardware/gate/gate.h"
+
+namespace gengrasp::hardware {
+
+inline constexpr const char* kBridgeProtocol = "gengrasp-bridge";
+inline constexpr int kBridgeVersion = 1;
+
+// builtin_interfaces/Duration: {"sec": s, "nanosec": ns}.
+nlohmann::json ros_duration(double seconds);
+double ros_duration_seconds(const nlohmann::json& duration);
+
+// The execute request for a gate-checked grasp; `id` is the approval's record hash.
+nlohmann::json execute_request(const GateTicket& ticket, const std::string& token);
+
+// "" when `request` is a well-formed execute request (protocol, version,
+// type, id, token, joint trajectory with consistent sizes and increasing
+// times, one wrist pose per point); otherwise what is wrong. For controllers.
+std::string check_execute_request(const nlohmann::json& request);
+
+// Whether two tokens are equal, in time independent of where they differ.
+bool tokens_match(const std::string& a, const std::string& b);
+
+// A controller's reply to request `id`: {"type": "ack"|"reject"|"status", ...}.
+// "" when well formed; otherwise what is wrong.
+std::string check_reply(const nlohmann::json& reply, const std::string& id);
+
+}  // namespace gengrasp::hardware

@@ -1,0 +1,39 @@
+#include "hardware/driver/hand_driver.h"
+
+#include <chrono>
+#include <stdexcept>
+
+namespace gengrasp::hardware {
+
+nlohmann::json HandDriver::execute(GateTicket ticket_in) {
+  if (!ticket_in.valid()) throw std::logic_error("HandDriver::execute: the ticket was already used");
+  const GateTicket ticket = std::move(ticket_in);
+  nlohmann::json fields = ticket.audit_fields();
+  fields["driver"] = name();
+  const nlohmann::json described = describe();
+  for (const auto& [key, value] : described.items()) fields[key] = value;
+  nlohmann::json started = fields;
+  started["duration_s"] = ticket.motion().duration;
+  started["safety"] = safety_json(ticket.safety());
+  ticket.audit_log().append("execution_started", started);
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    nlohmann::json result = run(ticket);
+    fields["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    fields["result"] = summarise(result);
+    ticket.audit_log().append("execution", fields);
+    return result;
+  } catch (const DriverError& e) {
+    fields["message"] = e.what();
+    fields["moved"] = e.moved();
+    ticket.audit_log().append("execution_failed", fields);
+    throw;
+  } catch (const std::exception& e) {
+    fields["message"] = e.what();
+    fields["moved"] = "unknown";
+    ticket.audit_log().append("execution_failed", fields);
+    throw;
+  }
+}
+
+}  // namespace gengrasp::hardware

@@ -1,0 +1,44 @@
+#include "hardware/driver/sim_driver.h"
+
+namespace gengrasp::hardware {
+
+SimDriver::SimDriver(const std::string& scene_path, SimDriverParams params)
+    : scene_(sim::load_scene(scene_path)), object_(sim::build_object(scene_.object)), params_(std::move(params)) {
+  sim::check_placement(scene_, object_);
+}
+
+SimDriver::SimDriver(sim::Scene scene, sim::ObjectModel object, std::optional<sim::SettledObject> settled,
+                     SimDriverParams params)
+    : scene_(std::move(scene)), object_(std::move(object)), settled_(std::move(settled)), params_(std::move(params)) {}
+
+nlohmann::json SimDriver::run(const GateTicket& ticket) {
+  if (!settled_) settled_ = sim::settle_object(scene_, object_, params_.trial.physics);
+  sim::TrialParams p = params_.trial;
+  const TrajectoryTiming& t = ticket.timing();
+  p.pregrasp_time = t.pregrasp_time;
+  p.reach_speed = t.reach_speed;
+  p.min_reach_time = t.min_reach_time;
+  p.close_time = t.close_time;
+  p.close_hold = t.close_hold;
+  p.pushes = params_.pushes;
+  const sim::TrialOutcome o = sim::run_trial(scene_, object_, *settled_, ticket.hand(), ticket.grasp(), seed(), p);
+  nlohmann::json j = sim::outcome_json(o, params_.trace);
+  j["driver"] = name();
+  j["scene"] = scene_.path;
+  j["seed"] = seed();
+  j["hand"] = ticket.hand().name();
+  j["status"] = o.lift_success ? "lifted" : "not lifted";
+  return j;
+}
+
+nlohmann::json SimDriver::summarise(const nlohmann::json& r) const {
+  nlohmann::json s = nlohmann::json::object();
+  for (const char* key : {"status", "lift_success", "robust_success", "object_rise_m", "hand_table_contact",
+                          "initial_penetration_m", "simulated_time_s"})
+    if (r.contains(key)) s[key] = r[key];
+  return s;
+}
+
+nlohmann::json SimDriver::describe() const { return {{"scene", scene_.path}, {"seed", seed()}}; }
+
+}  // namespace gengrasp::hardware

@@ -1,0 +1,261 @@
+#include "hardware/gate/approval.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "core/hand/collision.h"
+#include "core/inference/grasp_io.h"
+#include "hardware/gate/gate_error.h"
+
+namespace gengrasp::hardware {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+Eigen::VectorXd joints_from_json(const json& j, const HandModel& hand, const std::string& where,
+                                 const std::string& what) {
+  if (!j.is_object()) throw InputError(where, what + " must be an object {joint: value}");
+  Eigen::VectorXd q(hand.num_dof());
+  std::vector<bool> seen(static_cast<size_t>(hand.num_dof()), false);
+  for (const auto& [name, value] : j.items()) {
+    const int d = hand.dof_index(name);
+    if (d < 0)
+      throw InputError(where, what + " names joint '" + name + "', which hand '" + hand.name() +
+                                  "' does not actuate (a grasp for another hand?)");
+    if (!value.is_number() || !std::isfinite(value.get<double>()))
+      throw InputError(where, what + "." + name + " must be a finite number");
+    q[d] = value.get<double>();
+    seen[static_cast<size_t>(d)] = true;
+  }
+  for (int d = 0; d < hand.num_dof(); ++d)
+    if (!seen[static_cast<size_t>(d)])
+      throw InputError(where, what + " gives no value for joint '" + hand.dof_names()[static_cast<size_t>(d)] + "'");
+  return q;
+}
+
+const json& member(const json& j, const char* key, const std::string& where, const std::string& what) {
+  if (!j.is_object() || !j.contains(key)) throw InputError(where, what + " has no '" + key + "'");
+  return j[key];
+}
+
+std::string string_member(const json& j, const char* key, const std::string& where, const std::string& what) {
+  const json& v = member(j, key, where, what);
+  if (!v.is_string() || v.get<std::string>().empty())
+    throw InputError(where, what + "." + key + " must be a non-empty string");
+  return v.get<std::string>();
+}
+
+// Checks the record's fields once its hash matched (a record made by hand
+// with a recomputed hash still has to be well formed).
+void check_record_fields(const json& r, const std::string& path) {
+  auto bad = [&](const std::string& what) { throw GateRefusal("bad_record", path, what); };
+  try {
+    string_member(member(r, "grasps", path, "the record"), "path", path, "grasps");
+    string_member(r["grasps"], "hash", path, "grasps");
+    string_member(member(r, "view", path, "the record"), "hash", path, "view");
+    string_member(member(r, "hand", path, "the record"), "urdf", path, "hand");
+    string_member(r["hand"], "hash", path, "hand");
+    string_member(r, "grasp_hash", path, "the record");
+    string_member(r, "operator", path, "the record");
+    string_member(r, "approved_at", path, "the record");
+    if (!member(r, "grasp", path, "the record").is_object()) bad("'grasp' must be an object");
+    timing_from_json(member(r, "timing", path, "the record"), path);
+    const json& rank = member(r, "rank", path, "the record");
+    if (!rank.is_number_integer() || rank.get<int>() < 1) bad("'rank' must be an integer from 1");
+  } catch (const GateRefusal&) {
+    throw;
+  } catch (const InputError& e) {
+    bad(std::string(e.what()).substr(path.size() + 2));
+  }
+}
+
+json make_record(const ApprovalRequest& req) {
+  if (req.operator_name.empty())
+    throw GateRefusal("bad_input", req.out_path, "no operator named (give --operator or set $USER)");
+  const json grasps = read_grasps_file(req.grasps_path);
+  const json content = grasp_content(grasps_candidate(grasps, req.rank, req.grasps_path));
+  const std::string where = req.grasps_path + " (rank " + std::to_string(req.rank) + ")";
+  if (!fs::is_regular_file(req.view_path)) throw InputError(req.view_path, "view file not found");
+  const std::string view_hash = file_hash(req.view_path);
+  const json& cloud = member(grasps, "cloud", req.grasps_path, "the grasps file");
+  const std::string planned_view = string_member(cloud, "hash", req.grasps_path, "cloud");
+  if (planned_view != view_hash)
+    throw GateRefusal("stale_view", req.view_path,
+                      "this view (hash " + view_hash + ") is not the one the grasps were planned on (" +
+                          req.grasps_path + " names cloud " + cloud.value("path", std::string("?")) + ", hash " +
+                          planned_view + ")");
+  const json& hand_j = member(grasps, "hand", req.grasps_path, "the grasps file");
+  const std::string urdf = string_member(hand_j, "urdf", req.grasps_path, "hand");
+  const std::string hand_hash = string_member(hand_j, "hash", req.grasps_path, "hand");
+  if (!fs::is_regular_file(urdf)) throw InputError(req.grasps_path, "names hand " + urdf + ", which is not there");
+  if (file_hash(urdf) != hand_hash)
+    throw GateRefusal("hand_changed", urdf,
+                      "the hand's URDF changed since the grasps were planned (hash " + file_hash(urdf) + ", " +
+                          req.grasps_path + " says " + hand_hash + ")");
+  const HandModel hand = load_gate_hand(urdf);
+  const sim::Grasp grasp = grasp_from_content(content, hand, where);
+  if (req.check_safety) {
+    const TimedTrajectory motion = time_parametrise(hand, grasp, req.timing);
+    const SafetyReport s = check_safety(hand, HandCollision(hand), grasp, motion, req.safety);
+    if (!s.ok) throw GateRefusal(s.reason, where, s.message);
+  }
+  json record = {{"format", kApprovalFormat},
+                 {"version", kApprovalVersion},
+                 {"grasps", {{"path", fs::absolute(req.grasps_path).string()}, {"hash", file_hash(req.grasps_path)}}},
+                 {"rank", req.rank},
+                 {"grasp", content},
+                 {"grasp_hash", content_hash(content.dump())},
+                 {"view", {{"path", fs::absolute(req.view_path).string()}, {"hash", view_hash}}},
+                 {"plan", {{"model", grasps.value("model", json::object())}, {"hand", hand_j}, {"cloud", cloud}}},
+                 {"hand", {{"urdf", urdf}, {"hash", hand_hash}, {"name", hand.name()}}},
+                 {"timing", timing_to_json(req.timing)},
+                 {"operator", req.operator_name},
+                 {"approved_at", utc_timestamp()},
+                 {"program", std::string("gengrasp ") + GENGRASP_VERSION}};
+  record["record_hash"] = approval_record_hash(record);
+  return record;
+}
+
+}  // namespace
+
+json grasp_content(const json& candidate) {
+  json c = json::object();
+  for (const char* key : {"wrist", "joints", "trajectory"})
+    if (candidate.contains(key)) c[key] = candidate[key];
+  return c;
+}
+
+std::string approval_record_hash(const json& record) {
+  json r = record;
+  r.erase("record_hash");
+  return content_hash(r.dump());
+}
+
+json read_grasps_file(const std::string& path) {
+  if (!fs::is_regular_file(path)) throw InputError(path, "grasps file not found");
+  json j;
+  try {
+    j = json::parse(read_file(path));
+  } catch (const json::parse_error& e) {
+    throw InputError(path, std::string("not valid JSON: ") + e.what());
+  }
+  if (!j.is_object() || j.value("format", std::string()) != "gengrasp-grasps")
+    throw InputError(path, "is not a GRASPS.json (format 'gengrasp-grasps')");
+  if (j.value("version", 0) != 1) throw InputError(path, "is a grasps file of a version other than 1");
+  if (!j.contains("candidates") || !j["candidates"].is_array()) throw InputError(path, "has no 'candidates' list");
+  return j;
+}
+
+const json& grasps_candidate(const json& grasps, int rank, const std::string& path) {
+  const json& list = grasps["candidates"];
+  for (const json& c : list)
+    if (c.is_object() && c.value("rank", -1) == rank) return c;
+  throw InputError(path, "has no candidate of rank " + std::to_string(rank) + " (it holds " +
+                             std::to_string(list.size()) + ", ranked from 1)");
+}
+
+sim::Grasp grasp_from_content(const json& content, const HandModel& hand, const std::string& where) {
+  sim::Grasp g;
+  g.where = where;
+  const json traj = content.value("trajectory", json::array());
+  if (!traj.is_array()) throw InputError(where, "'trajectory' must be a list of points");
+  if (traj.empty()) {
+    g.wrist_path = {pose_from_json(member(content, "wrist", where, "the grasp"), where + " wrist")};
+    g.grasp = joints_from_json(member(content, "joints", where, "the grasp"), hand, where, "joints");
+    g.pregrasp = g.squeeze = g.grasp;
+    return g;
+  }
+  int at_grasp = -1;
+  for (size_t i = 0; i < traj.size(); ++i) {
+    const std::string at = where + " trajectory[" + std::to_string(i) + "]";
+    const std::string label = traj[i].is_object() ? traj[i].value("label", std::string()) : std::string();
+    const Pose X = pose_from_json(member(traj[i], "wrist", at, "the point"), at + " wrist");
+    const Eigen::VectorXd q = joints_from_json(member(traj[i], "joints", at, "the point"), hand, at, "joints");
+    if (at_grasp < 0) {
+      g.wrist_path.push_back(X);
+      if (i == 0) g.pregrasp = q;
+      if (label == "grasp") at_grasp = static_cast<int>(i), g.grasp = q;
+    } else if (label == "squeeze" && g.squeeze.size() == 0) {
+      if ((X.translation() - g.wrist_path.back().translation()).norm() > 1e-6 ||
+          !X.rotation().isApprox(g.wrist_path.back().rotation(), 1e-6))
+        throw InputError(at, "the squeeze moves the wrist; the hand squeezes at the grasp pose");
+      g.squeeze = q;
+    } else {
+      throw InputError(at, "only one 'squeeze' point may follow the 'grasp' point (found '" + label + "')");
+    }
+  }
+  if (at_grasp < 0) throw InputError(where, "the trajectory has no 'grasp' point");
+  if (g.squeeze.size() == 0) g.squeeze = sim::extrapolate_squeeze(hand, g.pregrasp, g.grasp);
+  return g;
+}
+
+HandModel load_gate_hand(const std::string& urdf) {
+  HandLoadOptions o;
+  o.load_visual_meshes = false;
+  return load_hand(urdf, o);
+}
+
+json approve_grasp(const ApprovalRequest& req, const AuditLog& log) {
+  const json fields = {{"stage", "approve"},    {"grasps", req.grasps_path}, {"rank", req.rank},
+                       {"view", req.view_path}, {"approval", req.out_path},  {"operator", req.operator_name}};
+  json record;
+  try {
+    record = make_record(req);
+    write_file_atomic(req.out_path, record.dump(2) + "\n");
+  } catch (const GateRefusal& e) {
+    log_refusal(log, fields, e.reason(), e.what());
+    throw;
+  } catch (const InputError& e) {
+    log_refusal(log, fields, "bad_input", e.what());
+    throw;
+  } catch (const json::exception& e) {
+    const std::string what = req.grasps_path + ": a field of the wrong type: " + e.what();
+    log_refusal(log, fields, "bad_input", what);
+    throw InputError(what);
+  }
+  json line = fields;
+  for (const char* key : {"record_hash", "grasp_hash", "approved_at"}) line[key] = record[key];
+  line["view_hash"] = record["view"]["hash"];
+  line["grasps_hash"] = record["grasps"]["hash"];
+  try {
+    log.append("approval", line);
+  } catch (...) {
+    // An approval the log does not hold must not exist.
+    std::error_code ec;
+    fs::remove(req.out_path, ec);
+    throw;
+  }
+  return record;
+}
+
+json read_approval(const std::string& path) {
+  if (!fs::is_regular_file(path)) throw GateRefusal("bad_record", path, "approval file not found");
+  const std::string text = read_file(path);
+  json r;
+  try {
+    r = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw GateRefusal("bad_record", path, std::string("not a complete JSON document (truncated?): ") + e.what());
+  }
+  if (!r.is_object() || r.value("format", std::string()) != kApprovalFormat)
+    throw GateRefusal("unknown_version", path,
+                      std::string("is not an approval record (format '") + kApprovalFormat + "')");
+  if (!r.contains("version") || !r["version"].is_number() || r["version"] != kApprovalVersion)
+    throw GateRefusal("unknown_version", path,
+                      "is approval record version " + (r.contains("version") ? r["version"].dump() : "?") +
+                          "; this gengrasp reads version " + std::to_string(kApprovalVersion));
+  if (!r.contains("record_hash") || !r["record_hash"].is_string())
+    throw GateRefusal("tampered", path, "the record has no record_hash");
+  const std::string computed = approval_record_hash(r);
+  if (computed != r["record_hash"].get<std::string>())
+    throw GateRefusal("tampered", path,
+                      "the record's fields do not match its record_hash (edited by hand or damaged): stored " +
+                          r["record_hash"].get<std::string>() + ", computed " + computed);
+  check_record_fields(r, path);
+  return r;
+}
+
+}  // namespace gengrasp::hardware

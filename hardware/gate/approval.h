@@ -1,0 +1,81 @@
+// The approval record: an operator's decision that one grasp of a GRASPS.json
+// may move the hand, for one view. Format (JSON, see hardware/gate/README.md):
+//
+// {
+//   "format": "gengrasp-approval", "version": 1,
+//   "grasps": {"path": ABS, "hash": H},          // the GRASPS.json, its FNV-1a content hash
+//   "rank": N,                                   // the candidate approved
+//   "grasp": {"wrist": ..., "joints": ..., "trajectory": [...]},  // that candidate's motion
+//   "grasp_hash": H,                             // content_hash(grasp.dump())
+//   "view": {"path": ABS, "hash": H},            // the view the grasp is for (GRASPS.json's cloud)
+//   "plan": {"model": ..., "hand": ..., "cloud": ...},  // as GRASPS.json names them
+//   "hand": {"urdf": ABS, "hash": H, "name": NAME},
+//   "timing": {...},                             // timed_trajectory.h: how the motion is timed
+//   "operator": WHO, "approved_at": ISO-8601 UTC, "program": "gengrasp VERSION",
+//   "record_hash": H                             // content_hash of all the other fields
+// }
+//
+// record_hash is over the record without it, dumped compactly with sorted keys:
+// any edit of any field is detected. It is an integrity check (FNV-1a, no
+// secret), not a signature: it catches hand edits and damage, not forgery.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "core/hand/hand_model.h"
+#include "hardware/gate/audit_log.h"
+#include "hardware/gate/safety.h"
+#include "hardware/gate/timed_trajectory.h"
+#include "hardware/sim/grasp.h"
+
+namespace gengrasp::hardware {
+
+inline constexpr const char* kApprovalFormat = "gengrasp-approval";
+inline constexpr int kApprovalVersion = 1;
+
+struct ApprovalRequest {
+  std::string grasps_path;    // GRASPS.json (core/inference/grasp_io.h)
+  int rank = 1;               // candidate, from 1
+  std::string view_path;      // the view the operator approves it for
+  std::string out_path;       // APPROVAL.json written
+  std::string operator_name;  // who approves
+  TrajectoryTiming timing;    // recorded in the approval; the drivers move by it
+  SafetyParams safety;        // checked at approval already (the gate checks again)
+  bool check_safety = true;   // off only in tests that need an unsafe approval to refuse at the gate
+};
+
+// The part of a GRASPS.json candidate that moves the hand: wrist, joints, trajectory.
+nlohmann::json grasp_content(const nlohmann::json& candidate);
+
+// Hash of a record's fields other than "record_hash".
+std::string approval_record_hash(const nlohmann::json& record);
+
+// Reads and checks a GRASPS.json; throws InputError naming the file.
+nlohmann::json read_grasps_file(const std::string& path);
+// The candidate of rank `rank`; throws InputError naming `path` when there is none.
+const nlohmann::json& grasps_candidate(const nlohmann::json& grasps, int rank, const std::string& path);
+
+// The grasp content as the trial's grasp: wrist path = the trajectory's
+// wrists up to its "grasp" point, pre-grasp = the first point's joints, grasp =
+// the "grasp" point's joints (the candidate's "joints" without a trajectory),
+// squeeze = the "squeeze" point's (or grasp + 2 (grasp - pregrasp), clamped).
+// Joint values are taken as they are (not clamped): the gate judges them.
+// Throws InputError naming `where` for a malformed grasp or one for another hand.
+sim::Grasp grasp_from_content(const nlohmann::json& content, const HandModel& hand, const std::string& where);
+
+// Loads the hand a record or GRASPS.json names (collision geometry only).
+HandModel load_gate_hand(const std::string& urdf);
+
+// Makes, checks and writes the approval record (atomically); appends an
+// "approval" line to `log`, or a "refusal" line and throws GateRefusal when the
+// grasp cannot be approved (file missing or malformed, rank out of range, view
+// other than the one planned on, hand changed, unsafe motion).
+nlohmann::json approve_grasp(const ApprovalRequest& request, const AuditLog& log);
+
+// Reads an approval record and checks that it is complete, of a known format
+// and version, and intact (record_hash). Throws GateRefusal naming the file
+// (bad_record, unknown_version, tampered); it does not log (the gate does).
+nlohmann::json read_approval(const std::string& path);
+
+}  // namespace gengrasp::hardware

@@ -1,0 +1,188 @@
+#!/usr/bin/env bash
+# e2e: `gengrasp view` in real windows on an Xvfb server of its own: the window
+# shows what `render` draws for the same scene and camera (both its own
+# --screenshot and the X server's framebuffer, read from Xvfb's -fbdir file);
+# keys and a shift+click sent with xdotool reach the viewer; `view candidates`
+# steps (n), approves (a) and writes the approval through the gate; and without
+# a display it says so. Exits 77 (skipped) when Xvfb is not installed.
+# Usage: bash view_cli.sh GENGRASP_EXE SOURCE_ROOT SHARED_DIR
+set -u
+exe=$1; src=$2
+command -v Xvfb >/dev/null || { echo "SKIP: Xvfb is not installed (cmake/install_deps.sh installs it)"; exit 77; }
+tmp=$(mktemp -d)
+xvfb_pid=
+cleanup() { [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null; wait 2>/dev/null; rm -rf "$tmp"; }
+trap cleanup EXIT
+fails=0
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+
+# Without a display: a clear message, exit 1, no window.
+(unset DISPLAY; "$exe" view scene-test --exit-after 0 >"$tmp/out" 2>&1); rc=$?
+[ $rc -eq 1 ] && grep -q "DISPLAY is not set" "$tmp/out" || fail "view without DISPLAY: exit $rc, $(cat "$tmp/out")"
+
+# A server on a free display (-displayfd), its screen also a file (-fbdir).
+mkdir -p "$tmp/fb"
+Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp -noreset -fbdir "$tmp/fb" 3>"$tmp/display" 2>"$tmp/xvfb.log" &
+xvfb_pid=$!
+for _ in $(seq 100); do [ -s "$tmp/display" ] && break; sleep 0.1; done
+[ -s "$tmp/display" ] || { echo "FAIL: Xvfb did not start: $(cat "$tmp/xvfb.log")"; exit 1; }
+export DISPLAY=":$(head -n1 "$tmp/display")"
+
+# png_xwd.py: decode PNG (zlib) and XWD files and compare pictures loosely, in plain Python.
+cat >"$tmp/pictures.py" <<'PY'
+import struct, sys, zlib
+def png(path):
+    data = open(path, 'rb').read()
+    assert data[:8] == b'\x89PNG\r\n\x1a\n', path
+    pos, idat = 8, b''
+    while pos < len(data):
+        n, kind = struct.unpack('>I4s', data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + n]
+        if kind == b'IHDR': w, h, _, ctype = struct.unpack('>IIBB', body[:10])
+        elif kind == b'IDAT': idat += body
+        pos += 12 + n
+    bpp = 3 if ctype == 2 else 4
+    raw, stride, prev, px = zlib.decompress(idat), w * bpp, bytearray(w * bpp), []
+    for y in range(h):
+        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - bpp] if i >= bpp else 0
+            b, c = prev[i], (prev[i - bpp] if i >= bpp else 0)
+            if f == 1: line[i] = (line[i] + a) & 255
+            elif f == 2: line[i] = (line[i] + b) & 255
+            elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
+            elif f == 4:
+                p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        px.append([tuple(line[x * bpp:x * bpp + 3]) for x in range(w)]); prev = line
+    return px
+def xwd(path, w, h):  # the top-left w x h of an Xvfb screen (32 bits per pixel, LSB first)
+    d = open(path, 'rb').read()
+    head = struct.unpack('>25I', d[:100])
+    start, stride = head[0] + 12 * head[19], head[12]
+    return [[(d[start + y * stride + 4 * x + 2], d[start + y * stride + 4 * x + 1], d[start + y * stride + 4 * x])
+             for x in range(w)] for y in range(h)]
+def mask(px):
+    bg = px[0][0]
+    return [[max(abs(a - b) for a, b in zip(p, bg)) > 24 for p in row] for row in px]
+def fg(px):
+    m = mask(px); return sum(map(sum, m)) / float(len(m) * len(m[0]))
+def iou(a, b):
+    ma, mb = mask(a), mask(b)
+    both = sum(x and y for ra, rb in zip(ma, mb) for x, y in zip(ra, rb))
+    either = sum(x or y for ra, rb in zip(ma, mb) for x, y in zip(ra, rb))
+    return both / float(max(either, 1))
+kind = sys.argv[1]
+if kind == 'fg': print('%.4f' % fg(png(sys.argv[2])))
+elif kind == 'size': p = png(sys.argv[2]); print(len(p[0]), len(p))
+elif kind == 'iou': print('%.4f' % iou(png(sys.argv[2]), png(sys.argv[3])))
+elif kind == 'iou-xwd': print('%.4f' % iou(xwd(sys.argv[2], 320, 240), png(sys.argv[3])))
+PY
+pic() { python3 "$tmp/pictures.py" "$@"; }
+at_least() { python3 -c "import sys; sys.exit(0 if float('$1') >= $2 else 1)"; }
+
+# --- The test scene: the window's screenshot against the headless picture.
+"$exe" render scene-test --size 320x240 -o "$tmp/headless.png" >/dev/null 2>&1 || fail "render scene-test"
+"$exe" view scene-test --size 320x240 --exit-after 0 --screenshot "$tmp/window.png" >"$tmp/out" 2>&1 ||
+  fail "view scene-test: $(cat "$tmp/out")"
+grep -q "first frame after" "$tmp/out" || fail "view did not report its first frame: $(cat "$tmp/out")"
+if [ -f "$tmp/window.png" ]; then
+  [ "$(pic size "$tmp/window.png")" = "320 240" ] || fail "window screenshot is $(pic size "$tmp/window.png")"
+  f=$(pic fg "$tmp/window.png"); at_least "$f" 0.1 || fail "the window is blank ($f of it drawn)"
+  o=$(pic iou "$tmp/window.png" "$tmp/headless.png")
+  at_least "$o" 0.6 || fail "window and headless pictures do not overlap (IoU $o)"
+  echo "window vs headless: foreground $f, IoU $o"
+else
+  fail "no window screenshot"
+fi
+
+# --- The X server's own copy of the screen while the window is open (no window manager: at 0, 0).
+"$exe" view scene-test --size 320x240 --exit-after 3 >"$tmp/out" 2>&1 &
+view_pid=$!
+for _ in $(seq 100); do grep -q "first frame" "$tmp/out" && break; sleep 0.1; done
+sleep 0.5
+cp "$tmp/fb/Xvfb_screen0" "$tmp/screen.xwd"
+wait $view_pid || fail "view scene-test --exit-after 3: $(cat "$tmp/out")"
+o=$(pic iou-xwd "$tmp/screen.xwd" "$tmp/headless.png")
+at_least "$o" 0.6 || fail "the X screen does not show the scene (IoU $o with the headless picture)"
+echo "X framebuffer vs headless: IoU $o"
+
+# --- The review of candidates: five-finger hand, a book-sized box, three grasps.
+urdf="$src/assets/hands/five_finger/five_finger.urdf"
+python3 - "$tmp" "$urdf" <<'PY'
+import json, sys
+root, urdf = sys.argv[1], sys.argv[2]
+pts = []  # the box's faces seen from +x/-y/+z, 5 mm apart, and the table around it
+sx, sy, sz, s = 0.0125, 0.025, 0.14, 0.005
+for i in range(int(2 * sy / s) + 1):
+    for k in range(int(sz / s) + 1): pts.append((sx, -sy + i * s, k * s))
+for i in range(int(2 * sx / s) + 1):
+    for k in range(int(sz / s) + 1): pts.append((-sx + i * s, -sy, k * s))
+for x in range(-20, 21):
+    for y in range(-20, 21):
+        p = (x * 0.01, y * 0.01, 0.0)
+        if abs(p[0]) > sx or abs(p[1]) > sy: pts.append(p)
+with open(root + '/view.pcd', 'w') as f:
+    f.write('VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n')
+    f.write('WIDTH %d\nHEIGHT 1\nVIEWPOINT 0.5 -0.4 0.4 1 0 0 0\nPOINTS %d\nDATA ascii\n' % (len(pts), len(pts)))
+    for p in pts: f.write('%.4f %.4f %.4f\n' % p)
+def fnv(path):
+    h = 0xcbf29ce484222325
+    for c in open(path, 'rb').read(): h = ((h ^ c) * 0x100000001b3) & 0xFFFFFFFFFFFFFFFF
+    return '%016x' % h
+names = ['thumb_abduction', 'thumb_mcp', 'thumb_pip'] + ['%s_%s' % (f, j) for f in ('index', 'middle', 'ring', 'little')
+                                                         for j in ('abduction', 'mcp', 'pip')]
+def joints(mcp, pip):
+    q = {n: 0.0 for n in names}
+    for f in ('index', 'middle', 'ring', 'little'): q[f + '_mcp'], q[f + '_pip'] = mcp, pip
+    return q
+def pose(x, y=0.10, z=0.07): return {'p': [x, y, z], 'q': [0.70710678, 0.70710678, 0, 0]}
+cands = []
+for r in range(3):
+    y = 0.10 + 0.01 * r
+    traj = [{'label': 'pregrasp', 'wrist': pose(-0.14, y), 'joints': joints(0, 0)},
+            {'label': 'grasp', 'wrist': pose(-0.04, y), 'joints': joints(0.5, 0.45)},
+            {'label': 'squeeze', 'wrist': pose(-0.04, y), 'joints': joints(1.5, 1.35)}]
+    cands.append({'rank': r + 1, 'log_likelihood': -3.5 - r, 'wrist': pose(-0.04, y), 'joints': joints(0.5, 0.45),
+                  'trajectory': traj})
+json.dump({'format': 'gengrasp-grasps', 'version': 1, 'candidates': cands,
+           'model': {'path': 'model.ggm', 'hash': '0', 'variant': 'A4'},
+           'hand': {'urdf': urdf, 'hash': fnv(urdf), 'dof_names': names},
+           'cloud': {'path': root + '/view.pcd', 'hash': fnv(root + '/view.pcd')}},
+          open(root + '/GRASPS.json', 'w'), indent=1)
+PY
+
+# Keys in a file (no window needed to press them): n, n, a approves rank 3.
+"$exe" view candidates "$tmp/GRASPS.json" --exit-after 10 --keys n,n,a >"$tmp/out" 2>&1 ||
+  fail "view candidates --keys: $(cat "$tmp/out")"
+grep -q "approved rank 3 of" "$tmp/out" || fail "--keys n,n,a did not approve rank 3: $(cat "$tmp/out")"
+grep -q "gengrasp approve $tmp/GRASPS.json --rank 3 --view $tmp/view.pcd -o APPROVAL.json" "$tmp/out" ||
+  fail "no approve command printed: $(cat "$tmp/out")"
+
+# Real key presses and a shift+click through the X server (xdotool).
+if command -v xdotool >/dev/null; then
+  "$exe" view candidates "$tmp/GRASPS.json" --size 480x360 --exit-after 30 --view "$tmp/view.pcd" \
+    -o "$tmp/approval.json" --operator e2e >"$tmp/out" 2>&1 &
+  view_pid=$!
+  wid=$(timeout 20 xdotool search --sync --name "gengrasp view candidates" | head -n1)
+  if [ -z "$wid" ]; then
+    fail "no viewer window appeared: $(cat "$tmp/out")"
+  else
+    for _ in $(seq 100); do grep -q "first frame" "$tmp/out" && break; sleep 0.1; done
+    xdotool mousemove --window "$wid" 240 180 && sleep 0.3
+    xdotool keydown shift click 1 keyup shift && sleep 1
+    xdotool key --window "$wid" n && sleep 0.5
+    xdotool key --window "$wid" a
+  fi
+  wait $view_pid; rc=$?
+  [ $rc -eq 0 ] || fail "view candidates with xdotool keys exited $rc: $(cat "$tmp/out")"
+  grep -q "^picked (" "$tmp/out" || fail "shift+click reported no pick: $(cat "$tmp/out")"
+  grep -q "approved rank 2 of" "$tmp/out" || fail "keys n, a did not approve rank 2: $(cat "$tmp/out")"
+  grep -q '"gengrasp-approval"' "$tmp/approval.json" 2>/dev/null || fail "no approval record written: $(cat "$tmp/out")"
+  grep -q '"rank": *2' "$tmp/approval.json" 2>/dev/null || fail "the approval is not for rank 2"
+else
+  echo "note: xdotool is not installed, real key presses not tested"
+fi
+
+[ $fails -eq 0 ] && echo "view: all checks passed"
+exit $fails

@@ -1,0 +1,252 @@
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "gate_test_util.h"
+#include "hardware/bridge/bridge_client.h"
+#include "hardware/bridge/endpoint.h"
+#include "hardware/bridge/fake_controller.h"
+#include "hardware/bridge/protocol.h"
+#include "hardware/driver/bridge_driver.h"
+#include "hardware/gate/approval.h"
+#include "hardware/gate/gate.h"
+
+using namespace gengrasp;
+using namespace gengrasp::hardware;
+using nlohmann::json;
+
+namespace {
+
+// An approved grasp that keeps the fingers still, timed to last about 0.1 s,
+// so round trips are quick; tickets from the gate on demand.
+struct BridgeFixture {
+  test::TempDir dir;
+  std::string view = dir / "view.pcd", grasps = dir / "grasps.json", approval = dir / "approval.json";
+  std::string log = dir / "audit.jsonl";
+  BridgeFixture() {
+    const HandModel& hand = test::five_finger();
+    test::write_view(view, "bridge");
+    test::write_grasps(grasps, test::five_finger_urdf(), view, {test::still_grasp(hand)}, hand);
+    ApprovalRequest r;
+    r.grasps_path = grasps;
+    r.view_path = view;
+    r.out_path = approval;
+    r.operator_name = "carol";
+    r.timing.pregrasp_time = 0.0;
+    r.timing.min_reach_time = 0.05;
+    r.timing.reach_speed = 1.0;
+    r.timing.close_time = 0.05;
+    r.timing.close_hold = 0.0;
+    approve_grasp(r, AuditLog(log));
+  }
+  GateTicket ticket() const { return Gate(AuditLog(log)).check(approval, view, "bridge"); }
+};
+
+BridgeParams params_for(const FakeController& c, const std::string& token) {
+  BridgeParams p;
+  p.endpoint = parse_endpoint(c.address());
+  p.token = token;
+  p.connect_timeout_s = 1.0;
+  p.ack_timeout_s = 0.25;
+  p.status_timeout_s = 0.25;
+  return p;
+}
+
+// Runs the driver and returns its DriverError's message ("" when it succeeded).
+std::string failure(BridgeDriver& d, GateTicket t, std::string* moved = nullptr) {
+  try {
+    d.execute(std::move(t));
+  } catch (const DriverError& e) {
+    if (moved) *moved = e.moved();
+    return e.what();
+  }
+  return "";
+}
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST(Endpoint, ParsesHostAndPortDefaultingToLoopback) {
+  EXPECT_EQ(parse_endpoint("7000").host, "127.0.0.1");
+  EXPECT_EQ(parse_endpoint(":7000").port, 7000);
+  EXPECT_EQ(parse_endpoint("robot:7001").host, "robot");
+  EXPECT_EQ(parse_endpoint("[::1]:7002").host, "::1");
+  EXPECT_EQ(endpoint_text(parse_endpoint("[::1]:7002")), "[::1]:7002");
+  for (const char* bad : {"", "host:", "host:0", "host:70000", "host:http", "::1:7000", "[::1]7000"})
+    EXPECT_THROW(parse_endpoint(bad), InputError) << bad;
+}
+
+TEST(Endpoint, NonLoopbackNeedsAllowRemote) {
+  BridgeParams p;
+  p.token = "t";
+  p.endpoint = parse_endpoint("192.0.2.10:7000");  // TEST-NET-1: never connected to
+  try {
+    BridgeClient c(p);
+    FAIL() << "a non-loopback address was accepted";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(contains(e.what(), "not a loopback address")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "--allow-remote")) << e.what();
+  }
+  p.allow_remote = true;
+  EXPECT_NO_THROW(BridgeClient c(p));
+  for (const char* loopback : {"127.0.0.1:7000", "127.3.2.1:7000", "[::1]:7000", "localhost:7000"}) {
+    p.allow_remote = false;
+    p.endpoint = parse_endpoint(loopback);
+    EXPECT_NO_THROW(BridgeClient c(p)) << loopback;
+  }
+  p.token = "";
+  EXPECT_THROW(BridgeClient c(p), InputError);
+}
+
+TEST(Protocol, DurationsTokensAndReplies) {
+  EXPECT_EQ(ros_duration(1.25), json({{"sec", 1}, {"nanosec", 250000000}}));
+  EXPECT_EQ(ros_duration(0.9999999999), json({{"sec", 1}, {"nanosec", 0}}));
+  EXPECT_NEAR(ros_duration_seconds(ros_duration(3.141592)), 3.141592, 1e-9);
+  EXPECT_TRUE(tokens_match("secret", "secret"));
+  EXPECT_FALSE(tokens_match("secret", "secreT"));
+  EXPECT_FALSE(tokens_match("secret", "secret2"));
+  EXPECT_EQ(check_reply({{"type", "ack"}, {"id", "a"}}, "a"), "");
+  EXPECT_NE(check_reply({{"type", "ack"}, {"id", "b"}}, "a"), "");
+  EXPECT_NE(check_reply({{"type", "status"}, {"id", "a"}, {"state", "maybe"}}, "a"), "");
+  EXPECT_NE(check_reply({{"type", 3}, {"id", 4}}, "a"), "");
+  EXPECT_NE(check_reply(json::array(), "a"), "");
+}
+
+TEST(Protocol, RequestIsAJointTrajectoryWithWristPoses) {
+  BridgeFixture f;
+  const GateTicket t = f.ticket();
+  const json r = execute_request(t, "tok");
+  EXPECT_EQ(check_execute_request(r), "");
+  EXPECT_EQ(r["id"], t.record()["record_hash"]);
+  const json& jt = r["joint_trajectory"];
+  EXPECT_EQ(jt["joint_names"].size(), 15u);
+  EXPECT_EQ(jt["points"].size(), t.motion().points.size());
+  EXPECT_EQ(jt["points"][0]["time_from_start"], json({{"sec", 0}, {"nanosec", 0}}));
+  EXPECT_EQ(jt["points"][0]["positions"].size(), 15u);
+  EXPECT_EQ(r["wrist_poses"]["poses"].size(), jt["points"].size());
+  EXPECT_NEAR(r["wrist_poses"]["poses"][0]["pose"]["position"]["x"].get<double>(), -0.14, 1e-12);
+  json broken = r;
+  broken["joint_trajectory"]["points"][1]["positions"].erase(0);
+  EXPECT_NE(check_execute_request(broken), "");
+  broken = r;
+  broken["joint_trajectory"]["points"][1]["time_from_start"] = json({{"sec", 0}, {"nanosec", 0}});
+  EXPECT_NE(check_execute_request(broken), "");
+}
+
+TEST(Bridge, RoundTripAgainstTheFakeController) {
+  BridgeFixture f;
+  FakeControllerParams cp;
+  cp.token = "s3cret";
+  FakeController controller(cp);
+  BridgeDriver driver(params_for(controller, "s3cret"));
+  const json status = driver.execute(f.ticket());
+  EXPECT_EQ(status["state"], "succeeded");
+  EXPECT_EQ(status["type"], "status");
+  EXPECT_EQ(status["controller"], controller.address());
+  EXPECT_TRUE(contains(status["message"].get<std::string>(), "executed"));
+  EXPECT_EQ(controller.executed(), 1);
+  RecordProperty("ack_round_trip_ms", std::to_string(1e3 * status["ack_s"].get<double>()));
+  EXPECT_LT(status["ack_s"].get<double>(), 0.25);
+  const auto requests = controller.requests();
+  ASSERT_EQ(requests.size(), 1u);
+  EXPECT_EQ(requests[0]["token"], "***");
+  EXPECT_EQ(requests[0]["approval"]["operator"], "carol");
+  const auto lines = test::read_jsonl(f.log);
+  ASSERT_EQ(lines.back()["event"], "execution");
+  EXPECT_EQ(lines.back()["driver"], "bridge");
+  EXPECT_EQ(lines.back()["result"]["state"], "succeeded");
+  EXPECT_FALSE(contains(test::read_text(f.log), "s3cret"));  // the token is never logged
+}
+
+TEST(Bridge, ControllerReportingFailureIsAnExecutionWithThatState) {
+  BridgeFixture f;
+  FakeControllerParams cp;
+  cp.final_state = "aborted";
+  FakeController controller(cp);
+  BridgeDriver driver(params_for(controller, cp.token));
+  EXPECT_EQ(driver.execute(f.ticket())["state"], "aborted");
+}
+
+TEST(Bridge, WrongTokenIsRejectedAndNothingMoves) {
+  BridgeFixture f;
+  FakeController controller;  // expects "fake-token"
+  BridgeDriver driver(params_for(controller, "guess"));
+  std::string moved;
+  const std::string why = failure(driver, f.ticket(), &moved);
+  EXPECT_TRUE(contains(why, "refused the trajectory: wrong token")) << why;
+  EXPECT_TRUE(contains(why, "the hand was not moved")) << why;
+  EXPECT_EQ(moved, "no");
+  EXPECT_EQ(controller.executed(), 0);
+  EXPECT_EQ(controller.rejected(), 1);
+  const auto lines = test::read_jsonl(f.log);
+  EXPECT_EQ(lines.back()["event"], "execution_failed");
+  EXPECT_EQ(lines.back()["moved"], "no");
+}
+
+TEST(Bridge, GarbageAnswersAreProtocolErrors) {
+  BridgeFixture f;
+  for (FakeBehaviour b : {FakeBehaviour::kGarbage, FakeBehaviour::kWrongReply}) {
+    FakeControllerParams cp;
+    cp.behaviour = b;
+    FakeController controller(cp);
+    BridgeDriver driver(params_for(controller, cp.token));
+    const std::string why = failure(driver, f.ticket());
+    const char* expected = b == FakeBehaviour::kGarbage ? "not JSON: '<<garbage" : "another request";
+    EXPECT_TRUE(contains(why, expected)) << why;
+    EXPECT_TRUE(contains(why, "not moved")) << why;
+    EXPECT_EQ(controller.executed(), 0);
+  }
+  EXPECT_EQ(test::count_events(f.log, "execution_failed"), 2);
+}
+
+TEST(Bridge, ControllerThatNeverAcknowledgesTimesOut) {
+  BridgeFixture f;
+  FakeControllerParams cp;
+  cp.behaviour = FakeBehaviour::kSilent;
+  FakeController controller(cp);
+  BridgeDriver driver(params_for(controller, cp.token));
+  const auto t0 = std::chrono::steady_clock::now();
+  std::string moved;
+  const std::string why = failure(driver, f.ticket(), &moved);
+  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_TRUE(contains(why, "did not acknowledge within 0.25 s")) << why;
+  EXPECT_TRUE(contains(why, "the hand was not moved")) << why;
+  EXPECT_EQ(moved, "no");
+  EXPECT_GE(waited, 0.25);
+  EXPECT_LT(waited, 2.0);
+  EXPECT_EQ(controller.executed(), 0);
+  // The client said cancel before it hung up.
+  for (int i = 0; i < 100 && controller.cancels() == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_EQ(controller.cancels(), 1);
+}
+
+TEST(Bridge, AcknowledgedButNoStatusMayHaveMoved) {
+  BridgeFixture f;
+  FakeControllerParams cp;
+  cp.behaviour = FakeBehaviour::kAckThenSilent;
+  FakeController controller(cp);
+  BridgeDriver driver(params_for(controller, cp.token));
+  std::string moved;
+  const std::string why = failure(driver, f.ticket(), &moved);
+  EXPECT_TRUE(contains(why, "acknowledged but sent no status")) << why;
+  EXPECT_EQ(moved, "unknown");
+  EXPECT_EQ(test::read_jsonl(f.log).back()["moved"], "unknown");
+}
+
+TEST(Bridge, NoControllerListening) {
+  BridgeFixture f;
+  int port = 0;
+  {
+    FakeController gone;  // its port is free again once it is gone
+    port = gone.port();
+  }
+  BridgeParams p;
+  p.endpoint.port = port;
+  p.token = "t";
+  BridgeDriver driver(p);
+  const std::string why = failure(driver, f.ticket());
+  EXPECT_TRUE(contains(why, "cannot connect to the controller")) << why;
+}

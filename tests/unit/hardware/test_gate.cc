@@ -1,0 +1,336 @@
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <functional>
+#include <type_traits>
+
+#include "gate_test_util.h"
+#include "hardware/driver/hand_driver.h"
+#include "hardware/gate/approval.h"
+#include "hardware/gate/gate.h"
+
+using namespace gengrasp;
+using namespace gengrasp::hardware;
+using nlohmann::json;
+
+// Only the gate makes tickets, and a ticket cannot be duplicated.
+static_assert(!std::is_default_constructible_v<GateTicket>);
+static_assert(!std::is_copy_constructible_v<GateTicket>);
+static_assert(!std::is_copy_assignable_v<GateTicket>);
+static_assert(!std::is_constructible_v<GateTicket, const sim::Grasp&>);
+static_assert(!std::is_constructible_v<GateTicket, const json&>);
+
+namespace {
+
+// A folder with a view, a GRASPS.json planned on it (book grasp, rank 1;
+// still grasp, rank 2) and the audit log.
+struct GateFixture {
+  test::TempDir dir;
+  std::string view = dir / "view.pcd";
+  std::string grasps = dir / "grasps.json";
+  std::string approval = dir / "approval.json";
+  std::string log = dir / "audit.jsonl";
+  GateFixture() {
+    test::write_view(view, "A");
+    const HandModel& hand = test::five_finger();
+    test::write_grasps(grasps, test::five_finger_urdf(), view, {test::book_grasp(hand), test::still_grasp(hand)}, hand);
+  }
+  ApprovalRequest request(int rank = 1) const {
+    ApprovalRequest r;
+    r.grasps_path = grasps;
+    r.rank = rank;
+    r.view_path = view;
+    r.out_path = approval;
+    r.operator_name = "alice";
+    return r;
+  }
+  json approve(int rank = 1) const { return approve_grasp(request(rank), AuditLog(log)); }
+  GateTicket check() const { return Gate(AuditLog(log)).check(approval, view, "sim"); }
+  // The reason the gate gives when it refuses (fails the test when it does not).
+  std::string refusal() const {
+    try {
+      check();
+    } catch (const GateRefusal& e) {
+      return e.reason();
+    }
+    ADD_FAILURE() << "the gate let " << approval << " through";
+    return "";
+  }
+};
+
+// Rewrites the GRASPS.json with candidate 1 changed by `edit`.
+template <class Edit>
+void edit_grasps(const std::string& path, Edit edit) {
+  json g = json::parse(test::read_text(path));
+  edit(g["candidates"][0]);
+  test::write_text(path, g.dump(2));
+}
+
+}  // namespace
+
+TEST(Approval, RecordBindsGraspViewOperatorAndTime) {
+  GateFixture f;
+  const json r = f.approve();
+  EXPECT_EQ(r["format"], "gengrasp-approval");
+  EXPECT_EQ(r["version"], 1);
+  EXPECT_EQ(r["rank"], 1);
+  EXPECT_EQ(r["operator"], "alice");
+  EXPECT_EQ(r["approved_at"].get<std::string>().size(), 24u);
+  EXPECT_EQ(r["view"]["hash"], file_hash(f.view));
+  EXPECT_EQ(r["grasps"]["hash"], file_hash(f.grasps));
+  EXPECT_EQ(r["grasp_hash"], content_hash(r["grasp"].dump()));
+  EXPECT_EQ(r["hand"]["name"], "five_finger");
+  EXPECT_EQ(r["record_hash"], approval_record_hash(r));
+  EXPECT_EQ(json::parse(test::read_text(f.approval)), r);
+  const auto lines = test::read_jsonl(f.log);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0]["event"], "approval");
+  EXPECT_EQ(lines[0]["operator"], "alice");
+  EXPECT_EQ(lines[0]["record_hash"], r["record_hash"]);
+}
+
+TEST(Approval, ApprovedGraspPassesTheGate) {
+  GateFixture f;
+  f.approve();
+  const GateTicket t = f.check();
+  EXPECT_TRUE(t.valid());
+  EXPECT_TRUE(t.safety().ok);
+  EXPECT_EQ(t.grasp().wrist_path.size(), 2u);
+  EXPECT_EQ(t.hand().name(), "five_finger");
+  EXPECT_EQ(test::count_events(f.log, "refusal"), 0);
+}
+
+TEST(Approval, ApproveRefusesWhatCannotBeApproved) {
+  GateFixture f;
+  // A view other than the one planned on.
+  test::write_view(f.dir / "other.pcd", "B");
+  ApprovalRequest r = f.request();
+  r.view_path = f.dir / "other.pcd";
+  EXPECT_THROW(approve_grasp(r, AuditLog(f.log)), GateRefusal);
+  EXPECT_EQ(test::count_events(f.log, "refusal", "stale_view"), 1);
+  // A rank the file does not hold, no operator, a missing file.
+  EXPECT_THROW(approve_grasp(f.request(7), AuditLog(f.log)), InputError);
+  r = f.request();
+  r.operator_name = "";
+  EXPECT_THROW(approve_grasp(r, AuditLog(f.log)), GateRefusal);
+  r = f.request();
+  r.grasps_path = f.dir / "missing.json";
+  EXPECT_THROW(approve_grasp(r, AuditLog(f.log)), InputError);
+  EXPECT_EQ(test::count_events(f.log, "refusal", "bad_input"), 3);
+  // An unsafe motion is refused already at approval.
+  r = f.request();
+  r.timing.close_time = 0.1;
+  EXPECT_THROW(approve_grasp(r, AuditLog(f.log)), GateRefusal);
+  EXPECT_EQ(test::count_events(f.log, "refusal", "velocity_limit"), 1);
+  EXPECT_FALSE(std::filesystem::exists(f.approval));
+  EXPECT_EQ(test::count_events(f.log, "approval"), 0);
+}
+
+TEST(Gate, UnapprovedGraspIsRefused) {
+  GateFixture f;
+  // No approval at all.
+  EXPECT_EQ(f.refusal(), "bad_record");
+  f.approve();
+  // The approved candidate changed in GRASPS.json after the approval.
+  edit_grasps(f.grasps, [](json& c) { c["trajectory"][1]["joints"]["index_mcp"] = 0.6; });
+  EXPECT_EQ(f.refusal(), "unapproved");
+  // GRASPS.json gone.
+  std::filesystem::remove(f.grasps);
+  EXPECT_EQ(f.refusal(), "unapproved");
+  EXPECT_EQ(test::count_events(f.log, "refusal", "unapproved"), 2);
+  EXPECT_EQ(test::count_events(f.log, "refusal", "bad_record"), 1);
+}
+
+TEST(Gate, EveryHandEditedFieldIsRefused) {
+  GateFixture f;
+  const json record = f.approve();
+  const json flat = record.flatten();
+  int edits = 0;
+  for (const auto& [pointer, value] : flat.items()) {
+    json changed = flat;
+    if (value.is_number())
+      changed[pointer] = value.get<double>() + 1.0;
+    else if (value.is_string())
+      changed[pointer] = value.get<std::string>() + "x";
+    else if (value.is_boolean())
+      changed[pointer] = !value.get<bool>();
+    else
+      changed[pointer] = 1;
+    test::write_text(f.approval, changed.unflatten().dump(2));
+    const std::string reason = f.refusal();
+    const bool expected =
+        reason == "tampered" || ((pointer == "/format" || pointer == "/version") && reason == "unknown_version");
+    EXPECT_TRUE(expected) << pointer << " edited: " << reason;
+    ++edits;
+  }
+  // A field removed or added.
+  json removed = record;
+  removed.erase("operator");
+  test::write_text(f.approval, removed.dump());
+  EXPECT_EQ(f.refusal(), "tampered");
+  json added = record;
+  added["note"] = "approved twice";
+  test::write_text(f.approval, added.dump());
+  EXPECT_EQ(f.refusal(), "tampered");
+  EXPECT_GT(edits, 50);
+  EXPECT_EQ(test::count_events(f.log, "refusal"), edits + 2);
+}
+
+TEST(Gate, TruncatedOrOtherVersionApprovalIsRefusedNamingTheFile) {
+  GateFixture f;
+  f.approve();
+  const std::string text = test::read_text(f.approval);
+  test::write_text(f.approval, text.substr(0, text.size() / 2));
+  try {
+    f.check();
+    FAIL();
+  } catch (const GateRefusal& e) {
+    EXPECT_EQ(e.reason(), "bad_record");
+    EXPECT_NE(std::string(e.what()).find(f.approval), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
+  }
+  json v2 = json::parse(text);
+  v2["version"] = 2;
+  v2["record_hash"] = approval_record_hash(v2);
+  test::write_text(f.approval, v2.dump(2));
+  try {
+    f.check();
+    FAIL();
+  } catch (const GateRefusal& e) {
+    EXPECT_EQ(e.reason(), "unknown_version");
+    EXPECT_NE(std::string(e.what()).find("version 2"), std::string::npos) << e.what();
+  }
+  test::write_text(f.approval, "");
+  EXPECT_EQ(f.refusal(), "bad_record");
+  EXPECT_EQ(test::count_events(f.log, "refusal"), 3);
+}
+
+TEST(Gate, ApprovalForAnotherViewIsStale) {
+  GateFixture f;
+  f.approve();
+  test::write_view(f.dir / "later.pcd", "B");
+  try {
+    Gate(AuditLog(f.log)).check(f.approval, f.dir / "later.pcd", "sim");
+    FAIL();
+  } catch (const GateRefusal& e) {
+    EXPECT_EQ(e.reason(), "stale_view");
+    EXPECT_NE(std::string(e.what()).find("stale"), std::string::npos) << e.what();
+  }
+  // The approved view itself, changed in place.
+  test::write_view(f.view, "A, one point moved");
+  EXPECT_EQ(f.refusal(), "stale_view");
+  EXPECT_EQ(test::count_events(f.log, "refusal", "stale_view"), 2);
+}
+
+TEST(Gate, JointLimitAndVelocityLimitAreRefusedAtExecution) {
+  const HandModel& hand = test::five_finger();
+  {
+    // Approved (by a test-only request that skips the approval's own checks)
+    // with a squeeze past the joint's upper limit.
+    GateFixture f;
+    test::TestGrasp g = test::book_grasp(hand);
+    g.squeeze[hand.dof_index("middle_pip")] = hand.upper_limits()[hand.dof_index("middle_pip")] + 0.1;
+    test::write_grasps(f.grasps, test::five_finger_urdf(), f.view, {g}, hand);
+    ApprovalRequest r = f.request();
+    EXPECT_THROW(approve_grasp(r, AuditLog(f.log)), GateRefusal);  // the approval refuses it too
+    r.check_safety = false;
+    approve_grasp(r, AuditLog(f.log));
+    EXPECT_EQ(f.refusal(), "joint_limit");
+    EXPECT_EQ(test::count_events(f.log, "refusal", "joint_limit"), 2);
+  }
+  {
+    // Timed too fast: the close would need 15 rad/s.
+    GateFixture f;
+    ApprovalRequest r = f.request();
+    r.timing.close_time = 0.1;
+    r.check_safety = false;
+    approve_grasp(r, AuditLog(f.log));
+    try {
+      f.check();
+      FAIL();
+    } catch (const GateRefusal& e) {
+      EXPECT_EQ(e.reason(), "velocity_limit");
+      EXPECT_NE(std::string(e.what()).find("index_mcp"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(test::count_events(f.log, "refusal", "velocity_limit"), 1);
+  }
+  {
+    // A reach that starts below the table top.
+    GateFixture f;
+    test::TestGrasp g = test::book_grasp(hand);
+    g.X_pre.translation().z() = -0.01;
+    test::write_grasps(f.grasps, test::five_finger_urdf(), f.view, {g}, hand);
+    ApprovalRequest r = f.request();
+    r.check_safety = false;
+    approve_grasp(r, AuditLog(f.log));
+    EXPECT_EQ(f.refusal(), "table_collision");
+  }
+}
+
+TEST(Gate, ChangedHandIsRefused) {
+  GateFixture f;
+  test::write_text(f.dir / "hand.urdf", test::read_text(test::five_finger_urdf()));
+  const HandModel& hand = test::five_finger();
+  test::write_grasps(f.grasps, f.dir / "hand.urdf", f.view, {test::book_grasp(hand)}, hand);
+  f.approve();
+  test::write_text(f.dir / "hand.urdf", test::read_text(test::five_finger_urdf()) + "\n<!-- edited -->\n");
+  EXPECT_EQ(f.refusal(), "hand_changed");
+}
+
+TEST(Gate, TicketIsUsedOnce) {
+  struct NullDriver : HandDriver {
+    int runs = 0;
+    std::string name() const override { return "null"; }
+    json run(const GateTicket& t) override {
+      ++runs;
+      return {{"points", t.motion().points.size()}};
+    }
+  };
+  GateFixture f;
+  f.approve();
+  GateTicket t = f.check();
+  NullDriver d;
+  const json result = d.execute(std::move(t));
+  EXPECT_GT(result["points"].get<int>(), 10);
+  EXPECT_FALSE(t.valid());  // NOLINT(bugprone-use-after-move): the point of the test
+  EXPECT_THROW(d.execute(std::move(t)), std::logic_error);
+  EXPECT_EQ(d.runs, 1);
+  EXPECT_EQ(test::count_events(f.log, "execution_started"), 1);
+  EXPECT_EQ(test::count_events(f.log, "execution"), 1);
+}
+
+TEST(Gate, RefusalStandsWhenTheLogCannotBeWritten) {
+  GateFixture f;
+  f.approve();
+  test::write_view(f.view, "changed");
+  try {
+    Gate(AuditLog(f.dir / "no/such/folder/audit.jsonl")).check(f.approval, f.view, "sim");
+    FAIL() << "the gate let a stale approval through";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("refused (stale_view)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("could not be logged"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Approval, MalformedGraspsFileIsAnInputErrorNamingIt) {
+  GateFixture f;
+  for (const auto& edit : std::vector<std::function<void(json&)>>{
+           [](json& c) { c["trajectory"][0]["label"] = 3; },
+           [](json& c) { c["trajectory"][1].erase("label"); },
+           [](json& c) { c["trajectory"][2]["joints"]["index_mcp"] = "half"; },
+           [](json& c) { c["trajectory"][1]["joints"].erase("thumb_mcp"); },
+           [](json& c) { c["trajectory"][1]["joints"]["wrist_roll"] = 0.1; },
+           [](json& c) { c["trajectory"][2]["wrist"]["p"][0] = 0.5; }}) {
+    GateFixture g;
+    edit_grasps(g.grasps, edit);
+    try {
+      g.approve();
+      ADD_FAILURE() << "approved a malformed grasp";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(g.grasps), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(test::count_events(g.log, "refusal", "bad_input"), 1);
+  }
+  test::write_text(f.grasps, "{\"format\": \"gengrasp-grasps\", \"version\": \"1\"}");
+  EXPECT_THROW(f.approve(), InputError);
+}

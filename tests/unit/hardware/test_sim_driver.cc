@@ -1,0 +1,58 @@
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+
+#include "gate_test_util.h"
+#include "hardware/driver/sim_driver.h"
+#include "hardware/gate/approval.h"
+#include "hardware/gate/gate.h"
+
+using namespace gengrasp;
+using namespace gengrasp::hardware;
+using nlohmann::json;
+
+TEST(SimDriver, ApproveThenExecuteInSimulationLifts) {
+  test::TempDir dir;
+  const HandModel& hand = test::five_finger();
+  const std::string view = dir / "view.pcd", grasps = dir / "grasps.json", approval = dir / "approval.json";
+  const std::string scene = dir / "book.json", log = dir / "audit.jsonl";
+  test::write_view(view, "book");
+  test::write_book_scene(scene);
+  test::write_grasps(grasps, test::five_finger_urdf(), view, {test::book_grasp(hand)}, hand);
+  ApprovalRequest req;
+  req.grasps_path = grasps;
+  req.view_path = view;
+  req.out_path = approval;
+  req.operator_name = "bob";
+  approve_grasp(req, AuditLog(log));
+
+  SimDriverParams p;
+  p.pushes = false;  // lift success only: keeps the test short
+  SimDriver driver(scene, p);
+  const auto t0 = std::chrono::steady_clock::now();
+  const json out = driver.execute(Gate(AuditLog(log)).check(approval, view, driver.name()));
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  RecordProperty("execute_wall_s", std::to_string(wall));
+  EXPECT_TRUE(out["lift_success"].get<bool>()) << out.dump(1);
+  EXPECT_FALSE(out["hand_table_contact"].get<bool>());
+  EXPECT_EQ(out["status"], "lifted");
+  EXPECT_EQ(out["seed"], 1);
+
+  const auto lines = test::read_jsonl(log);
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0]["event"], "approval");
+  EXPECT_EQ(lines[1]["event"], "execution_started");
+  EXPECT_EQ(lines[1]["driver"], "sim");
+  EXPECT_EQ(lines[2]["event"], "execution");
+  EXPECT_EQ(lines[2]["operator"], "bob");
+  EXPECT_EQ(lines[2]["result"]["lift_success"], true);
+  EXPECT_EQ(lines[2]["record_hash"], lines[0]["record_hash"]);
+}
+
+TEST(SimDriver, BadSceneIsAnInputErrorBeforeAnythingMoves) {
+  test::TempDir dir;
+  test::write_text(dir / "sunk.json", R"({"object": {"procedural": "box"}, "pose": {"p": [0, 0, -0.05]}})");
+  EXPECT_THROW(SimDriver(dir / "sunk.json"), InputError);
+  EXPECT_THROW(SimDriver(dir / "missing.json"), InputError);
+}
