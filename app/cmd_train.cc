@@ -55,11 +55,21 @@ int run_train(const TrainArgs& a) {
     nlohmann::json j = model_metadata(model);
     j["output"] = a.output;
     j["time_s"] = seconds;
+    const LearnTiming& t = model.timing;
+    j["stage_time_s"] = {{"views", t.views},           {"contact_models", t.contact_models},
+                         {"hand_configs", t.hand_configs}, {"selection", t.selection},
+                         {"distances", t.distances},   {"clustering", t.clustering},
+                         {"prototypes", t.prototypes}};
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << "wrote " << a.output << ": " << model.contact_models.size() << " contact models, "
               << model.prototypes.size() << " prototypes, " << model.grasp_views.size()
               << " grasp-view pairs (" << seconds << " s)\n";
+    const LearnTiming& t = model.timing;
+    std::cout << "  time by stage: views " << t.views << " s, contact models " << t.contact_models
+              << " s, hand configurations " << t.hand_configs << " s, selection " << t.selection
+              << " s, distances " << t.distances << " s, affinity propagation " << t.clustering
+              << " s, prototypes " << t.prototypes << " s\n";
   }
   return 0;
 }

@@ -39,6 +39,19 @@ struct DemonstrationRecord {
   std::string hash;  // content hash of demonstration.json
 };
 
+// Wall-clock seconds per stage of the learning that made a model, for reports
+// and benchmarks. Not saved: zero in a loaded model.
+struct LearnTiming {
+  double views = 0.0;           // loading, preparing and describing the views (Sec. 4)
+  double contact_models = 0.0;  // Eqs. 10-14, every (link, view, grasp)
+  double hand_configs = 0.0;    // Eqs. 25-26, every grasp
+  double selection = 0.0;       // Eqs. 15-17
+  double distances = 0.0;       // Eqs. 18-22, all pairs of kept models
+  double clustering = 0.0;      // affinity propagation (Alg. 1 lines 18-20)
+  double prototypes = 0.0;      // Eqs. 23-24
+  double total = 0.0;           // the whole of learn_grasp_model(_from_views)
+};
+
 struct GraspModel {
   Variant variant;
   std::string hand_urdf;               // path when learned
@@ -58,6 +71,7 @@ struct GraspModel {
   std::string program_version;
   // Statistics of learning (candidates before selection, kept, clusters), for reports.
   int candidate_contact_models = 0;
+  LearnTiming timing;  // how long learning took, by stage (not saved)
 };
 
 }  // namespace gengrasp

@@ -1,9 +1,13 @@
 #include "core/learning/learner.h"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <exception>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <thread>
 #include <unordered_set>
 
 #include "core/cloud/cloud_io.h"
@@ -55,6 +59,20 @@ SurfaceFeatures register_views(const std::vector<LearnedView>& views, double vox
   return out;
 }
 
+// Wall-clock seconds since construction or the last lap().
+class Stopwatch {
+ public:
+  double lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(now - t_).count();
+    t_ = now;
+    return s;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point t_ = std::chrono::steady_clock::now();
+};
+
 struct Candidate {
   ContactModel model;
   NormEntry entry;
@@ -67,6 +85,8 @@ GraspModel learn_grasp_model_from_views(const HandModel& hand,
                                         const std::vector<std::vector<LearnedView>>& views,
                                         const LearnParams& params, const LearnProgress& progress) {
   auto say = [&](const std::string& s) { if (progress) progress(s); };
+  Stopwatch whole;
+  Stopwatch clock;
   GraspModel model;
   model.variant = params.variant;
   model.hand_urdf = hand.source_path();
@@ -87,7 +107,9 @@ GraspModel learn_grasp_model_from_views(const HandModel& hand,
          d.folder.empty() ? "" : file_hash(where)});
     const Eigen::VectorXd h_g = joint_vector(hand, d.grasp().joints, where);
     const Eigen::VectorXd h_t = joint_vector(hand, d.approach().joints, where);
+    clock.lap();
     model.hand_configs.emplace_back(h_g, h_t, params.hand_config);  // Eqs. 25-26
+    model.timing.hand_configs += clock.lap();
     model.approach_offsets.push_back(d.grasp().X_WH.inverse() * d.approach().X_WH);
     forward_kinematics(hand, d.grasp().X_WH, h_g, ws);
 
@@ -112,11 +134,13 @@ GraspModel learn_grasp_model_from_views(const HandModel& hand,
         candidates.push_back(std::move(c));
       }
     }
+    model.timing.contact_models += clock.lap();
     say("grasp " + std::to_string(g + 1) + "/" + std::to_string(demos.size()) + " '" + d.name + "': " +
         std::to_string(feature_sets.size()) + " view(s), " + std::to_string(made) + " non-empty contact models");
   }
 
   // Eqs. 15-17.
+  clock.lap();
   std::vector<NormEntry> entries;
   for (const auto& c : candidates) entries.push_back(c.entry);
   const SelectionResult sel = select_contact_models(
@@ -125,6 +149,7 @@ GraspModel learn_grasp_model_from_views(const HandModel& hand,
   for (const auto& c : candidates) model.candidate_contact_models += c.model.norm > 0;
   for (size_t k = 0; k < candidates.size(); ++k)
     if (sel.kept[k]) model.contact_models.push_back(std::move(candidates[k].model));
+  model.timing.selection = clock.lap();
   say("selection: kept " + std::to_string(model.contact_models.size()) + " of " +
       std::to_string(model.candidate_contact_models) + " contact models (eta " +
       std::to_string(params.selection.eta) + ", zeta " + std::to_string(params.selection.zeta) + ")");
@@ -139,6 +164,9 @@ GraspModel learn_grasp_model_from_views(const HandModel& hand,
   distance.threads = params.threads;
   ClusteringResult clusters = cluster_contact_models(model.contact_models, params.variant.merging, distance,
                                                      params.clustering, params.prototype, rng);
+  model.timing.distances = clusters.distances_s;
+  model.timing.clustering = clusters.clustering_s;
+  model.timing.prototypes = clusters.prototypes_s;
   model.prototype_of = std::move(clusters.prototype_of);
   model.prototypes = std::move(clusters.prototypes);
   if (params.variant.merging)
@@ -156,36 +184,83 @@ GraspModel learn_grasp_model_from_views(const HandModel& hand,
     gv.prototypes.push_back(model.prototype_of[k]);
   }
   for (auto& [key, gv] : pairs) model.grasp_views.push_back(std::move(gv));
+  model.timing.total = whole.lap();
   return model;
 }
 
-GraspModel learn_grasp_model(const HandModel& hand, const std::vector<Demonstration>& demos,
-                             const LearnParams& params, const LearnProgress& progress) {
-  const std::string hash = hand.source_path().empty() ? "" : file_hash(hand.source_path());
-  std::vector<std::vector<LearnedView>> views(demos.size());
+namespace {
+
+// Loads, prepares and describes one demonstration view (Sec. 4); `threads` for the features.
+LearnedView learn_view(const DemonstrationView& v, const LearnParams& params, int threads) {
+  CloudLoadOptions opts;
+  if (v.X_WC) opts.X_WC = *v.X_WC;
+  const PointCloud cloud = load_cloud(v.cloud_path, opts);
+  ViewPrepParams prep = params.prep;
+  prep.seed = params.seed;
+  const PreparedView pv = prepare_view(cloud, prep);
   FeatureParams fp = params.features;
   fp.descriptor = params.variant.descriptor;
-  fp.threads = params.threads;
+  fp.threads = threads;
+  LearnedView lv;
+  lv.camera = cloud.viewpoint();
+  lv.features = compute_features(pv.object, lv.camera, fp);
+  return lv;
+}
+
+// Every view of every demonstration, the views shared out over params.threads
+// workers (each view is independent and written to its own slot, so the result
+// does not depend on the thread count). The first failing view's error, in
+// view order, is rethrown.
+std::vector<std::vector<LearnedView>> learn_views(const std::vector<Demonstration>& demos,
+                                                  const LearnParams& params) {
+  std::vector<std::pair<size_t, size_t>> jobs;  // (grasp, view)
+  std::vector<std::vector<LearnedView>> views(demos.size());
   for (size_t g = 0; g < demos.size(); ++g) {
-    const Demonstration& d = demos[g];
+    views[g].resize(demos[g].views.size());
+    for (size_t m = 0; m < demos[g].views.size(); ++m) jobs.emplace_back(g, m);
+  }
+  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = std::max(1, std::min(params.threads > 0 ? params.threads : hw, static_cast<int>(jobs.size())));
+  // With one worker the features use all threads; with several, one each.
+  const int feature_threads = threads == 1 ? params.threads : 1;
+  std::vector<std::exception_ptr> errors(jobs.size());
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t k = next++; k < jobs.size(); k = next++) {
+      const auto [g, m] = jobs[k];
+      try {
+        views[g][m] = learn_view(demos[g].views[m], params, feature_threads);
+      } catch (...) {
+        errors[k] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  return views;
+}
+
+}  // namespace
+
+GraspModel learn_grasp_model(const HandModel& hand, const std::vector<Demonstration>& demos,
+                             const LearnParams& params, const LearnProgress& progress) {
+  Stopwatch clock;
+  const std::string hash = hand.source_path().empty() ? "" : file_hash(hand.source_path());
+  for (const Demonstration& d : demos)
     if (!d.hand_hash.empty() && !hash.empty() && d.hand_hash != hash)
       throw InputError(d.folder + "/demonstration.json",
                        "was taught with another hand (hash " + d.hand_hash + ") than " + hand.source_path() +
                            " (hash " + hash + ")");
-    for (const auto& v : d.views) {
-      CloudLoadOptions opts;
-      if (v.X_WC) opts.X_WC = *v.X_WC;
-      const PointCloud cloud = load_cloud(v.cloud_path, opts);
-      ViewPrepParams prep = params.prep;
-      prep.seed = params.seed;
-      const PreparedView pv = prepare_view(cloud, prep);
-      LearnedView lv;
-      lv.camera = cloud.viewpoint();
-      lv.features = compute_features(pv.object, lv.camera, fp);
-      views[g].push_back(std::move(lv));
-    }
-  }
-  return learn_grasp_model_from_views(hand, demos, views, params, progress);
+  const std::vector<std::vector<LearnedView>> views = learn_views(demos, params);
+  const double views_s = clock.lap();
+  GraspModel model = learn_grasp_model_from_views(hand, demos, views, params, progress);
+  model.timing.views = views_s;
+  model.timing.total += views_s;
+  return model;
 }
 
 }  // namespace gengrasp

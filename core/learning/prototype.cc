@@ -1,11 +1,19 @@
 #include "core/learning/prototype.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "core/common/random.h"
 
 namespace gengrasp {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
 
 ContactPrototype make_prototype(const std::vector<ContactModel>& models, int exemplar,
                                 const std::vector<int>& members,
@@ -66,17 +74,23 @@ ClusteringResult cluster_contact_models(const std::vector<ContactModel>& models,
   ClusteringResult out;
   const int n = static_cast<int>(models.size());
   out.prototype_of.assign(static_cast<size_t>(n), -1);
+  auto t0 = std::chrono::steady_clock::now();
   if (!merging) {
     for (int i = 0; i < n; ++i) {
       out.prototype_of[static_cast<size_t>(i)] = i;
       out.prototypes.push_back(make_prototype(models, i, {i}, {0.0}, distance.cap(), params, rng));
     }
+    out.prototypes_s = seconds_since(t0);
     return out;
   }
   std::vector<const SurfacePatch*> patches;
   for (const auto& m : models) patches.push_back(&m.patch);
   out.distances = all_pairs_distances(patches, distance);
+  out.distances_s = seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
   out.ap = affinity_propagation(-out.distances, clustering, rng);
+  out.clustering_s = seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
   for (size_t c = 0; c < out.ap.exemplars.size(); ++c) {
     const int e = out.ap.exemplars[c];
     std::vector<int> members;
@@ -89,6 +103,7 @@ ClusteringResult cluster_contact_models(const std::vector<ContactModel>& models,
       }
     out.prototypes.push_back(make_prototype(models, e, members, d, distance.cap(), params, rng));
   }
+  out.prototypes_s = seconds_since(t0);
   return out;
 }
 

@@ -27,6 +27,8 @@ struct ClusteringResult {
   std::vector<ContactPrototype> prototypes;  // with members, weights, densities
   AffinityPropagationResult ap;              // the clustering itself (empty without merging)
   Eigen::MatrixXd distances;                 // Eq. 22 (empty without merging)
+  // Wall-clock seconds of the three steps.
+  double distances_s = 0.0, clustering_s = 0.0, prototypes_s = 0.0;
 };
 
 // Merging on: all-pairs distances, affinity propagation on similarities -d,

@@ -1,6 +1,7 @@
 # Benchmarks: speed targets are measured here, never in timed tests.
 # tests/bench/*.cc form one Google Benchmark program (gengrasp_bench);
-# tests/bench/programs/*.cc are stand-alone benchmark programs (one each).
+# tests/bench/programs/*.cc are stand-alone benchmark programs (one each);
+# those in _bench_hardware_programs also link the simulation (they teach).
 find_package(benchmark REQUIRED)
 file(GLOB _bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 if(_bench_srcs)
@@ -10,10 +11,14 @@ if(_bench_srcs)
   gengrasp_target_defaults(gengrasp_bench)
 endif()
 file(GLOB _bench_programs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/programs/*.cc)
+set(_bench_hardware_programs bench_train)
 foreach(_src IN LISTS _bench_programs)
   get_filename_component(_name ${_src} NAME_WE)
   add_executable(${_name} ${_src})
   target_link_libraries(${_name} PRIVATE gengrasp::core)
+  if(_name IN_LIST _bench_hardware_programs)
+    target_link_libraries(${_name} PRIVATE gengrasp::hardware)
+  endif()
   target_include_directories(${_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../unit)
   target_compile_definitions(${_name} PRIVATE ${GENGRASP_TEST_DEFS})
   gengrasp_target_defaults(${_name})

@@ -96,6 +96,32 @@ TEST(ModelDistance, Eqs18To22) {
   EXPECT_TRUE(D.isApprox(D.transpose()));
 }
 
+// The fast all-pairs loop (packed cells, bounding-box skips) gives the values
+// of the reference patch_divergence for every ordered pair, on patches that
+// overlap, touch and lie far apart, including an empty one.
+TEST(ModelDistance, AllPairsMatchesTheReferenceDivergence) {
+  Rng rng(11);
+  std::vector<SurfacePatch> patches(9);
+  for (size_t m = 0; m + 1 < patches.size(); ++m) {
+    const Eigen::Vector3f centre(0.012f * static_cast<float>(m % 4), 0.0f, m >= 4 ? 0.05f : 0.0f);
+    for (int k = 0; k < 150; ++k) {
+      patches[m].p_L.push_back(centre + Eigen::Vector3f(rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01),
+                                                        rng.uniform(-0.002, 0.002)));
+      patches[m].n_L.push_back(Eigen::Vector3f(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), 1.0f).normalized());
+    }
+  }
+  std::vector<const SurfacePatch*> ptrs;
+  for (auto& p : patches) p.build_index(0.01), ptrs.push_back(&p);
+  ModelDistanceParams params;
+  params.threads = 2;
+  const Eigen::MatrixXd S = all_pairs_distances(ptrs, params);
+  for (size_t i = 0; i < patches.size(); ++i)
+    for (size_t j = 0; j < patches.size(); ++j) {
+      if (i == j) continue;
+      EXPECT_NEAR(S(i, j), patch_distance(patches[i], patches[j], params), 1e-15) << i << ", " << j;
+    }
+}
+
 TEST(Prototypes, WeightsFollowEq24AndMixtureIsExact) {
   const LearningWorld w = make_learning_world(1);
   HandWorkspace ws = make_workspace(w.hand);

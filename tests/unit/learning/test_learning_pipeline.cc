@@ -5,6 +5,8 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/random.h"
+#include "core/hand/hand_model.h"
+#include "core/learning/learner.h"
 #include "core/learning/model_io.h"
 #include "learning_fixture.h"
 
@@ -54,6 +56,28 @@ TEST(Learning, DeterministicWhateverTheThreadCount) {
   save_grasp_model(dir + "/gg_b.model", b);
   // Only the recorded thread count may differ: it is not a learning parameter.
   EXPECT_EQ(read_file(dir + "/gg_a.model"), read_file(dir + "/gg_b.model"));
+}
+
+// The views of the demonstrations are prepared on several workers: the model
+// from files is the same with one thread or two (a bundled demonstration, 7 views).
+TEST(Learning, ViewsFromFilesDeterministicWhateverTheThreadCount) {
+  const Demonstration d = load_demonstration(std::string(GENGRASP_SOURCE_DIR) + "/assets/demos/pinch");
+  HandLoadOptions ho;
+  ho.wrist_link = d.wrist_link;
+  ho.load_visual_meshes = false;
+  const HandModel hand = load_hand(d.hand_urdf, ho);
+  LearnParams p1, p2;
+  p1.threads = 1;
+  p2.threads = 2;
+  const GraspModel a = learn_grasp_model(hand, {d}, p1);
+  const GraspModel b = learn_grasp_model(hand, {d}, p2);
+  EXPECT_EQ(a.prototype_of, b.prototype_of);
+  EXPECT_GT(a.timing.views, 0.0);
+  EXPECT_GE(a.timing.total, a.timing.views + a.timing.distances);
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  save_grasp_model(dir + "/gg_files_a.model", a);
+  save_grasp_model(dir + "/gg_files_b.model", b);
+  EXPECT_EQ(read_file(dir + "/gg_files_a.model"), read_file(dir + "/gg_files_b.model"));
 }
 
 class ModelFile : public ::testing::Test {
