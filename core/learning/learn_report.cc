@@ -7,6 +7,12 @@
 
 namespace gengrasp {
 
+nlohmann::json learn_timing_json(const LearnTiming& t) {
+  return {{"views", t.views},           {"contact_models", t.contact_models}, {"hand_configs", t.hand_configs},
+          {"selection", t.selection},   {"distances", t.distances},           {"clustering", t.clustering},
+          {"prototypes", t.prototypes}, {"total", t.total}};
+}
+
 nlohmann::json learn_report_json(const LearnReport& r, const GraspModel& model) {
   using nlohmann::json;
   const auto link_name = [&](int l) {
@@ -45,7 +51,7 @@ nlohmann::json learn_report_json(const LearnReport& r, const GraspModel& model) 
   }
   j["affinity_propagation"] = {{"preference", r.ap.preference}, {"damping", r.damping},
                                {"iterations", r.ap.iterations}, {"converged", r.ap.converged}};
-  j["stage_s"] = r.stage_s;
+  j["stage_s"] = learn_timing_json(model.timing);
   return j;
 }
 

@@ -10,7 +10,8 @@
 //    "clusters": [{"exemplar": i, "members": [i, ...], "link": NAME}],
 //    "affinity_propagation": {"preference": p, "damping": l, "iterations": n, "converged": bool},
 //    "views_kept": {"DEMONSTRATION": [m, ...]},
-//    "stage_s": {"features": s, "contact_models": s, "selection": s, "clustering": s, "total": s}}
+//    "stage_s": {"views": s, "contact_models": s, "hand_configs": s, "selection": s, "distances": s,
+//                "clustering": s, "prototypes": s, "total": s}}   (GraspModel::timing)
 #pragma once
 
 #include <Eigen/Core>
@@ -24,6 +25,7 @@
 namespace gengrasp {
 
 struct GraspModel;
+struct LearnTiming;
 
 struct LearnReport {
   struct Model {
@@ -35,9 +37,11 @@ struct LearnReport {
   Eigen::MatrixXd distance_matrix;        // Eq. 22 over the kept models (empty without merging)
   AffinityPropagationResult ap;           // exemplars / assignment index the kept models
   double damping = 0.0;
-  std::map<std::string, double> stage_s;  // seconds per stage
 };
 
 nlohmann::json learn_report_json(const LearnReport& report, const GraspModel& model);
+
+// Seconds per learning stage as JSON (also `gengrasp train --json`'s "stage_time_s").
+nlohmann::json learn_timing_json(const LearnTiming& timing);
 
 }  // namespace gengrasp
