@@ -6,9 +6,11 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "app/audit_path.h"
 #include "app/commands.h"
+#include "app/param_args.h"
 #include "hardware/gate/approval.h"
 #include "hardware/gate/audit_log.h"
 
@@ -22,6 +24,7 @@ struct ApproveArgs {
   std::string out;
   std::string operator_name;  // default: $USER
   std::string audit_log;      // default: audit.jsonl beside the approval
+  std::vector<std::string> timing;  // KEY=VALUE edits of hardware::TrajectoryTiming
   bool json = false;
 };
 
@@ -32,6 +35,17 @@ void run_approve(const ApproveArgs& a) {
   req.view_path = a.view;
   req.out_path = a.out;
   req.operator_name = a.operator_name;
+  if (!a.timing.empty()) {
+    nlohmann::json t = hardware::timing_to_json(req.timing);
+    for (const std::string& s : a.timing) {
+      const nlohmann::json edit = assignment_to_json(s);
+      for (const auto& [key, value] : edit.items()) {
+        if (!t.contains(key)) throw InputError("--timing", "unknown timing key '" + key + "' (keys: " + t.dump() + ")");
+        t[key] = value;
+      }
+    }
+    req.timing = hardware::timing_from_json(t, "--timing");
+  }
   if (req.operator_name.empty())
     if (const char* user = std::getenv("USER")) req.operator_name = user;
   const hardware::AuditLog log(a.audit_log.empty() ? default_audit_log(a.out) : a.audit_log);
@@ -65,6 +79,9 @@ void register_approve_command(CLI::App& app) {
   c->add_option("-o,--out", a->out, "approval record to write (JSON)")->required();
   c->add_option("--operator", a->operator_name, "who approves (default: $USER)");
   c->add_option("--audit-log", a->audit_log, "audit log (JSON lines; default: audit.jsonl beside the approval)");
+  c->add_option("--timing", a->timing,
+                "KEY=VALUE: how the motion is timed (pregrasp_time, reach_speed, min_reach_time, close_time, "
+                "close_hold, sample_period, joint_speed_fraction, default_velocity_limit); repeatable");
   c->add_flag("--json", a->json, "print the record as JSON");
   c->callback([a] { run_approve(*a); });
 }

@@ -27,6 +27,36 @@ Pose joint_transform(const HandJoint& joint, double value) {
   return X_PL;
 }
 
+namespace {
+
+// Whether R is exactly the identity (most URDF joint origins have no rotation).
+inline bool is_identity(const Eigen::Matrix3d& R) {
+  return R(0, 0) == 1 && R(1, 1) == 1 && R(2, 2) == 1 && R(0, 1) == 0 && R(0, 2) == 0 && R(1, 0) == 0 &&
+         R(1, 2) == 0 && R(2, 0) == 0 && R(2, 1) == 0;
+}
+
+// R_WL = R_WJ * AngleAxis(value, axis) for an axis along +-x, +-y or +-z,
+// written out: the same operations, on the non-zero entries only, as the
+// general product (the rotation's diagonal entry on the axis is (1 - c) + c, as
+// AngleAxis computes it). Returns false for another axis.
+inline bool rotate_about_unit_axis(const Eigen::Matrix3d& R_WJ, const Eigen::Vector3d& axis, double value,
+                                   Eigen::Matrix3d& R_WL) {
+  int k = -1;
+  for (int i = 0; i < 3; ++i) {
+    const double a = axis[i], b = axis[(i + 1) % 3], c = axis[(i + 2) % 3];
+    if ((a == 1 || a == -1) && b == 0 && c == 0) k = i;
+  }
+  if (k < 0) return false;
+  const double s = std::sin(value) * axis[k], c = std::cos(value), one = (1.0 - c) * (axis[k] * axis[k]) + c;
+  const int i = (k + 1) % 3, j = (k + 2) % 3;  // rotation in the (i, j) plane
+  R_WL.col(k) = R_WJ.col(k) * one;
+  R_WL.col(i) = R_WJ.col(i) * c + R_WJ.col(j) * s;
+  R_WL.col(j) = R_WJ.col(i) * -s + R_WJ.col(j) * c;
+  return true;
+}
+
+}  // namespace
+
 void forward_kinematics(const HandModel& model, const Pose& X_W_wrist, const Eigen::VectorXd& q,
                         HandWorkspace& ws) {
   assert(q.size() == model.num_dof());
@@ -41,15 +71,21 @@ void forward_kinematics(const HandModel& model, const Pose& X_W_wrist, const Eig
     ws.joint_position[j] = value;
     const Pose& X_WP = ws.X_WL[joint.parent_link];
     Pose& X_WL = ws.X_WL[joint.child_link];
-    // X_WL = X_WP * X_PJ * X_JL, written out to keep it to two 3x3 products.
-    const Eigen::Matrix3d R_WJ = X_WP.linear() * joint.X_PJ.linear();
+    // X_WL = X_WP * X_PJ * X_JL, written out to keep it to two 3x3 products
+    // (fewer for joint origins without rotation and axes along x, y or z).
+    const Eigen::Matrix3d R_WJ = is_identity(joint.X_PJ.linear()) ? Eigen::Matrix3d(X_WP.linear())
+                                                                   : Eigen::Matrix3d(X_WP.linear() * joint.X_PJ.linear());
     const Eigen::Vector3d p_WJ = X_WP.linear() * joint.X_PJ.translation() + X_WP.translation();
     switch (joint.type) {
       case JointType::kRevolute:
-      case JointType::kContinuous:
-        X_WL.linear() = R_WJ * Eigen::AngleAxisd(value, joint.axis).toRotationMatrix();
+      case JointType::kContinuous: {
+        Eigen::Matrix3d R_WL;
+        if (!rotate_about_unit_axis(R_WJ, joint.axis, value, R_WL))
+          R_WL = R_WJ * Eigen::AngleAxisd(value, joint.axis).toRotationMatrix();
+        X_WL.linear() = R_WL;
         X_WL.translation() = p_WJ;
         break;
+      }
       case JointType::kPrismatic:
         X_WL.linear() = R_WJ;
         X_WL.translation() = p_WJ + R_WJ * (value * joint.axis);

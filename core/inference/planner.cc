@@ -130,9 +130,10 @@ class Optimiser {
 
  private:
   double objective(const Chain& c, const Pose& X, const Eigen::VectorXd& q, Worker& w, double* log_c) const;
+  double link_term(const GraspView& gv, std::size_t k, const Worker& w) const;
   void generate(std::size_t j, Chain& c, Worker& w) const;
   void anneal_step(Chain& c, int step, Worker& w) const;
-  void evaluate_path(Chain& c, Worker& w, bool depth_if_pruned) const;
+  void evaluate_path(Chain& c, Worker& w, bool depth_if_pruned, double cut = -INFINITY) const;
   double score_bound(const Chain& c) const;
   void select(std::vector<Chain>& chains, std::size_t keep);
   RankedGrasp describe(const Chain& c, Worker& w) const;
@@ -159,14 +160,18 @@ double Optimiser::objective(const Chain& c, const Pose& X, const Eigen::VectorXd
   forward_kinematics(hand_, X, q, w.ws);
   *log_c = model_.hand_configs[static_cast<std::size_t>(gv.grasp)].log_density(q);
   double sum = *log_c;
-  for (std::size_t k = 0; k < gv.links.size(); ++k) {
-    const QueryDensity& qd = qds_[static_cast<std::size_t>(gv.prototypes[k])];
-    const Pose& X_WL = w.ws.X_WL[static_cast<std::size_t>(gv.links[k])];
-    double lq = p_.experts.log_query_floor;
-    if (!qd.empty()) lq = std::max(lq, qd.index.log_pdf(X_WL.translation(), X_WL.linear()));
-    sum += lq;
-  }
+  for (std::size_t k = 0; k < gv.links.size(); ++k) sum += link_term(gv, k, w);
   return sum;
+}
+
+// log Q_l(i)(kin_i(h)) of link k of the grasp-view pair for the pose in w.ws,
+// floored (ExpertParams::log_query_floor).
+double Optimiser::link_term(const GraspView& gv, std::size_t k, const Worker& w) const {
+  const QueryDensity& qd = qds_[static_cast<std::size_t>(gv.prototypes[k])];
+  const Pose& X_WL = w.ws.X_WL[static_cast<std::size_t>(gv.links[k])];
+  double lq = p_.experts.log_query_floor;
+  if (!qd.empty()) lq = std::max(lq, qd.index.log_pdf(X_WL.translation(), X_WL.linear()));
+  return lq;
 }
 
 // Sec. 6.2: a grasp-view pair, one of its links, a link pose from that link's
@@ -220,9 +225,10 @@ void Optimiser::anneal_step(Chain& c, int step, Worker& w) const {
 
 // The soft collision expert of Eq. 35 over the reach-to-grasp path of the
 // chain's best state, and the table check: sets pruned, and depth,
-// log_collision and the Eq. 36 score unless the path hits the table and
-// !depth_if_pruned (then depth_known = false and score = -inf).
-void Optimiser::evaluate_path(Chain& c, Worker& w, bool depth_if_pruned) const {
+// log_collision and the Eq. 36 score, unless the path hits the table and
+// !depth_if_pruned, or an unpruned chain's score is sure to fall below `cut`
+// (then depth_known = false and score = -inf).
+void Optimiser::evaluate_path(Chain& c, Worker& w, bool depth_if_pruned, double cut) const {
   if (c.pruned && (c.depth_known || !depth_if_pruned)) return;
   const GraspView& gv = model_.grasp_views[static_cast<std::size_t>(c.gv)];
   const Pose X_pre = c.best_X * model_.approach_offsets[static_cast<std::size_t>(gv.grasp)];
@@ -250,17 +256,25 @@ void Optimiser::evaluate_path(Chain& c, Worker& w, bool depth_if_pruned) const {
   c.depth_known = false;
   c.score = -INFINITY;
   if (c.pruned && !depth_if_pruned) return;
+  // The grasp itself first, where the hand is closest to the object: once the
+  // deepest penetration so far puts the score below `cut`, the rest cannot
+  // lift it back (score and depth known stay unset).
+  const int n_links = static_cast<int>(gv.links.size());
+  auto score_at = [&](double d) {
+    return normalised_log_likelihood(log_collision_expert(d, p_.experts), c.best_log_c, c.best_objective - c.best_log_c,
+                                     n_max_, n_links);
+  };
   double depth = 0.0;
-  for (int t = 0; t < S; ++t) {
-    forward_kinematics(hand_, at(t), w.q_path, w.ws);
+  for (int k = 0; k < S; ++k) {
+    forward_kinematics(hand_, at(k == 0 ? S - 1 : k - 1), w.q_path, w.ws);
     penetration_.evaluate(w.ws, w.pen);
     depth = std::max(depth, w.pen.max_depth);
+    if (!c.pruned && score_at(depth) < cut) return;
   }
   c.depth = depth;
   c.depth_known = true;
   c.log_collision = log_collision_expert(depth, p_.experts);
-  c.score = normalised_log_likelihood(c.log_collision, c.best_log_c, c.best_objective - c.best_log_c, n_max_,
-                                      static_cast<int>(gv.links.size()));
+  c.score = score_at(depth);
 }
 
 // Eq. 36 with L_W = 1: an upper bound on the chain's score, since log L_W <= 0
@@ -277,6 +291,9 @@ double Optimiser::score_bound(const Chain& c) const {
 // costly part, so chains are checked best bound first (score_bound), in
 // batches, until `keep` checked chains score strictly above every unchecked
 // chain's bound: the kept list is then exactly the one checking all would give.
+// Once `keep` chains are scored, the keep-th best score so far is a floor the
+// final one can only rise above, so later checks stop as soon as a chain is
+// sure to score below it (evaluate_path's cut).
 void Optimiser::select(std::vector<Chain>& chains, std::size_t keep) {
   const std::size_t n = chains.size();
   std::vector<double> bound(n);
@@ -285,17 +302,25 @@ void Optimiser::select(std::vector<Chain>& chains, std::size_t keep) {
   std::iota(by_bound.begin(), by_bound.end(), 0);
   std::stable_sort(by_bound.begin(), by_bound.end(), [&](std::size_t a, std::size_t b) { return bound[a] > bound[b]; });
   std::vector<std::size_t> checked;
+  std::vector<double> scores;
   std::size_t done = 0;
+  double cut = -INFINITY;
   while (done < n) {
-    const std::size_t batch = std::min(n - done, done == 0 ? keep + keep / 4 + 16 : keep / 2 + 16);
-    parallel_for(batch, workers_, [&](std::size_t i, Worker& w) { evaluate_path(chains[by_bound[done + i]], w, false); });
+    const std::size_t batch = std::min(n - done, done == 0 ? keep + 16 : keep / 4 + 16);
+    parallel_for(batch, workers_, [&](std::size_t i, Worker& w) { evaluate_path(chains[by_bound[done + i]], w, false, cut); });
     for (std::size_t i = done; i < done + batch; ++i) checked.push_back(by_bound[i]);
     done += batch;
     if (done == n) break;
     const double next = bound[by_bound[done]];
-    std::size_t settled = 0;
-    for (std::size_t i : checked) settled += !chains[i].pruned && chains[i].score > next;
+    scores.clear();
+    for (std::size_t i : checked)
+      if (!chains[i].pruned && chains[i].depth_known) scores.push_back(chains[i].score);
+    const std::size_t settled = static_cast<std::size_t>(std::count_if(scores.begin(), scores.end(), [&](double s) { return s > next; }));
     if (settled >= keep) break;
+    if (scores.size() >= keep) {
+      std::nth_element(scores.begin(), scores.begin() + static_cast<long>(keep - 1), scores.end(), std::greater<double>());
+      cut = scores[keep - 1];
+    }
   }
   std::sort(checked.begin(), checked.end());
   // Too few unpruned chains: pruned ones fill the selection, ranked by their scores.
@@ -323,10 +348,7 @@ RankedGrasp Optimiser::describe(const Chain& c, Worker& w) const {
   g.log_hand_config = model_.hand_configs[static_cast<std::size_t>(gv.grasp)].log_density(c.best_q);
   forward_kinematics(hand_, c.best_X, c.best_q, w.ws);
   for (std::size_t k = 0; k < gv.links.size(); ++k) {
-    const QueryDensity& qd = qds_[static_cast<std::size_t>(gv.prototypes[k])];
-    const Pose& X_WL = w.ws.X_WL[static_cast<std::size_t>(gv.links[k])];
-    double lq = p_.experts.log_query_floor;
-    if (!qd.empty()) lq = std::max(lq, qd.index.log_pdf(X_WL.translation(), X_WL.linear()));
+    const double lq = link_term(gv, k, w);
     g.links.push_back({gv.links[k], gv.prototypes[k], lq});
     g.log_query += lq;
   }

@@ -26,13 +26,47 @@ double transformed_divergence(const SurfacePatch& patch, const std::vector<int>&
 
 namespace {
 
+// Draws kernel indices of a finalised density exactly as
+// KernelDensity::sample_kernel does (one uniform, the same index: the first
+// whose prefix sum of weights exceeds it), through a guide table that starts
+// the search next to the answer instead of a binary search over all kernels.
+class KernelSampler {
+ public:
+  explicit KernelSampler(const KernelDensity& d) : cum_(d.size()), guide_(d.size() + 1) {
+    double acc = 0;  // the prefix sums as finalize() computes them
+    for (std::size_t i = 0; i < cum_.size(); ++i) cum_[i] = (acc += d.weight(i));
+    total_ = cum_.empty() ? 0.0 : cum_.back();
+    const std::size_t m = guide_.size();
+    std::size_t i = 0;
+    for (std::size_t b = 0; b < m; ++b) {
+      const double lo = total_ * static_cast<double>(b) / static_cast<double>(m);
+      while (i < cum_.size() && cum_[i] <= lo) ++i;
+      guide_[b] = i;
+    }
+  }
+  std::size_t sample(Rng& rng) const {
+    const double u = rng.uniform() * total_;
+    const std::size_t m = guide_.size();
+    std::size_t i = guide_[std::min(m - 1, static_cast<std::size_t>(u / total_ * static_cast<double>(m)))];
+    while (i > 0 && cum_[i - 1] > u) --i;  // the guide is only a start: settle on upper_bound(u) exactly
+    while (i < cum_.size() && cum_[i] <= u) ++i;
+    return std::min(i, cum_.size() - 1);
+  }
+
+ private:
+  std::vector<double> cum_;
+  std::vector<std::size_t> guide_;
+  double total_ = 0;
+};
+
 // Draws kernel k of M with probability w_k N(r | r_k, sigma_r) (Eq. 7) by
 // rejection: propose by weight, accept with the descriptor factor.
-bool draw_conditional_kernel(const KernelDensity& M, const float* r, int tries, Rng& rng, std::size_t* k) {
+bool draw_conditional_kernel(const KernelDensity& M, const KernelSampler& by_weight, const float* r, int tries,
+                             Rng& rng, std::size_t* k) {
   const int nr = M.descriptor_dim();
   const double inv2s2 = 0.5 / (M.bandwidth().sigma_r * M.bandwidth().sigma_r);
   for (int t = 0; t < tries; ++t) {
-    const std::size_t j = M.sample_kernel(rng);
+    const std::size_t j = by_weight.sample(rng);
     const float* rj = M.descriptor(j);
     double d2 = 0.0;
     for (int i = 0; i < nr; ++i) d2 += double(r[i] - rj[i]) * double(r[i] - rj[i]);
@@ -44,7 +78,33 @@ bool draw_conditional_kernel(const KernelDensity& M, const float* r, int tries, 
   return false;
 }
 
-QueryDensity build_one(const GraspModel& model, int l, const ObjectViewModel& test,
+// Indices of the poses sorted by the Morton code of their positions on a 1 cm grid.
+std::vector<std::size_t> spatial_order(const std::vector<Pose>& poses) {
+  Eigen::AlignedBox3d box;
+  for (const Pose& X : poses) box.extend(X.translation());
+  auto spread = [](std::uint64_t v) {  // 21 bits to every third of 63
+    v &= 0x1FFFFF;
+    v = (v | v << 32) & 0x1F00000000FFFFULL;
+    v = (v | v << 16) & 0x1F0000FF0000FFULL;
+    v = (v | v << 8) & 0x100F00F00F00F00FULL;
+    v = (v | v << 4) & 0x10C30C30C30C30C3ULL;
+    return (v | v << 2) & 0x1249249249249249ULL;
+  };
+  std::vector<std::pair<std::uint64_t, std::size_t>> keyed(poses.size());
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const Eigen::Vector3d g = (poses[i].translation() - box.min()) / 0.01;
+    keyed[i] = {spread(static_cast<std::uint64_t>(g.x())) | spread(static_cast<std::uint64_t>(g.y())) << 1 |
+                    spread(static_cast<std::uint64_t>(g.z())) << 2,
+                i};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::size_t> order(poses.size());
+  for (std::size_t i = 0; i < poses.size(); ++i) order[i] = keyed[i].second;
+  return order;
+}
+
+// Alg. 2 (Eqs. 27-33) for prototype l; `test_sampler` draws O's kernels.
+QueryDensity build_one(const GraspModel& model, int l, const ObjectViewModel& test, const KernelSampler& test_sampler,
                        const SurfaceLookup& lookup, const PlanParams& params) {
   QueryDensity qd;
   qd.prototype = l;
@@ -59,19 +119,20 @@ QueryDensity build_one(const GraspModel& model, int l, const ObjectViewModel& te
   for (int i = 0; i < m; ++i) subset.push_back(static_cast<int>(rng.index(static_cast<std::uint64_t>(n_patch))));
 
   const int nr = O.descriptor_dim();
+  const KernelSampler proto_sampler(M);
   std::vector<float> r(static_cast<size_t>(std::max(nr, 1)));
-  qd.density = KernelDensity(0);
-  qd.density.reserve(static_cast<size_t>(params.query.kernels));
+  std::vector<Pose> drawn;
+  drawn.reserve(static_cast<size_t>(params.query.kernels));
   const int max_draws = params.query.kernels * 20;
-  int accepted = 0;
-  for (int draw = 0; draw < max_draws && accepted < params.query.kernels; ++draw) {
+  for (int draw = 0; draw < max_draws && static_cast<int>(drawn.size()) < params.query.kernels; ++draw) {
     // Alg. 2 line 2: (v, r) ~ O.
     Eigen::Vector3d p_v;
     Eigen::Quaterniond q_v;
-    O.sample(rng, &p_v, &q_v, r.data());
+    O.sample_from_kernel(test_sampler.sample(rng), rng, &p_v, &q_v, r.data());
     // Line 3: u ~ M_l(u | r).
     std::size_t k;
-    if (nr != M.descriptor_dim() || !draw_conditional_kernel(M, r.data(), params.query.rejection_tries, rng, &k)) {
+    if (nr != M.descriptor_dim() ||
+        !draw_conditional_kernel(M, proto_sampler, r.data(), params.query.rejection_tries, rng, &k)) {
       ++qd.rejected;
       continue;
     }
@@ -79,16 +140,23 @@ QueryDensity build_one(const GraspModel& model, int l, const ObjectViewModel& te
     Eigen::Quaterniond q_u;
     M.sample_from_kernel(k, rng, &p_u, &q_u, nullptr);
     // Line 4: s = v o u.
-    const Pose X_WL = make_pose(p_v, q_v) * make_pose(p_u, q_u);
-    // Line 5: the weight. Vanilla: the rejection step already drew (v, r, u)
-    // with probability proportional to O(v, r) M(u | r) M(r), so weights are equal.
-    double w = 1.0;
-    if (model.variant.new_evaluation)
-      w = std::exp(-params.query.phi * transformed_divergence(proto.patch, subset, X_WL, lookup));
-    qd.density.add(X_WL.translation(), Eigen::Quaterniond(X_WL.rotation()), nullptr, w);
-    ++accepted;
+    drawn.push_back(make_pose(p_v, q_v) * make_pose(p_u, q_u));
   }
-  if (accepted > 0) {
+  // Line 5: the weights. Vanilla: the rejection step already drew (v, r, u)
+  // with probability proportional to O(v, r) M(u | r) M(r), so weights are equal.
+  std::vector<double> w(drawn.size(), 1.0);
+  if (model.variant.new_evaluation) {
+    // In the order of the kernels' positions along a space-filling curve, so
+    // consecutive ones look up the same part of the test surface (the lookups
+    // are what this costs); each weight is the same whatever the order.
+    for (std::size_t i : spatial_order(drawn))
+      w[i] = std::exp(-params.query.phi * transformed_divergence(proto.patch, subset, drawn[i], lookup));
+  }
+  qd.density = KernelDensity(0);
+  qd.density.reserve(drawn.size());
+  for (std::size_t i = 0; i < drawn.size(); ++i)
+    qd.density.add(drawn[i].translation(), Eigen::Quaterniond(drawn[i].rotation()), nullptr, w[i]);
+  if (!drawn.empty()) {
     KernelBandwidth bw;
     bw.sigma_p = params.query.sigma_p;
     bw.kappa = vmf_kappa_for_rotation_stddev(params.query.rotation_sigma);
@@ -110,9 +178,11 @@ std::vector<QueryDensity> build_query_densities(const GraspModel& model, const O
   std::vector<QueryDensity> out(static_cast<size_t>(n));
   int threads = params.threads > 0 ? params.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = std::max(1, std::min(threads, n));
+  const KernelSampler test_sampler(test.density);
   std::atomic<int> next{0};
   auto work = [&] {
-    for (int l = next++; l < n; l = next++) out[static_cast<size_t>(l)] = build_one(model, l, test, lookup, params);
+    for (int l = next++; l < n; l = next++)
+      out[static_cast<size_t>(l)] = build_one(model, l, test, test_sampler, lookup, params);
   };
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(work);

@@ -19,6 +19,7 @@ namespace gengrasp {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kFinerX = 8.0;  // grid cells are this many times finer in x than in y and z
 
 // 2^(j / 32), j = 0..31.
 const std::array<double, 32> kExp2Fraction = [] {
@@ -80,15 +81,19 @@ QueryDensityIndex::QueryDensityIndex(const KernelDensity& d, std::size_t max_cel
   origin_ = box.min();
   box_max_ = box.max();
   const Eigen::Vector3d extent = box.sizes();
-  cell_ = r_ / 2.0;  // a query's rows then span at most 5 cells in y and z
+  // Cells r / 1.3 in y and z (a query's rows then span at most 4 cells each
+  // way) and 8 times finer in x, to clip the rows closely to the sphere: the
+  // balance of rows visited against kernels tested that measured fastest.
+  cell_ = r_ / 1.3;
   auto dims_for = [&](double c) {
-    nx_ = static_cast<int>(std::floor(extent.x() / c)) + 1;
+    nx_ = static_cast<int>(std::floor(extent.x() * kFinerX / c)) + 1;
     ny_ = static_cast<int>(std::floor(extent.y() / c)) + 1;
     nz_ = static_cast<int>(std::floor(extent.z() / c)) + 1;
     return static_cast<std::size_t>(nx_ + 1) * static_cast<std::size_t>(ny_) * static_cast<std::size_t>(nz_);
   };
   while (dims_for(cell_) > std::max<std::size_t>(max_cells, 1)) cell_ *= 1.25;
   inv_cell_ = 1.0 / cell_;
+  inv_cell_x_ = kFinerX / cell_;
   // Fixed point: every query that can have a kernel within r lies in the box
   // grown by r, mapped to 0 .. 16000; rounding moves a kernel and the query by
   // at most half a unit per axis each, so a true distance <= r is at most
@@ -105,7 +110,7 @@ QueryDensityIndex::QueryDensityIndex(const KernelDensity& d, std::size_t max_cel
   for (std::size_t i = 0; i < n_; ++i) {
     const Eigen::Vector3d g = (d.position(i) - origin_) * inv_cell_;
     cell_of[i] = static_cast<std::uint32_t>((clamp_cell(g.z(), nz_) * ny_ + clamp_cell(g.y(), ny_)) * (nx_ + 1) +
-                                            clamp_cell(g.x(), nx_));
+                                            clamp_cell(g.x() * kFinerX, nx_));
   }
   std::vector<std::uint32_t> order(n_);
   std::iota(order.begin(), order.end(), 0u);
@@ -262,8 +267,9 @@ double QueryDensityIndex::evaluate(const Eigen::Vector3d& p_W, const Eigen::Quat
     fq.cq = q_fixed_;
     fq.broadcast();
   }
-  // Cell coordinates are > -3 here: truncation after a shift is floor.
+  // Cell coordinates are > -2 (-2 kFinerX in x) here: truncation after a shift is floor.
   auto cell_floor = [&](double v) { return static_cast<int>(v * inv_cell_ + 8.0) - 8; };
+  auto cell_floor_x = [&](double v) { return static_cast<int>(v * inv_cell_x_ + 64.0) - 64; };
   const int z0 = std::max(0, cell_floor(p.z() - r_)), z1 = std::min(nz_ - 1, cell_floor(p.z() + r_));
   const int y0 = std::max(0, cell_floor(p.y() - r_)), y1 = std::min(ny_ - 1, cell_floor(p.y() + r_));
   constexpr int kBuf = 256;
@@ -274,6 +280,7 @@ double QueryDensityIndex::evaluate(const Eigen::Vector3d& p_W, const Eigen::Quat
   auto flush = [&] {
     if (kStats) stats->candidates += n;
     for (int k = 0; k < n; ++k) {
+      __builtin_prefetch(&kernels_[cand[std::min(k + 4, n - 1)]]);
       const Exact& K = kernels_[cand[k]];
       const double dx = K.x - p.x(), dy = K.y - p.y(), dz = K.z - p.z();
       const double d2 = dx * dx + dy * dy + dz * dz;
@@ -289,7 +296,7 @@ double QueryDensityIndex::evaluate(const Eigen::Vector3d& p_W, const Eigen::Quat
     }
     n = 0;
   };
-  // Squared distances from p to the slabs of the rows (at most 5 cells: cell_ >= r / 2).
+  // Squared distances from p to the slabs of the rows (at most 4 cells: cell_ >= r / 1.3).
   double dy2[8];
   const int ny = std::min(y1 - y0 + 1, 8);
   for (int k = 0; k < ny; ++k) {
@@ -306,14 +313,19 @@ double QueryDensityIndex::evaluate(const Eigen::Vector3d& p_W, const Eigen::Quat
       const double rem = rem_z - dy2[k];
       if (rem < 0) continue;
       const double half = std::sqrt(rem);
-      const int x0 = std::max(0, cell_floor(p.x() - half)), x1 = std::min(nx_ - 1, cell_floor(p.x() + half));
+      const int x0 = std::max(0, cell_floor_x(p.x() - half)), x1 = std::min(nx_ - 1, cell_floor_x(p.x() + half));
       if (x0 > x1) continue;
       const std::uint32_t b = rows[x0], e = rows[x1 + 1];
       if (kStats) ++stats->rows, stats->visited += e - b;
       // In pieces of at most half the buffer, so survivors always fit.
-      for (std::uint32_t c = b; c < e; c += kBuf / 2) {
-        n = first_pass(blocks_.data(), c, std::min(e, c + kBuf / 2), fq, cand, n);
+      if (e - b <= kBuf / 2) {
+        n = first_pass(blocks_.data(), b, e, fq, cand, n);
         if (n > kBuf / 2) flush();
+      } else {
+        for (std::uint32_t c = b; c < e; c += kBuf / 2) {
+          n = first_pass(blocks_.data(), c, std::min(e, c + kBuf / 2), fq, cand, n);
+          if (n > kBuf / 2) flush();
+        }
       }
     }
   }

@@ -8,10 +8,10 @@
 // KernelDensity::log_pdf_pose sums. Only the data layout and the order of
 // the work differ:
 //
-//   - a dense grid over the kernels' bounding box, cells half the position
-//     cut-off r, kernels sorted by cell (z, y, x): each grid row clipped to
-//     the sphere of radius r about p is one contiguous run of kernels, and
-//     rows beyond r are never touched;
+//   - a dense grid over the kernels' bounding box (cells r / 1.3 in y and z,
+//     eight times finer in x, r the position cut-off), kernels sorted by cell
+//     (z, y, x): each grid row clipped to the sphere of radius r about p is
+//     one contiguous run of kernels, and rows beyond r are never touched;
 //   - a first, branch-free pass over those runs on compact copies of the
 //     kernels (16-bit fixed-point positions and quaternions, four kernels in
 //     one 64-byte cache line, tested four at a time with SSE2 integer
@@ -54,7 +54,7 @@ class QueryDensityIndex {
 
   bool empty() const { return n_ == 0; }
   std::size_t size() const { return n_; }
-  double cell_size() const { return cell_; }
+  double cell_size() const { return cell_; }  // in y and z (x: an eighth of it)
   std::size_t memory_bytes() const;  // grid and kernels
 
   // log Q(p, q) (Eq. 33 kernels, Eq. 4 without the descriptor factor); -inf
@@ -90,7 +90,8 @@ class QueryDensityIndex {
   // (the rows are padded), cell x's at start_[(z ny + y)(nx + 1) + x], and
   // start_[(z ny + y)(nx + 1) + nx] ends the row.
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero(), box_max_ = Eigen::Vector3d::Zero();
-  double cell_ = 1.0, inv_cell_ = 1.0;
+  double cell_ = 1.0, inv_cell_ = 1.0;  // cell edge in y and z
+  double inv_cell_x_ = 1.0;              // 1 / cell edge in x
   int nx_ = 0, ny_ = 0, nz_ = 0;
   std::vector<std::uint32_t> start_;
   // Kernels in padded cell order (padding never read): exact copies and

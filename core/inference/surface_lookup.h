@@ -1,7 +1,9 @@
 // A voxel lookup of the test object's surface features for the density
 // divergence of the new query-density weighting (Eq. 29 via Eq. 21, Kopicki 2019):
-// each voxel near the surface stores its few nearest features, so d_kd of a
-// transformed prototype kernel costs one lookup and a handful of dot products.
+// each voxel near the surface stores copies of its few nearest features (their
+// positions and normals inline, so a lookup reads one short contiguous record),
+// so d_kd of a transformed prototype kernel costs one lookup and a handful of
+// dot products. Query densities ask it about a million times each.
 #pragma once
 
 #include <Eigen/Core>
@@ -31,12 +33,16 @@ class SurfaceLookup {
   // no feature lies within the search radius.
   double kernel_distance(const Eigen::Vector3f& p_W, const Eigen::Vector3f& n_W) const;
   double cap() const { return distance_.cap(); }
-  std::size_t num_voxels() const { return cells_.size() / static_cast<std::size_t>(k_); }
+  std::size_t num_voxels() const { return voxel_.size(); }
 
  private:
+  struct Near {
+    Eigen::Vector3f p, n;  // a feature's position and normal
+  };
   ModelDistanceParams distance_;
-  std::vector<Eigen::Vector3f> p_, n_;
-  std::vector<std::int32_t> cells_;  // k_ feature indices per voxel, -1 = none
+  std::vector<std::int32_t> voxel_;  // per voxel: its record, -1 = no feature near
+  std::vector<std::uint8_t> count_;  // per record: features stored (1 .. k_)
+  std::vector<Near> near_;           // per record: k_ slots, nearest first
   Eigen::Vector3f origin_ = Eigen::Vector3f::Zero();
   Eigen::Vector3i dims_ = Eigen::Vector3i::Zero();
   float inv_voxel_ = 1.0f;

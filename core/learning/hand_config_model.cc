@@ -78,14 +78,57 @@ double gaussian_side_sum(double r, double q, int n) {
   return (s[0] + s[1]) + (s[2] + s[3]);
 }
 
+// erfc(x) e^{x^2} for x >= 0 (the asymptotic series beyond 26, relative error < 1e-14).
+double erfcx(double x) {
+  if (x < 26.0) return std::exp(x * x) * std::erfc(x);
+  const double r = 1.0 / (x * x);
+  return (1.0 / (x * 1.7724538509055160273)) *
+         (1.0 + r * (-0.5 + r * (0.75 + r * (-1.875 + r * (6.5625 + r * -36.09375)))));
+}
+
+// sum_{j=0}^{N-1} exp(-a ((j - v)^2 - (j0 - v)^2)): a Gaussian over kernel
+// indices, relative to its term at j0, by the Euler-Maclaurin formula (the
+// integral over [0, N-1], half the end terms, and the end corrections up to
+// the fifth derivative). Valid when the Gaussian is wide in indices
+// (1 / sqrt(2a) >= 16) and decays slowly at an end it lies beyond
+// (2a (0 - v), 2a (v - N + 1) <= 0.1): the error is then below ~1e-13 relative.
+double gaussian_sum_euler_maclaurin(double a, double v, int N, int j0) {
+  constexpr double kSqrtPi = 1.7724538509055160273;
+  const double R = N - 1, sa = std::sqrt(a), y0 = j0 - v;
+  const double u0 = sa * (0.0 - v), u1 = sa * (R - v);
+  double I;  // the integral over [0, R], relative to the term at j0
+  if (u0 >= 0)  // v at or before the first kernel (j0 = 0)
+    I = erfcx(u0) - std::exp(u0 * u0 - u1 * u1) * erfcx(u1);
+  else if (u1 <= 0)  // v at or past the last kernel (j0 = N - 1)
+    I = erfcx(-u1) - std::exp(u1 * u1 - u0 * u0) * erfcx(-u0);
+  else
+    I = std::exp(a * y0 * y0) * (std::erf(u1) - std::erf(u0));
+  I *= kSqrtPi / (2.0 * sa);
+  // At an end x (y = x - v): f(x) = exp(-a y^2) and its first, third and fifth
+  // derivatives, relative to f(j0).
+  auto end = [&](double y, double* f, double* d1, double* d3, double* d5) {
+    *f = std::exp(-a * (y * y - y0 * y0));
+    const double ay = a * y, a2 = a * a;
+    *d1 = -2.0 * ay * *f;
+    *d3 = (12.0 * a * ay - 8.0 * a2 * ay * y * y) * *f;
+    *d5 = (-32.0 * a2 * a2 * ay * y * y * y * y + 160.0 * a2 * a * ay * y * y - 120.0 * a2 * ay) * *f;
+  };
+  double fL, d1L, d3L, d5L, fR, d1R, d3R, d5R;
+  end(0.0 - v, &fL, &d1L, &d3L, &d5L);
+  end(R - v, &fR, &d1R, &d3R, &d5R);
+  return I + 0.5 * (fL + fR) + (d1R - d1L) / 12.0 - (d3R - d3L) / 720.0 + (d5R - d5L) / 30240.0;
+}
+
 }  // namespace
 
 // Eq. 26 (Kopicki 2019): log C^g(h) = log sum_j w_j N(h | h_c(gamma_j), sigma).
 // Kernel j sits at t_j = t0 + step j along the line; with d = h - h^g split
 // into t (along) and across, log(w_j N_j) = -alpha t_j^2 - log Z
 // - (t - t_j)^2 / (2 s2) - across^2 / (2 s2) + log norm, a quadratic in j. The
-// sum is taken exactly from its largest term outwards, each term from the last
-// by a product (gaussian_side_sum); no allocation.
+// sum is taken from its largest term outwards, each term from the last by a
+// product (gaussian_side_sum), or, when the Gaussian spans many kernels, by
+// the Euler-Maclaurin formula (gaussian_sum_euler_maclaurin); both agree with
+// the sum over every kernel to about 1e-13 relative. No allocation.
 double HandConfigModel::log_density(const Eigen::VectorXd& h) const {
   assert(h.size() == h_grasp_.size());
   const double s2 = params_.sigma * params_.sigma;
@@ -109,6 +152,12 @@ double HandConfigModel::log_density(const Eigen::VectorXd& h) const {
   const double centre = t / (1.0 + 2.0 * alpha * s2);
   const int j0 = static_cast<int>(std::clamp(std::round((centre - t0) / step), 0.0, static_cast<double>(N - 1)));
   const double tj0 = t0 + step * j0;
+  const double rest = log_norm - 0.5 * across2 / s2 + e(tj0) - log_total_;
+  // In kernel indices the terms are exp(-a_j (j - v)^2) times a constant.
+  const double a_j = a * step * step, v = (centre - t0) / step;
+  const double beyond = std::max({0.0, -v, v - (N - 1)});
+  if (a_j <= 1.0 / 512 && 2.0 * a_j * beyond <= 0.1)
+    return rest + std::log(gaussian_sum_euler_maclaurin(a_j, v, N, j0));
   // Ratios of neighbouring terms: exp(e(t_{j+1}) - e(t_j)) going up, the
   // reverse going down; each next ratio is the last times exp(-2 a step^2).
   const double q = std::exp(-2.0 * a * step * step);
@@ -116,7 +165,7 @@ double HandConfigModel::log_density(const Eigen::VectorXd& h) const {
   const double down = std::exp(a * step * (2.0 * tj0 - step) - t * step / s2);
   const double sum = 1.0 + gaussian_side_sum(std::min(up, 1.0), q, N - 1 - j0) +
                      gaussian_side_sum(std::min(down, 1.0), q, j0);
-  return log_norm - 0.5 * across2 / s2 + e(tj0) - log_total_ + std::log(sum);
+  return rest + std::log(sum);
 }
 
 double HandConfigModel::log_density_brute_force(const Eigen::VectorXd& h) const {

@@ -20,6 +20,8 @@ nlohmann::json SimDriver::run(const GateTicket& ticket) {
   p.min_reach_time = t.min_reach_time;
   p.close_time = t.close_time;
   p.close_hold = t.close_hold;
+  p.joint_speed_fraction = t.joint_speed_fraction;
+  p.default_velocity_limit = t.default_velocity_limit;
   p.pushes = params_.pushes;
   const sim::TrialOutcome o = sim::run_trial(scene_, object_, *settled_, ticket.hand(), ticket.grasp(), seed(), p);
   nlohmann::json j = sim::outcome_json(o, params_.trace);

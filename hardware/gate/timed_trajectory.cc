@@ -46,7 +46,8 @@ double smoothstep_rate(double f) {
 
 nlohmann::json timing_to_json(const TrajectoryTiming& t) {
   return {{"pregrasp_time", t.pregrasp_time}, {"reach_speed", t.reach_speed}, {"min_reach_time", t.min_reach_time},
-          {"close_time", t.close_time},       {"close_hold", t.close_hold},   {"sample_period", t.sample_period}};
+          {"close_time", t.close_time},       {"close_hold", t.close_hold},   {"sample_period", t.sample_period},
+          {"joint_speed_fraction", t.joint_speed_fraction}, {"default_velocity_limit", t.default_velocity_limit}};
 }
 
 TrajectoryTiming timing_from_json(const nlohmann::json& j, const std::string& where) {
@@ -64,6 +65,9 @@ TrajectoryTiming timing_from_json(const nlohmann::json& j, const std::string& wh
   get("close_time", t.close_time, false);
   get("close_hold", t.close_hold, true);
   get("sample_period", t.sample_period, false);
+  // Records approved before these keys existed keep the defaults.
+  if (j.contains("joint_speed_fraction")) get("joint_speed_fraction", t.joint_speed_fraction, false);
+  if (j.contains("default_velocity_limit")) get("default_velocity_limit", t.default_velocity_limit, false);
   return t;
 }
 
@@ -98,7 +102,12 @@ TimedTrajectory time_parametrise(const HandModel& hand, const sim::Grasp& grasp,
   const WristPathInterpolator path(grasp.wrist_path);
   TimedTrajectory out;
   out.wrist_path_length = path.length();
-  const double reach_time = std::max(timing.min_reach_time, path.length() / timing.reach_speed);
+  const double reach_time = std::max({timing.min_reach_time, path.length() / timing.reach_speed,
+                                      sim::min_segment_time(hand, grasp.pregrasp, grasp.grasp, timing.joint_speed_fraction,
+                                                            timing.default_velocity_limit)});
+  const double close_time = std::max(timing.close_time, sim::min_segment_time(hand, grasp.grasp, grasp.squeeze,
+                                                                             timing.joint_speed_fraction,
+                                                                             timing.default_velocity_limit));
   double t = 0.0;
   auto add = [&](const char* phase, double T, const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, bool wrist) {
     out.segments.push_back({phase, t, t + T, q0, q1, wrist});
@@ -106,7 +115,7 @@ TimedTrajectory time_parametrise(const HandModel& hand, const sim::Grasp& grasp,
   };
   add("pregrasp", timing.pregrasp_time, grasp.pregrasp, grasp.pregrasp, false);
   add("reach", reach_time, grasp.pregrasp, grasp.grasp, true);
-  add("close", timing.close_time, grasp.grasp, grasp.squeeze, false);
+  add("close", close_time, grasp.grasp, grasp.squeeze, false);
   add("grip", timing.close_hold, grasp.squeeze, grasp.squeeze, false);
   out.duration = t;
 

@@ -7,9 +7,11 @@
 //   reach     [T0, T0 + Tr]  wrist along its path, fingers pre-shape -> grasp
 //   close     [.., + Tc]     wrist at the grasp pose, fingers grasp -> squeeze
 //   grip      [.., + Th]     holding the squeeze
-// with T0 = pregrasp_time, Tr = max(min_reach_time, L / reach_speed) where L
+// with T0 = pregrasp_time, Tr = max(min_reach_time, L / reach_speed, Tq) where L
 // is the wrist path's length (metres plus 0.1 m per radian of turning),
-// Tc = close_time and Th = close_hold. Within reach and close the progress is
+// Tc = max(close_time, Tq) and Th = close_hold; Tq is the segment's
+// min_segment_time (hardware/sim/grasp.h): no joint passes joint_speed_fraction
+// of its velocity limit. Within reach and close the progress is
 // the smoothstep s(f) = 3f^2 - 2f^3 of the segment's time fraction f, so every
 // segment starts and ends at rest and a joint moving by dq in time T peaks at
 // 1.5 |dq| / T (at f = 1/2). Joints move linearly in s (no wrapping: the
@@ -33,6 +35,8 @@ struct TrajectoryTiming {
   double min_reach_time = 0.5;  // s, the shortest reach
   double close_time = 0.6;      // s from the grasp to the squeeze configuration
   double close_hold = 0.3;      // s holding the squeeze
+  double joint_speed_fraction = 0.9;    // of each joint's velocity limit, at most (reach and close stretch)
+  double default_velocity_limit = 1.0;  // rad/s (m/s) where the URDF gives none (the gate's default too)
   double sample_period = 0.02;  // s between the points sent to a controller (50 Hz)
 };
 

@@ -141,4 +141,17 @@ Eigen::VectorXd extrapolate_squeeze(const HandModel& hand, const Eigen::VectorXd
   return clamp_to_limits(hand, grasp + factor * (grasp - pregrasp));
 }
 
+double min_segment_time(const HandModel& hand, const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
+                        double fraction, double default_limit) {
+  double T = 0.0;
+  for (int j = 0; j < hand.num_joints(); ++j) {
+    const HandJoint& J = hand.joint(j);
+    if (!J.moves() || J.q_source < 0) continue;
+    const double dq = std::abs(J.q_multiplier * (q1[J.q_source] - q0[J.q_source]));
+    const double limit = (J.velocity > 0 ? J.velocity : default_limit) * fraction;
+    if (dq > 0 && limit > 0) T = std::max(T, 1.5 * dq / limit);
+  }
+  return T;
+}
+
 }  // namespace gengrasp::sim

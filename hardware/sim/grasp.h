@@ -53,4 +53,13 @@ Grasp parse_grasp(const std::string& text, const std::string& where, const HandM
 Eigen::VectorXd extrapolate_squeeze(const HandModel& hand, const Eigen::VectorXd& pregrasp,
                                     const Eigen::VectorXd& grasp, double factor = 2.0);
 
+// The shortest time a smoothstep segment (peak speed 1.5 |dq| / T) from q0 to
+// q1 may take so that no moving joint (mimic joints through their source)
+// exceeds `fraction` of its velocity limit: the URDF's <limit velocity>, or
+// `default_limit` [rad/s, m/s] where the URDF gives none. The trial and the
+// gate's timed trajectory both stretch their reach and close to it, so a grasp
+// never moves faster than the hand allows.
+double min_segment_time(const HandModel& hand, const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
+                        double fraction, double default_limit);
+
 }  // namespace gengrasp::sim

@@ -225,7 +225,12 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
 
   // Reach along the path while the fingers move from the pre-grasp to the grasp shape.
   const WristPath path(grasp.wrist_path);
-  const double reach_time = std::max(params.min_reach_time, path.length() / params.reach_speed);
+  const double reach_time =
+      std::max({params.min_reach_time, path.length() / params.reach_speed,
+                min_segment_time(hand, grasp.pregrasp, grasp.grasp, params.joint_speed_fraction, params.default_velocity_limit)});
+  const double close_time = std::max(params.close_time, min_segment_time(hand, grasp.grasp, grasp.squeeze,
+                                                                        params.joint_speed_fraction,
+                                                                        params.default_velocity_limit));
   run_for("reach", reach_time, [&](double f) {
     const double s = smoothstep(f);
     w.command(path.at(s), grasp.pregrasp + s * (grasp.grasp - grasp.pregrasp));
@@ -233,7 +238,7 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
   snapshot("grasp");
   const Pose X_grasp = grasp.wrist_path.back();
   // Close towards the squeeze configuration; the actuators' force bounds limit the grip.
-  run_for("close", params.close_time, [&](double f) {
+  run_for("close", close_time, [&](double f) {
     w.command(X_grasp, grasp.grasp + smoothstep(f) * (grasp.squeeze - grasp.grasp));
   });
   run_for("grip", params.close_hold, [&](double) { w.command(X_grasp, grasp.squeeze); });

@@ -32,6 +32,11 @@ struct TrialParams {
   double reach_speed = 0.15;        // m/s along the wrist path (0.1 m per rad of turning counts too)
   double min_reach_time = 0.5;      // s
   double close_time = 0.6;          // s ramping the fingers from the grasp to the squeeze
+  // Reach and close last long enough that no joint passes this fraction of its
+  // velocity limit (min_segment_time in grasp.h; default_velocity_limit where
+  // the URDF gives none), as the gate's timed trajectory does.
+  double joint_speed_fraction = 0.9;
+  double default_velocity_limit = 1.0;  // rad/s (m/s)
   double close_hold = 0.3;          // s after closing, before lifting
   double lift_height = 0.20;        // m
   double lift_time = 2.0;           // s

@@ -99,7 +99,13 @@ run 2 "truncated.json: refused (bad_record): not a complete JSON document" \
   execute --approval "$tmp/truncated.json" --sim "$tmp/book.json" --view "$tmp/view.pcd"
 sed 's/"version": 1/"version": 7/' "$tmp/ok.json" >"$tmp/v7.json"
 run 2 "version 7" execute --approval "$tmp/v7.json" --sim "$tmp/book.json" --view "$tmp/view.pcd"
-run 2 "velocity limit: joint" approve "$tmp/grasps.json" --rank 2 --view "$tmp/view.pcd" -o "$tmp/fast.json" --operator alice
+run 2 "velocity limit: joint" approve "$tmp/grasps.json" --rank 2 --view "$tmp/view.pcd" -o "$tmp/fast.json" --operator alice \
+  --timing close_time=0.1 --timing joint_speed_fraction=10
+run 2 "unknown timing key 'close'" approve "$tmp/grasps.json" --rank 2 --view "$tmp/view.pcd" -o "$tmp/fast.json" --operator alice \
+  --timing close=0.1
+# Timed as by default, the same close stretches to stay within the joints' limits.
+run 0 "approved rank 2" approve "$tmp/grasps.json" --rank 2 --view "$tmp/view.pcd" -o "$tmp/slowed.json" --operator alice \
+  --timing close_time=0.1
 run 2 "table" approve "$tmp/grasps.json" --rank 3 --view "$tmp/view.pcd" -o "$tmp/low.json" --operator alice
 run 2 "stale_view" approve "$tmp/grasps.json" --view "$tmp/later.pcd" -o "$tmp/x.json" --operator alice
 run 2 "approval file not found" execute --approval "$tmp/none.json" --sim "$tmp/book.json" --view "$tmp/view.pcd"

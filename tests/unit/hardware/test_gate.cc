@@ -120,6 +120,7 @@ TEST(Approval, ApproveRefusesWhatCannotBeApproved) {
   // An unsafe motion is refused already at approval.
   r = f.request();
   r.timing.close_time = 0.1;
+    r.timing.joint_speed_fraction = 10.0;  // not stretched to the limits
   EXPECT_THROW(approve_grasp(r, AuditLog(f.log)), GateRefusal);
   EXPECT_EQ(test::count_events(f.log, "refusal", "velocity_limit"), 1);
   EXPECT_FALSE(std::filesystem::exists(f.approval));
@@ -243,6 +244,7 @@ TEST(Gate, JointLimitAndVelocityLimitAreRefusedAtExecution) {
     GateFixture f;
     ApprovalRequest r = f.request();
     r.timing.close_time = 0.1;
+    r.timing.joint_speed_fraction = 10.0;  // not stretched to the limits
     r.check_safety = false;
     approve_grasp(r, AuditLog(f.log));
     try {

@@ -113,7 +113,8 @@ TEST(Safety, JointLimitVelocityLimitAndTableAreEachRefused) {
   {
     sim::Grasp g = to_grasp(test::book_grasp(hand));
     TrajectoryTiming fast;
-    fast.close_time = 0.1;  // 1.0 rad in 0.1 s: 15 rad/s at the peak
+    fast.close_time = 0.1;            // 1.0 rad in 0.1 s: 15 rad/s at the peak,
+    fast.joint_speed_fraction = 10.0;  // which a timing allowing 10x the limit does not stretch
     const SafetyReport r = check_safety(hand, HandCollision(hand), g, time_parametrise(hand, g, fast));
     EXPECT_FALSE(r.ok);
     EXPECT_EQ(r.reason, "velocity_limit");
@@ -140,9 +141,28 @@ TEST(Safety, DefaultVelocityLimitWhereTheUrdfGivesNone) {
   const HandModel hand = load_hand(dir / "hand.urdf");
   SafetyParams p;
   EXPECT_EQ(joint_velocity_limit(hand, hand.joint_index("index_mcp"), p), p.default_velocity_limit);
-  // The book grasp's close (2.5 rad/s) is over the 1 rad/s default.
+  // The book grasp's close (2.5 rad/s), timed for a 3 rad/s default, is over the gate's 1 rad/s.
   const sim::Grasp g = to_grasp(test::book_grasp(hand));
-  const SafetyReport r = check_safety(hand, HandCollision(hand), g, time_parametrise(hand, g, {}), p);
+  TrajectoryTiming timed_for_3;
+  timed_for_3.default_velocity_limit = 3.0;
+  const SafetyReport r = check_safety(hand, HandCollision(hand), g, time_parametrise(hand, g, timed_for_3), p);
   EXPECT_EQ(r.reason, "velocity_limit");
   EXPECT_NE(r.message.find("default, the URDF gives none"), std::string::npos) << r.message;
+}
+
+TEST(TimedTrajectory, ReachAndCloseStretchToKeepJointsWithinTheirLimits) {
+  const HandModel& hand = test::five_finger();
+  const sim::Grasp g = to_grasp(test::book_grasp(hand));
+  TrajectoryTiming quick;
+  quick.close_time = 0.1;  // would be 15 rad/s; stretched to 1.5 * 1.0 rad / (0.9 * 3 rad/s)
+  const TimedTrajectory m = time_parametrise(hand, g, quick);
+  const TrajectorySegment& close = m.segments[2];
+  ASSERT_EQ(close.phase, "close");
+  EXPECT_NEAR(close.t1 - close.t0, 1.5 * 1.0 / (0.9 * 3.0), 1e-9);
+  const SafetyReport r = check_safety(hand, HandCollision(hand), g, m);
+  EXPECT_TRUE(r.ok) << r.message;
+  EXPECT_NEAR(r.peak_velocity_ratio, 0.9, 0.02);
+  EXPECT_NEAR(sim::min_segment_time(hand, g.grasp, g.squeeze, 0.9, 1.0), close.t1 - close.t0, 1e-9);
+  // The default timing is itself within the limits: nothing to stretch.
+  EXPECT_NEAR(time_parametrise(hand, g, {}).segments[2].t1 - time_parametrise(hand, g, {}).segments[2].t0, 0.6, 1e-12);
 }

@@ -83,3 +83,24 @@ TEST(HandConfigModel, DegenerateApproachEqualsGrasp) {
   EXPECT_NEAR(m.log_density(h), m.log_density_brute_force(h), 1e-9);
   EXPECT_TRUE(std::isfinite(m.log_density(h + Eigen::VectorXd::Constant(2, 1.0))));
 }
+
+TEST(HandConfigModel, DensityIsExactToRoundingForShortAndLongLines) {
+  // Short lines (kernels dense against sigma: the Euler-Maclaurin sum) and long
+  // ones (the kernel-by-kernel sum), at configurations on, beside and past the
+  // ends of the line: the density agrees with the sum over every kernel.
+  Rng rng(17);
+  for (double length : {1e-4, 0.014, 0.1, 0.3, 1.0, 3.0}) {
+    for (int dim : {2, 15}) {
+      Eigen::VectorXd hg(dim), dir(dim);
+      for (int d = 0; d < dim; ++d) hg[d] = rng.uniform(-1, 1), dir[d] = rng.normal();
+      const HandConfigModel m(hg, hg + length * dir.normalized());
+      for (int i = 0; i < 60; ++i) {
+        Eigen::VectorXd h = m.config_at(rng.uniform(-1.5, 1.5));
+        for (int d = 0; d < dim; ++d) h[d] += 0.01 * (i % 3) * rng.normal();
+        const double exact = m.log_density_brute_force(h);
+        if (exact < -600) continue;  // the reference's weights underflow there
+        EXPECT_NEAR(m.log_density(h), exact, 1e-10 * std::max(1.0, std::abs(exact))) << length << " " << dim << " " << i;
+      }
+    }
+  }
+}
