@@ -38,7 +38,7 @@ struct OutlierParams {
   double stddev = 2.0;    // a point is an outlier above mean + stddev * sigma of the scores
 };
 
-// Statistical outlier removal (PCL): drops points whose mean distance to their
+// Statistical outlier removal (PCL's rule, on this project's grid): drops points whose mean distance to their
 // k nearest neighbours is unusually large. Clouds with <= k points are returned as is.
 PointCloud remove_statistical_outliers(const PointCloud& cloud, const OutlierParams& params);
 
@@ -48,7 +48,7 @@ struct ClusterParams {
   int max_size = 10000000;       // larger clusters are dropped
 };
 
-// Euclidean clusters (PCL), as index lists into `cloud`, largest first.
+// Euclidean clusters (PCL's definition, on this project's grid), as index lists into `cloud`, largest first.
 std::vector<std::vector<int>> euclidean_clusters(const PointCloud& cloud,
                                                  const ClusterParams& params);
 

@@ -25,6 +25,7 @@ void SpatialGrid::build_impl(const std::vector<Vec3>& positions, double cell) {
     order_[k] = keyed[k].second;
     if (k == 0 || keyed[k].first != keyed[k - 1].first) ++cells;
   }
+  cells_ = cells;
   std::size_t capacity = 16;
   while (capacity < 2 * cells) capacity *= 2;
   table_.assign(capacity, Slot{});

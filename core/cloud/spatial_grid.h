@@ -24,6 +24,7 @@ class SpatialGrid {
 
   double cell_size() const { return cell_; }
   bool empty() const { return order_.empty(); }
+  std::size_t cell_count() const { return cells_; }  // occupied cells
   // Indices of the indexed positions, grouped by cell.
   const std::vector<int>& order() const { return order_; }
 
@@ -93,6 +94,7 @@ class SpatialGrid {
 
   double cell_ = 1.0, inv_cell_ = 1.0;
   std::uint64_t mask_ = 0;
+  std::size_t cells_ = 0;
   std::vector<Slot> table_;
   std::vector<int> order_;
 };

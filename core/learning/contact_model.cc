@@ -13,7 +13,18 @@ KernelBandwidth ContactModelParams::bandwidth(DescriptorKind kind) const {
   return b;
 }
 
-void SurfacePatch::build_index(double cell) { grid.build(p_L, cell); }
+void SurfacePatch::build_index(double cell) {
+  grid.build(p_L, cell);
+  box.setEmpty();
+  for (const Eigen::Vector3f& p : p_L) box.extend(p);
+  for (auto* v : {&gx, &gy, &gz, &gnx, &gny, &gnz}) v->clear();
+  for (int i : grid.order()) {
+    const Eigen::Vector3f& p = p_L[static_cast<std::size_t>(i)];
+    const Eigen::Vector3f& n = n_L[static_cast<std::size_t>(i)];
+    gx.push_back(p.x()), gy.push_back(p.y()), gz.push_back(p.z());
+    gnx.push_back(n.x()), gny.push_back(n.y()), gnz.push_back(n.z());
+  }
+}
 
 namespace {
 // The surface frame V in the link frame L from u = X_VL: X_LV = u^-1.

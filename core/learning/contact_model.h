@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <vector>
 
 #include "core/cloud/features.h"
@@ -35,6 +36,10 @@ struct SurfacePatch {
   std::vector<Eigen::Vector3f> p_L;  // surface point positions in the link frame
   std::vector<Eigen::Vector3f> n_L;  // unit surface normals in the link frame
   SpatialGrid grid;                  // over p_L, for nearest-neighbour search
+  Eigen::AlignedBox3f box;           // bounds of p_L (empty when there are none)
+  // p_L and n_L in grid order (structure of arrays): the entries grid.order()[k]
+  // at k, so each of the grid's ranges is one contiguous run for the distances.
+  std::vector<float> gx, gy, gz, gnx, gny, gnz;
   void build_index(double cell);
   std::size_t size() const { return p_L.size(); }
 };
