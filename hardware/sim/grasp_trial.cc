@@ -4,12 +4,11 @@
 #include <cmath>
 #include <functional>
 #include <nlohmann/json.hpp>
-#include <set>
 
 #include "core/common/error.h"
 #include "core/common/pose_json.h"
 #include "core/common/random.h"
-#include "hardware/sim/mujoco_handle.h"
+#include "hardware/sim/trial_world.h"
 
 namespace gengrasp::sim {
 namespace {
@@ -55,116 +54,6 @@ class WristPath {
   std::vector<double> length_;
 };
 
-// The simulated world of one trial and the hand's handles in it.
-class TrialWorld {
- public:
-  TrialWorld(const std::string& xml, const std::string& where, const HandModel& hand, double gravity)
-      : w_(xml, where), hand_(hand) {
-    object_body_ = w_.body(kObjectBody);
-    object_joint_ = w_.joint("object_free");
-    table_geom_ = w_.geom(kTableGeom);
-    wrist_body_ = w_.body(hand_body_name(hand, hand.wrist_link()));
-    wrist_joint_ = w_.joint(hand_body_name(hand, hand.wrist_link()) + "/free");
-    mocap_ = w_.m->body_mocapid[w_.body(kHandMocapBody)];
-    link_of_body_.assign(w_.m->nbody, -1);
-    for (int l = 0; l < hand.num_links(); ++l) {
-      body_of_link_.push_back(w_.body(hand_body_name(hand, l)));
-      link_of_body_[body_of_link_.back()] = l;
-    }
-    joint_id_.assign(hand.num_joints(), -1);
-    for (int j = 0; j < hand.num_joints(); ++j)
-      if (hand.joint(j).moves()) joint_id_[j] = w_.joint(hand_joint_name(hand, j));
-    for (int d = 0; d < hand.num_dof(); ++d) actuator_.push_back(w_.actuator(hand_actuator_name(hand, d)));
-    // The arm carries the hand: its weight is compensated at each link's centre of mass.
-    for (int b = 0; b < w_.m->nbody; ++b)
-      if (link_of_body_[b] >= 0) w_.d->xfrc_applied[6 * b + 2] = w_.m->body_mass[b] * gravity;
-  }
-
-  MjHandle& mj() { return w_; }
-  double dt() const { return w_.m->opt.timestep; }
-  double time() const { return w_.d->time; }
-
-  // Puts hand, fingers and object at rest where given.
-  void place(const Pose& X_W_wrist, const Eigen::VectorXd& q, const Pose& X_WO) {
-    w_.set_free_pose(wrist_joint_, X_W_wrist);
-    w_.set_free_pose(object_joint_, X_WO);
-    for (int j = 0; j < hand_.num_joints(); ++j) {
-      const HandJoint& J = hand_.joint(j);
-      if (joint_id_[j] < 0 || J.q_source < 0) continue;
-      w_.d->qpos[w_.m->jnt_qposadr[joint_id_[j]]] = J.q_multiplier * q[J.q_source] + J.q_offset;
-      w_.d->qvel[w_.m->jnt_dofadr[joint_id_[j]]] = 0;
-    }
-    command(X_W_wrist, q);
-    mj_forward(w_.m, w_.d);
-  }
-
-  // Targets: the wrist's mocap pose and the actuated joints' positions.
-  void command(const Pose& X_W_wrist, const Eigen::VectorXd& q) {
-    const Eigen::Vector3d p = X_W_wrist.translation();
-    Eigen::Quaterniond r(X_W_wrist.rotation());
-    r.normalize();
-    mjtNum* mp = w_.d->mocap_pos + 3 * mocap_;
-    mjtNum* mq = w_.d->mocap_quat + 4 * mocap_;
-    mp[0] = p.x(), mp[1] = p.y(), mp[2] = p.z();
-    mq[0] = r.w(), mq[1] = r.x(), mq[2] = r.y(), mq[3] = r.z();
-    for (int d = 0; d < hand_.num_dof(); ++d) w_.d->ctrl[actuator_[d]] = q[d];
-  }
-
-  void step() { mj_step(w_.m, w_.d); }
-
-  void push(const Eigen::Vector3d& f) {
-    for (int k = 0; k < 3; ++k) w_.d->xfrc_applied[6 * object_body_ + k] = f[k];
-  }
-
-  Pose object_pose() const { return w_.body_pose(object_body_); }
-  Pose wrist_pose() const { return w_.body_pose(wrist_body_); }
-
-  // Every link's pose in the world, with the object's, at this moment.
-  TrialSnapshot snapshot(const std::string& moment) const {
-    TrialSnapshot s;
-    s.moment = moment;
-    s.time = time();
-    s.X_W_wrist = wrist_pose();
-    s.X_WO = object_pose();
-    s.hand_object_contacts = contacts().object_points;
-    for (int l = 0; l < hand_.num_links(); ++l) s.links.emplace_back(hand_.link(l).name, w_.body_pose(body_of_link_[l]));
-    return s;
-  }
-
-  struct Contacts {
-    std::set<int> object_links;  // hand links touching the object
-    int object_points = 0;       // hand-object contact points
-    bool hand_table = false;
-    double deepest = 0.0;        // largest hand-object / hand-table penetration
-  };
-  Contacts contacts() const {
-    Contacts c;
-    for (int i = 0; i < w_.d->ncon; ++i) {
-      const mjContact& k = w_.d->contact[i];
-      const int b1 = w_.m->geom_bodyid[k.geom1], b2 = w_.m->geom_bodyid[k.geom2];
-      const int l1 = link_of_body_[b1], l2 = link_of_body_[b2];
-      if ((l1 < 0) == (l2 < 0)) continue;  // not hand against something else
-      const int link = l1 >= 0 ? l1 : l2;
-      const int other_body = l1 >= 0 ? b2 : b1;
-      const int other_geom = l1 >= 0 ? k.geom2 : k.geom1;
-      if (other_body == object_body_) {
-        c.object_links.insert(link);
-        ++c.object_points;
-      } else if (other_geom == table_geom_) {
-        c.hand_table = true;
-      }
-      c.deepest = std::max(c.deepest, -k.dist);
-    }
-    return c;
-  }
-
- private:
-  MjHandle w_;
-  const HandModel& hand_;
-  int object_body_ = -1, object_joint_ = -1, table_geom_ = -1, wrist_body_ = -1, wrist_joint_ = -1, mocap_ = -1;
-  std::vector<int> link_of_body_, body_of_link_, joint_id_, actuator_;
-};
-
 // The object's pose in the palm (wrist) frame.
 Pose object_in_palm(const TrialWorld& w) { return w.wrist_pose().inverse() * w.object_pose(); }
 
@@ -192,10 +81,10 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
     throw InputError(grasp.where, "grasp joint values do not match hand '" + hand.name() + "'");
   const Pose X_WO0 = jittered(settled.X_WO, params.pose_jitter, seed);
 
-  MjcfParts parts;
-  add_table_and_object(scene, object, X_WO0, parts);
-  add_hand(hand, grasp.wrist_path.front(), params.hand, parts);
-  TrialWorld w(assemble_mjcf(parts, params.physics, "trial"), grasp.where, hand, params.physics.gravity);
+  std::vector<std::string> notes;
+  const std::string xml = hand_world_mjcf(scene, object, X_WO0, hand, grasp.wrist_path.front(), params.hand,
+                                          params.physics, "trial", &notes);
+  TrialWorld w(xml, grasp.where, hand, params.physics.gravity);
   TrialOutcome out;
 
   // Pre-grasp: everything placed, at rest; what overlaps now is the grasp's fault.
@@ -285,7 +174,7 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
                        out.push_displacement_m < params.max_displacement &&
                        out.push_rotation_deg < params.max_rotation_deg;
   out.simulated_time_s = w.time();
-  out.warnings = parts.notes;
+  out.warnings = notes;
   for (const std::string& warning : w.mj().warnings()) out.warnings.push_back("MuJoCo: " + warning);
   return out;
 }
