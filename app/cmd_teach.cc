@@ -1,13 +1,41 @@
 // `gengrasp teach`: a demonstration taught in simulation from a teaching spec.
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
 #include "core/common/error.h"
+#include "hardware/sim/physics_close.h"
 #include "hardware/teach/teach.h"
 
 namespace gengrasp::app {
+
+namespace {
+
+// What closing in physics found: which links touch with what force, how far the object moved.
+void print_physics_close(const sim::PhysicsCloseResult& c) {
+  std::printf("closed in physics in %.2f s: touching", c.closing_time_s);
+  if (c.touching.empty()) std::printf(" nothing");
+  for (size_t i = 0; i < c.touching.size(); ++i)
+    std::printf("%s %s %.2f N", i ? "," : "", c.touching[i].link.c_str(), c.touching[i].normal_force_n);
+  int on_contact = 0, at_target = 0, timed_out = 0;
+  for (const sim::DofClosing& d : c.dofs) {
+    on_contact += d.stop == sim::DofStop::kContact;
+    at_target += d.stop == sim::DofStop::kTarget;
+    timed_out += d.stop == sim::DofStop::kTimeLimit;
+  }
+  std::printf(" (peak %.2f N)\n  object moved %.2f mm, %.2f deg while closing (%.2f mm, %.2f deg as the hand moved in)",
+              c.peak_force_n, c.object_displacement_m * 1000, c.object_rotation_deg,
+              c.approach_displacement_m * 1000, c.approach_rotation_deg);
+  std::printf("; dofs stopped on contact %d, at their target %d", on_contact, at_target);
+  if (timed_out) std::printf(", still closing at the time limit %d", timed_out);
+  if (c.hand_table_contact) std::printf("; the hand touched the table");
+  std::printf("\n");
+  std::fflush(stdout);
+}
+
+}  // namespace
 
 void register_teach_command(CLI::App& app) {
   struct Args {
@@ -15,7 +43,7 @@ void register_teach_command(CLI::App& app) {
     bool no_trial = false, json = false, try_only = false, trace = false;
   };
   auto a = std::make_shared<Args>();
-  auto* cmd = app.add_subcommand("teach", "Teach a demonstration in simulation: close to contact, capture the views");
+  auto* cmd = app.add_subcommand("teach", "Teach a demonstration in simulation: close to contact in physics, capture the views");
   cmd->add_option("SPEC", a->spec, "Teaching spec (JSON, see assets/demos/)")->required();
   auto* out = cmd->add_option("-o,--output", a->out, "Demonstration folder to write");
   cmd->add_flag("--try", a->try_only, "Only close the hand and try the grasp in simulation; write nothing");
@@ -33,6 +61,10 @@ void register_teach_command(CLI::App& app) {
       nlohmann::json j = {{"demonstration", r.demo.folder + "/demonstration.json"},
                           {"views", r.demo.views.size()},
                           {"touching_links", r.touching_links},
+                          {"touching", r.touching_link_names},
+                          {"close", r.close_method},
+                          {"physics_close", r.closed_in_physics ? sim::physics_close_json(r.physics_close)
+                                                                : nlohmann::json(nullptr)},
                           {"trial", r.trial_run ? sim::outcome_json(r.trial, a->trace) : nlohmann::json(nullptr)}};
       if (a->trace && r.demo.trajectory.size() >= 2) j["grasp_joints"] = r.demo.trajectory.back().joints;
       if (a->try_only) j.erase("demonstration");
@@ -45,8 +77,11 @@ void register_teach_command(CLI::App& app) {
       if (r.trial_run)
         std::cout << "; robust " << (r.trial.robust_success ? "yes" : "no") << ", touching after the hold: "
                   << r.trial.links_in_contact.size() << " links";
-      if (a->try_only) std::cout << "\n(--try: nothing written)\n";
-      else std::cout << "\nwrote " << r.demo.folder << "/demonstration.json\n";
+      std::cout << "\n";
+      if (r.closed_in_physics) print_physics_close(r.physics_close);
+      else std::cout << "closed kinematically (\"close\": \"kinematic\")\n";
+      if (a->try_only) std::cout << "(--try: nothing written)\n";
+      else std::cout << "wrote " << r.demo.folder << "/demonstration.json\n";
     }
     set_exit_code(0);
   });

@@ -16,6 +16,7 @@
 #include "hardware/camera/sim_capture.h"
 #include "hardware/sim/grasp_trial.h"
 #include "hardware/sim/object_model.h"
+#include "hardware/sim/physics_close.h"
 #include "hardware/sim/scene.h"
 #include "hardware/sim/settle.h"
 
@@ -77,6 +78,54 @@ std::string spec_path_of(const json& spec, const std::string& spec_path, const c
   return (base / spec[key].get<std::string>()).lexically_normal().string();
 }
 
+// The spec's "close": "physics" (default) or "kinematic".
+std::string spec_close(const json& spec, const std::string& spec_path) {
+  if (!spec.contains("close")) return "physics";
+  const json& v = spec["close"];
+  if (!v.is_string() || (v.get<std::string>() != "physics" && v.get<std::string>() != "kinematic"))
+    throw InputError(spec_path, "close: expected \"physics\" or \"kinematic\"");
+  return v.get<std::string>();
+}
+
+// h^g: the hand closed from q_open towards q_closed until its fingers touch, in physics (the wrist
+// moved in from p_HS, the approach's start in the hand frame at the grasp) or kinematically against
+// points sampled on the object's surface; what was found goes into `result`.
+Eigen::VectorXd close_hand(const std::string& method, const sim::Scene& scene, const sim::ObjectModel& object,
+                           const sim::SettledObject& settled, const HandModel& hand, const Pose& X_WH,
+                           const Eigen::Vector3d& p_HS, const Eigen::VectorXd& q_open,
+                           const Eigen::VectorXd& q_closed, const TeachOptions& options, TeachResult& result) {
+  result.close_method = method;
+  if (method == "physics") {
+    sim::PhysicsCloseParams params = options.physics_close;
+    params.p_HS = p_HS;  // the hand moves in from the approach's start, as the trial's reach does
+    result.physics_close = sim::close_in_physics(scene, object, settled, hand, X_WH, q_open, q_closed, params);
+    result.closed_in_physics = true;
+    for (const sim::LinkTouch& t : result.physics_close.touching) result.touching_link_names.push_back(t.link);
+    result.touching_links = static_cast<int>(result.touching_link_names.size());
+    return result.physics_close.q;
+  }
+  Rng rng(scene.seed ^ 0x7EAC4ULL);
+  const std::vector<Eigen::Vector3d> p_WO = sample_mesh(object.visual, settled.X_WO, 20000, rng);
+  const CloseResult contact = close_to_contact(hand, X_WH, q_open, q_closed, p_WO);
+  for (int l : contact.touching_links) result.touching_link_names.push_back(hand.link(l).name);
+  result.touching_links = static_cast<int>(result.touching_link_names.size());
+  return contact.q;
+}
+
+// `views` cameras looking at `centre` from `distance` on a ring, alternating between two heights.
+std::vector<sim::CameraSpec> ring_cameras(const Eigen::Vector3d& centre, int views, double distance) {
+  std::vector<sim::CameraSpec> cameras;
+  for (int k = 0; k < views; ++k) {
+    const double az = 2.0 * M_PI * k / views + 0.3;
+    const double el = (k % 2 ? 55.0 : 35.0) * M_PI / 180.0;
+    sim::CameraSpec cam;
+    cam.look_from = centre + distance * Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+    cam.look_at = centre;
+    cameras.push_back(cam);
+  }
+  return cameras;
+}
+
 double spec_squeeze(const json& spec, const std::string& spec_path) {
   const json& v = spec.contains("squeeze") ? spec["squeeze"] : json(0.3);
   if (!v.is_number() || !(v.get<double>() >= 0.0 && v.get<double>() <= 3.0))
@@ -128,6 +177,7 @@ TeachResult teach(const std::string& spec_path, const std::string& out_dir, cons
   const double distance = spec.value("view_distance", 0.7);
   if (views < 1 || views > 32) throw InputError(spec_path, "views: expected 1 to 32");
   const double squeeze = spec_squeeze(spec, spec_path);
+  const std::string close_method = spec_close(spec, spec_path);
   const double crop = spec.value("crop_radius", 0.3);
   if (!(crop > 0.0)) throw InputError(spec_path, "crop_radius: expected a positive distance [m]");
 
@@ -136,8 +186,6 @@ TeachResult teach(const std::string& spec_path, const std::string& out_dir, cons
   const sim::ObjectModel object = sim::build_object(scene.object);
   const sim::SettledObject settled = sim::settle_object(scene, object);
   const Pose X_WH = settled.X_WO * X_OH;
-  Rng rng(scene.seed ^ 0x7EAC4ULL);
-  const std::vector<Eigen::Vector3d> p_WO = sample_mesh(object.visual, settled.X_WO, 20000, rng);
 
   // h^t: the pre-shape; h^g: closed until each finger touches.
   const Eigen::VectorXd q_open = clamp_to_limits(hand, joint_vector(hand, preshape, spec_path + ": preshape"));
@@ -147,10 +195,9 @@ TeachResult teach(const std::string& spec_path, const std::string& out_dir, cons
     if (d < 0) throw InputError(spec_path, "closed: '" + name + "' is not an actuated joint of " + hand.name());
     q_closed[d] = v;
   }
-  const CloseResult contact = close_to_contact(hand, X_WH, q_open, q_closed, p_WO);
-
   TeachResult result;
-  result.touching_links = static_cast<int>(contact.touching_links.size());
+  const Eigen::VectorXd q_grasp =
+      close_hand(close_method, scene, object, settled, hand, X_WH, axis * approach, q_open, q_closed, options, result);
   Demonstration& d = result.demo;
   d.name = spec.value("name", fs::path(spec_path).stem().string());
   if (options.record) {
@@ -166,22 +213,14 @@ TeachResult teach(const std::string& spec_path, const std::string& out_dir, cons
   w_g.X_WH = X_WH;
   for (int i = 0; i < hand.num_dof(); ++i) {
     w_t.joints[hand.dof_names()[static_cast<size_t>(i)]] = q_open[i];
-    w_g.joints[hand.dof_names()[static_cast<size_t>(i)]] = contact.q[i];
+    w_g.joints[hand.dof_names()[static_cast<size_t>(i)]] = q_grasp[i];
   }
   d.trajectory = {w_t, w_g};
   d.approach_index = 0;
 
   // Views on a ring around the object, alternating between two heights.
   const Eigen::Vector3d centre = settled.X_WO.translation() + Eigen::Vector3d(0, 0, 0.06);
-  scene.cameras.clear();
-  for (int k = 0; k < views; ++k) {
-    const double az = 2.0 * M_PI * k / views + 0.3;
-    const double el = (k % 2 ? 55.0 : 35.0) * M_PI / 180.0;
-    sim::CameraSpec cam;
-    cam.look_from = centre + distance * Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
-    cam.look_at = centre;
-    scene.cameras.push_back(cam);
-  }
+  scene.cameras = ring_cameras(centre, views, distance);
   for (int k = 0; k < views && options.record; ++k) {
     Capture cap = capture_view(scene, object, settled, k);
     // Keep the object's neighbourhood (organised, far points NaN) and compress: small files to bundle.
@@ -201,8 +240,8 @@ TeachResult teach(const std::string& spec_path, const std::string& out_dir, cons
     g.where = spec_path;
     g.wrist_path = {w_t.X_WH, w_g.X_WH};
     g.pregrasp = q_open;
-    g.grasp = contact.q;
-    g.squeeze = sim::extrapolate_squeeze(hand, q_open, contact.q, squeeze);
+    g.grasp = q_grasp;
+    g.squeeze = sim::extrapolate_squeeze(hand, q_open, q_grasp, squeeze);
     const sim::TrialOutcome out = sim::run_trial(scene, object, settled, hand, g, scene.seed);
     result.trial = out;
     result.trial_run = true;

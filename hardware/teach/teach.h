@@ -1,7 +1,8 @@
 // Teaching a grasp by demonstration in simulation: a teaching spec places the
 // hand relative to an object and names its pre-shape and closing direction;
-// teaching settles the object, closes the hand to contact (h^g), records the
-// approach, captures the views and writes a demonstration folder.
+// teaching settles the object, closes the hand to contact (h^g, in physics by
+// default), records the approach, captures the views and writes a
+// demonstration folder.
 //
 // Spec (JSON), paths relative to the spec's folder:
 //   {
@@ -15,26 +16,40 @@
 //     "approach_distance": 0.10,          // m
 //     "views": 7, "view_distance": 0.7,   // cameras on a ring around the object
 //     "squeeze": 0.3,                     // squeeze = grasp + squeeze (grasp - preshape)
-//     "crop_radius": 0.3                  // m: view points farther from the object are dropped
+//     "crop_radius": 0.3,                 // m: view points farther from the object are dropped
+//     "close": "physics"                  // how h^g is found (below)
 //   }
+//
+// "close": "physics" (default) closes the fingers in MuJoCo (hardware/sim/physics_close.h): the
+// wrist moved in along the approach and held at the grasp pose, the object free on the table, each
+// finger stopping when one of its links touches the object with a small force (the object's
+// motion and the forces are reported). Any other value is an InputError naming the spec. "kinematic" closes the hand model against
+// points sampled on the object's surface instead (core/learning/close_to_contact.h), no physics.
 #pragma once
 
 #include <nlohmann/json_fwd.hpp>
 #include <string>
+#include <vector>
 
 #include "core/learning/demonstration.h"
 #include "hardware/sim/grasp_trial.h"
+#include "hardware/sim/physics_close.h"
 
 namespace gengrasp::hardware {
 
 struct TeachOptions {
   bool run_trial = true;  // try the taught grasp in simulation and record the outcome
   bool record = true;     // capture the views and write the demonstration (false: only try it)
+  sim::PhysicsCloseParams physics_close;  // how "close": "physics" closes (p_HS is set from the spec's approach)
 };
 
 struct TeachResult {
   Demonstration demo;
-  int touching_links = 0;
+  std::string close_method;                     // "physics" or "kinematic" (the spec's "close")
+  int touching_links = 0;                       // links touching the object at the grasp h^g
+  std::vector<std::string> touching_link_names;  // which, in the hand's link order
+  bool closed_in_physics = false;
+  sim::PhysicsCloseResult physics_close;        // what closing found (forces, object motion) when in physics
   bool trial_run = false;
   bool lift_success = false;
   double object_rise_m = 0.0;

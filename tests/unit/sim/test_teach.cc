@@ -7,6 +7,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/hand/hand_model.h"
 #include "core/learning/demonstration.h"
 #include "hardware/teach/teach.h"
 #include "sim_test_util.h"
@@ -98,6 +99,42 @@ TEST(Teach, BadSpecsAreNamed) {
   EXPECT_NE(teach_error(edited_spec(dir, "pinch", [](nlohmann::json& s) { s["wrist_in_object"]["q"] = {2, 0, 0, 0}; }))
                 .find("not a unit quaternion"),
             std::string::npos);
+  for (const nlohmann::json& bad : {nlohmann::json("magic"), nlohmann::json(1), nlohmann::json(nullptr)}) {
+    const std::string spec = edited_spec(dir, "pinch", [&](nlohmann::json& s) { s["close"] = bad; });
+    const std::string error = teach_error(spec);
+    EXPECT_NE(error.find(spec), std::string::npos) << error;
+    EXPECT_NE(error.find("close: expected \"physics\" or \"kinematic\""), std::string::npos) << error;
+  }
   sim::test::write_text(dir + "/broken.json", "{ not json");
   EXPECT_NE(teach_error(dir + "/broken.json").find("malformed JSON"), std::string::npos);
+}
+
+// Teaching closes in physics by default and reports what it found; "close": "kinematic" keeps the
+// kinematic closing against points sampled on the object.
+TEST(Teach, ClosesInPhysicsByDefaultOrKinematicallyWhenAsked) {
+  const std::string dir = sim::test::temp_dir("teach_close");
+  hardware::TeachOptions o;
+  o.record = false;
+  o.run_trial = false;
+  const hardware::TeachResult p = hardware::teach(edited_spec(dir, "power-box", [](nlohmann::json&) {}), "", o);
+  EXPECT_EQ(p.close_method, "physics");
+  EXPECT_TRUE(p.closed_in_physics);
+  EXPECT_GE(p.touching_links, 5);
+  EXPECT_EQ(p.touching_link_names.size(), p.physics_close.touching.size());
+  EXPECT_LT(p.physics_close.object_displacement_m, 0.001);
+  EXPECT_GT(p.physics_close.simulated_time_s, 0.0);
+  ASSERT_EQ(p.demo.trajectory.size(), 2u);
+  const HandModel hand = load_hand(p.demo.hand_urdf);
+  for (const auto& [joint, value] : p.demo.trajectory.back().joints) {
+    const int d = hand.dof_index(joint);
+    ASSERT_GE(d, 0) << joint;
+    EXPECT_DOUBLE_EQ(value, p.physics_close.q[d]) << joint;
+  }
+
+  const hardware::TeachResult k =
+      hardware::teach(edited_spec(dir, "power-box", [](nlohmann::json& s) { s["close"] = "kinematic"; }), "", o);
+  EXPECT_EQ(k.close_method, "kinematic");
+  EXPECT_FALSE(k.closed_in_physics);
+  EXPECT_GE(k.touching_links, 2);
+  EXPECT_EQ(k.touching_link_names.size(), static_cast<size_t>(k.touching_links));
 }
