@@ -15,27 +15,6 @@ using nlohmann::json;
 
 namespace {
 
-Eigen::VectorXd joints_from_json(const json& j, const HandModel& hand, const std::string& where,
-                                 const std::string& what) {
-  if (!j.is_object()) throw InputError(where, what + " must be an object {joint: value}");
-  Eigen::VectorXd q(hand.num_dof());
-  std::vector<bool> seen(static_cast<size_t>(hand.num_dof()), false);
-  for (const auto& [name, value] : j.items()) {
-    const int d = hand.dof_index(name);
-    if (d < 0)
-      throw InputError(where, what + " names joint '" + name + "', which hand '" + hand.name() +
-                                  "' does not actuate (a grasp for another hand?)");
-    if (!value.is_number() || !std::isfinite(value.get<double>()))
-      throw InputError(where, what + "." + name + " must be a finite number");
-    q[d] = value.get<double>();
-    seen[static_cast<size_t>(d)] = true;
-  }
-  for (int d = 0; d < hand.num_dof(); ++d)
-    if (!seen[static_cast<size_t>(d)])
-      throw InputError(where, what + " gives no value for joint '" + hand.dof_names()[static_cast<size_t>(d)] + "'");
-  return q;
-}
-
 const json& member(const json& j, const char* key, const std::string& where, const std::string& what) {
   if (!j.is_object() || !j.contains(key)) throw InputError(where, what + " has no '" + key + "'");
   return j[key];
@@ -96,7 +75,7 @@ json make_record(const ApprovalRequest& req) {
                       "the hand's URDF changed since the grasps were planned (hash " + file_hash(urdf) + ", " +
                           req.grasps_path + " says " + hand_hash + ")");
   const HandModel hand = load_gate_hand(urdf);
-  const sim::Grasp grasp = grasp_from_content(content, hand, where);
+  const sim::Grasp grasp = sim::grasp_from_candidate(content, hand, where);
   if (req.check_safety) {
     const TimedTrajectory motion = time_parametrise(hand, grasp, req.timing);
     const SafetyReport s = check_safety(hand, HandCollision(hand), grasp, motion, req.safety);
@@ -155,41 +134,6 @@ const json& grasps_candidate(const json& grasps, int rank, const std::string& pa
     if (c.is_object() && c.value("rank", -1) == rank) return c;
   throw InputError(path, "has no candidate of rank " + std::to_string(rank) + " (it holds " +
                              std::to_string(list.size()) + ", ranked from 1)");
-}
-
-sim::Grasp grasp_from_content(const json& content, const HandModel& hand, const std::string& where) {
-  sim::Grasp g;
-  g.where = where;
-  const json traj = content.value("trajectory", json::array());
-  if (!traj.is_array()) throw InputError(where, "'trajectory' must be a list of points");
-  if (traj.empty()) {
-    g.wrist_path = {pose_from_json(member(content, "wrist", where, "the grasp"), where + " wrist")};
-    g.grasp = joints_from_json(member(content, "joints", where, "the grasp"), hand, where, "joints");
-    g.pregrasp = g.squeeze = g.grasp;
-    return g;
-  }
-  int at_grasp = -1;
-  for (size_t i = 0; i < traj.size(); ++i) {
-    const std::string at = where + " trajectory[" + std::to_string(i) + "]";
-    const std::string label = traj[i].is_object() ? traj[i].value("label", std::string()) : std::string();
-    const Pose X = pose_from_json(member(traj[i], "wrist", at, "the point"), at + " wrist");
-    const Eigen::VectorXd q = joints_from_json(member(traj[i], "joints", at, "the point"), hand, at, "joints");
-    if (at_grasp < 0) {
-      g.wrist_path.push_back(X);
-      if (i == 0) g.pregrasp = q;
-      if (label == "grasp") at_grasp = static_cast<int>(i), g.grasp = q;
-    } else if (label == "squeeze" && g.squeeze.size() == 0) {
-      if ((X.translation() - g.wrist_path.back().translation()).norm() > 1e-6 ||
-          !X.rotation().isApprox(g.wrist_path.back().rotation(), 1e-6))
-        throw InputError(at, "the squeeze moves the wrist; the hand squeezes at the grasp pose");
-      g.squeeze = q;
-    } else {
-      throw InputError(at, "only one 'squeeze' point may follow the 'grasp' point (found '" + label + "')");
-    }
-  }
-  if (at_grasp < 0) throw InputError(where, "the trajectory has no 'grasp' point");
-  if (g.squeeze.size() == 0) g.squeeze = sim::extrapolate_squeeze(hand, g.pregrasp, g.grasp);
-  return g;
 }
 
 HandModel load_gate_hand(const std::string& urdf) {

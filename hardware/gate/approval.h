@@ -56,14 +56,6 @@ nlohmann::json read_grasps_file(const std::string& path);
 // The candidate of rank `rank`; throws InputError naming `path` when there is none.
 const nlohmann::json& grasps_candidate(const nlohmann::json& grasps, int rank, const std::string& path);
 
-// The grasp content as the trial's grasp: wrist path = the trajectory's
-// wrists up to its "grasp" point, pre-grasp = the first point's joints, grasp =
-// the "grasp" point's joints (the candidate's "joints" without a trajectory),
-// squeeze = the "squeeze" point's (or grasp + 2 (grasp - pregrasp), clamped).
-// Joint values are taken as they are (not clamped): the gate judges them.
-// Throws InputError naming `where` for a malformed grasp or one for another hand.
-sim::Grasp grasp_from_content(const nlohmann::json& content, const HandModel& hand, const std::string& where);
-
 // Loads the hand a record or GRASPS.json names (collision geometry only).
 HandModel load_gate_hand(const std::string& urdf);
 

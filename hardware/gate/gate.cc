@@ -124,7 +124,7 @@ GateTicket Gate::check_unlogged(const std::string& approval_path, const std::str
   GateTicket t;
   t.hand_ = std::make_shared<const HandModel>(load_gate_hand(urdf));
   const std::string where = grasps_path + " (rank " + std::to_string(rank) + ")";
-  t.grasp_ = grasp_from_content(content, *t.hand_, where);
+  t.grasp_ = sim::grasp_from_candidate(content, *t.hand_, where);
   t.timing_ = timing_from_json(record["timing"], approval_path);
   t.motion_ = time_parametrise(*t.hand_, t.grasp_, t.timing_);
 

@@ -76,6 +76,33 @@ Pose read_pose(const json& j, const std::string& where, const std::string& what)
   return make_pose(Eigen::Vector3d(p), Eigen::Quaterniond(q[0], q[1], q[2], q[3]));
 }
 
+// A GRASPS.json candidate's joints: every actuated joint named, values as given.
+Eigen::VectorXd candidate_joints(const json& j, const HandModel& hand, const std::string& where,
+                                 const std::string& what) {
+  if (!j.is_object()) throw InputError(where, what + " must be an object {joint: value}");
+  Eigen::VectorXd q(hand.num_dof());
+  std::vector<bool> seen(static_cast<size_t>(hand.num_dof()), false);
+  for (const auto& [name, value] : j.items()) {
+    const int d = hand.dof_index(name);
+    if (d < 0)
+      throw InputError(where, what + " names joint '" + name + "', which hand '" + hand.name() +
+                                  "' does not actuate (a grasp for another hand?)");
+    if (!value.is_number() || !std::isfinite(value.get<double>()))
+      throw InputError(where, what + "." + name + " must be a finite number");
+    q[d] = value.get<double>();
+    seen[static_cast<size_t>(d)] = true;
+  }
+  for (int d = 0; d < hand.num_dof(); ++d)
+    if (!seen[static_cast<size_t>(d)])
+      throw InputError(where, what + " gives no value for joint '" + hand.dof_names()[static_cast<size_t>(d)] + "'");
+  return q;
+}
+
+const json& member(const json& j, const char* key, const std::string& where, const std::string& what) {
+  if (!j.is_object() || !j.contains(key)) throw InputError(where, what + " has no '" + key + "'");
+  return j[key];
+}
+
 Grasp grasp_from_json(const json& j, const std::string& where, const HandModel& hand) {
   if (!j.is_object()) throw InputError(where, "a grasp must be a JSON object");
   for (const auto& [key, value] : j.items())
@@ -106,14 +133,70 @@ Grasp grasp_from_json(const json& j, const std::string& where, const HandModel& 
 
 }  // namespace
 
+Grasp grasp_from_candidate(const json& content, const HandModel& hand, const std::string& where) {
+  Grasp g;
+  g.where = where;
+  const json traj = content.value("trajectory", json::array());
+  if (!traj.is_array()) throw InputError(where, "'trajectory' must be a list of points");
+  if (traj.empty()) {
+    g.wrist_path = {read_pose(member(content, "wrist", where, "the grasp"), where, "wrist")};
+    g.grasp = candidate_joints(member(content, "joints", where, "the grasp"), hand, where, "joints");
+    g.pregrasp = g.squeeze = g.grasp;
+    return g;
+  }
+  int at_grasp = -1;
+  for (size_t i = 0; i < traj.size(); ++i) {
+    const std::string at = where + " trajectory[" + std::to_string(i) + "]";
+    const std::string label = traj[i].is_object() ? traj[i].value("label", std::string()) : std::string();
+    const Pose X = read_pose(member(traj[i], "wrist", at, "the point"), at, "wrist");
+    const Eigen::VectorXd q = candidate_joints(member(traj[i], "joints", at, "the point"), hand, at, "joints");
+    if (at_grasp < 0) {
+      g.wrist_path.push_back(X);
+      if (i == 0) g.pregrasp = q;
+      if (label == "grasp") at_grasp = static_cast<int>(i), g.grasp = q;
+    } else if (label == "squeeze" && g.squeeze.size() == 0) {
+      if ((X.translation() - g.wrist_path.back().translation()).norm() > 1e-6 ||
+          !X.rotation().isApprox(g.wrist_path.back().rotation(), 1e-6))
+        throw InputError(at, "the squeeze moves the wrist; the hand squeezes at the grasp pose");
+      g.squeeze = q;
+    } else {
+      throw InputError(at, "only one 'squeeze' point may follow the 'grasp' point (found '" + label + "')");
+    }
+  }
+  if (at_grasp < 0) throw InputError(where, "the trajectory has no 'grasp' point");
+  if (g.squeeze.size() == 0) g.squeeze = extrapolate_squeeze(hand, g.pregrasp, g.grasp);
+  return g;
+}
+
+namespace {
+
+// A candidate of `gengrasp plan`'s GRASPS.json by rank (its joints must all be the hand's).
+Grasp grasp_from_grasps_file(const json& j, const std::string& path, const HandModel& hand, int rank) {
+  const json& list = j["candidates"];
+  if (!list.is_array()) throw InputError(path, "'candidates' must be a list");
+  for (const json& c : list)
+    if (c.is_object() && c.value("rank", -1) == rank) {
+      json content = json::object();
+      for (const char* key : {"wrist", "joints", "trajectory"})
+        if (c.contains(key)) content[key] = c[key];
+      return grasp_from_candidate(content, hand, path + " (rank " + std::to_string(rank) + ")");
+    }
+  throw InputError(path, "has no candidate of rank " + std::to_string(rank) + " (it holds " + std::to_string(list.size()) +
+                             ", ranked from 1)");
+}
+
+}  // namespace
+
 int count_grasps(const std::string& path) {
   const json j = read_json(path);
+  if (j.is_object() && j.contains("candidates")) return j["candidates"].is_array() ? static_cast<int>(j["candidates"].size()) : 0;
   if (j.is_object() && j.contains("grasps")) return j["grasps"].is_array() ? static_cast<int>(j["grasps"].size()) : 0;
   return 1;
 }
 
 Grasp load_grasp(const std::string& path, const HandModel& hand, int rank) {
   const json j = read_json(path);
+  if (j.is_object() && j.contains("candidates")) return grasp_from_grasps_file(j, path, hand, rank);
   if (j.is_object() && j.contains("grasps")) {
     const json& list = j["grasps"];
     if (!list.is_array() || list.empty()) throw InputError(path, "'grasps' must be a non-empty list");

@@ -16,10 +16,12 @@
 //     "squeeze": {...}                    // optional; default: grasp + 2 (grasp - pregrasp),
 //                                         //   clamped to the joint limits
 //   }
-// A file may hold one grasp, or {"grasps": [grasp, ...]} ranked best first.
+// A file may hold one grasp, or {"grasps": [grasp, ...]} ranked best first,
+// or be a GRASPS.json of `gengrasp plan` (its "candidates" by "rank").
 #pragma once
 
 #include <Eigen/Core>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -45,6 +47,14 @@ int count_grasps(const std::string& path);
 // outside the limits (beyond 1e-6) or of the wrong count, an empty or
 // non-rigid wrist path.
 Grasp load_grasp(const std::string& path, const HandModel& hand, int rank = 1);
+
+// A GRASPS.json candidate's grasp ({"wrist", "joints", "trajectory"}): wrist path = the trajectory's
+// wrists up to its "grasp" point, pre-grasp = the first point's joints, grasp =
+// the "grasp" point's joints (the candidate's "joints" without a trajectory),
+// squeeze = the "squeeze" point's (or grasp + 2 (grasp - pregrasp), clamped).
+// Joint values are taken as they are (not clamped): the gate judges them.
+// Throws InputError naming `where` for a malformed grasp or one for another hand.
+Grasp grasp_from_candidate(const nlohmann::json& content, const HandModel& hand, const std::string& where);
 
 // As load_grasp, from JSON text of one grasp.
 Grasp parse_grasp(const std::string& text, const std::string& where, const HandModel& hand);

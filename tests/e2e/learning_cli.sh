@@ -38,6 +38,9 @@ run 0 "demonstrations: 2" model info "$tmp/m.ggm"
 run 0 "wrote $tmp/view.pcd" sim capture "$src/assets/scenes/ball.json" -o "$tmp/view.pcd"
 run 0 "query densities" plan --model "$tmp/m.ggm" --cloud "$tmp/view.pcd" "${small[@]}" -o "$tmp/grasps.json"
 check "$tmp/grasps.json" "len(j['candidates']) > 0 and j['candidates'][0]['rank'] == 1 and [t['label'] for t in j['candidates'][0]['trajectory']] == ['pregrasp', 'grasp', 'squeeze']"
+# The plan's GRASPS.json goes straight into a simulated trial.
+run 0 '"lift_success"' sim trial "$src/assets/scenes/ball.json" "$tmp/grasps.json" --rank 1 --no-pushes --json
+run 2 "has no candidate of rank 99" sim trial "$src/assets/scenes/ball.json" "$tmp/grasps.json" --rank 99
 
 # Evaluate the bundled ball and can scenes, trying three grasps each; lifting grasps become demonstrations.
 run 0 "best grasp lifted" evaluate --model "$tmp/m.ggm" "$src/assets/scenes/ball.json" "$src/assets/scenes/can_lying.json" \
