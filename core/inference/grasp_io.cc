@@ -41,6 +41,7 @@ std::vector<ParamField> plan_fields(PlanParams& p) {
       field("experts.collision_weight", p.experts.collision_weight, "collision expert weight"),
       field("experts.collision_scale", p.experts.collision_scale, "collision expert depth scale [m]"),
       field("experts.path_samples", p.experts.path_samples, "configurations checked along the path"),
+      field("experts.mirror_unseen", p.experts.mirror_unseen, "collision expert also sees the visible points mirrored to the unseen side"),
       field("experts.table_clearance", p.experts.table_clearance, "paths closer to the table are pruned [m]"),
       field("experts.squeeze_gamma", p.experts.squeeze_gamma, "squeeze: gamma past the grasp (Eq. 25)"),
       field("candidates_out", p.candidates_out, "ranked candidates written"),

@@ -56,6 +56,10 @@ struct ExpertParams {
   double collision_weight = 5.0;
   double collision_scale = 0.004;  // m
   int path_samples = 5;            // configurations checked along the path
+  // The collision expert also sees the visible points mirrored to the object's
+  // unseen side (unseen_side.h), so a reach through its back costs too. Off:
+  // on the 11 evaluation objects it did not raise the success rate (README).
+  bool mirror_unseen = false;
   double pregrasp_distance = 0.10; // m back along the approach for the pre-grasp waypoint
   double table_clearance = 0.002;  // m: paths passing closer to the table are pruned
   double squeeze_gamma = -0.3;     // squeeze configuration: h_c(gamma) past the grasp (Eq. 25)

@@ -18,6 +18,7 @@
 #include "core/hand/collision.h"
 #include "core/hand/kinematics.h"
 #include "core/hand/penetration.h"
+#include "core/inference/unseen_side.h"
 
 namespace gengrasp {
 
@@ -483,6 +484,11 @@ PlanResult plan_grasps(const GraspModel& model, const HandModel& hand, const Poi
   in.hand = &hand;
   in.query_densities = &result.query_densities;
   for (const auto& p : pv.object.points) in.object_points.push_back(p.cast<double>());
+  if (params.experts.mirror_unseen && pv.plane) {
+    const std::vector<Eigen::Vector3d> back =
+        mirror_unseen_side(in.object_points, view.viewpoint(), pv.plane->coefficients.head<3>());
+    in.object_points.insert(in.object_points.end(), back.begin(), back.end());
+  }
   in.table = pv.plane;
   result.candidates = generate_and_optimise(in, params, &result.timing, &result.stats);
   say("generation: " + std::to_string(result.stats.generated) + " grasps in " + std::to_string(result.timing.generation) + " s");
