@@ -2,7 +2,9 @@
 set(GENGRASP_WARNINGS -Wall -Wextra -Wno-unused-parameter)
 if(GENGRASP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # --as-needed as in the default build (Debian's gcc drops it with -fsanitize), so
+  # a program links the same libraries either way (tests/check_core_deps.sh).
+  add_link_options(-fsanitize=address,undefined -Wl,--as-needed)
 endif()
 
 # gengrasp_target_defaults(target): warnings, include root.

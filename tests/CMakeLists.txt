@@ -1,6 +1,17 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Under the sanitizers, third-party graphics libraries' own allocations are not reported (lsan.supp).
+# The windowed viewer tests (VTK on GLX under Xvfb) run without leak checking:
+# Mesa's GLX driver keeps blocks whose allocation stacks cannot be unwound, so
+# no suppression can name them; AddressSanitizer and UBSan still check them.
+set(GENGRASP_TEST_ENV "GENGRASP_TESTING=1")
+set(GENGRASP_WINDOW_TEST_ENV "GENGRASP_TESTING=1")
+if(GENGRASP_SANITIZE)
+  set(GENGRASP_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+  set(GENGRASP_WINDOW_TEST_ENV "ASAN_OPTIONS=detect_leaks=0")
+endif()
+
 set(GENGRASP_TEST_DEFS
   GENGRASP_SOURCE_DIR="${GENGRASP_SOURCE_ROOT}"
   GENGRASP_SHARED_DIR="${GENGRASP_SHARED_DIR}")
@@ -17,8 +28,13 @@ foreach(_dir IN LISTS _unit_dirs)
                             gengrasp::hardware GTest::gtest GTest::gtest_main)
       target_compile_definitions(gengrasp_${_area}_tests PRIVATE ${GENGRASP_TEST_DEFS})
       gengrasp_target_defaults(gengrasp_${_area}_tests)
+      set(_env "${GENGRASP_TEST_ENV}")
+      if(_area STREQUAL "viewer")
+        set(_env "${GENGRASP_WINDOW_TEST_ENV}")
+      endif()
       gtest_discover_tests(gengrasp_${_area}_tests TEST_PREFIX "${_area}." DISCOVERY_TIMEOUT 60
-                           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+                           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                           PROPERTIES ENVIRONMENT "${_env}")
     endif()
   endif()
 endforeach()
@@ -42,11 +58,11 @@ foreach(_script IN LISTS _e2e)
   get_filename_component(_name ${_script} NAME_WE)
   add_test(NAME e2e.${_name}
            COMMAND bash ${_script} $<TARGET_FILE:gengrasp> ${GENGRASP_SOURCE_ROOT} ${GENGRASP_SHARED_DIR})
-  set_tests_properties(e2e.${_name} PROPERTIES TIMEOUT 300)
+  set_tests_properties(e2e.${_name} PROPERTIES TIMEOUT 300 ENVIRONMENT "${GENGRASP_TEST_ENV}")
 endforeach()
 # Skipped (exit 77) where Xvfb is not installed.
 if(TEST e2e.view_cli)
-  set_tests_properties(e2e.view_cli PROPERTIES SKIP_RETURN_CODE 77)
+  set_tests_properties(e2e.view_cli PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${GENGRASP_WINDOW_TEST_ENV}")
 endif()
 
 add_subdirectory(bench)
