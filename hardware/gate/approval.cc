@@ -55,7 +55,7 @@ json make_record(const ApprovalRequest& req) {
   if (req.operator_name.empty())
     throw GateRefusal("bad_input", req.out_path, "no operator named (give --operator or set $USER)");
   const json grasps = read_grasps_file(req.grasps_path);
-  const json content = grasp_content(grasps_candidate(grasps, req.rank, req.grasps_path));
+  const json content = sim::grasp_content(sim::grasps_candidate(grasps, req.rank, req.grasps_path));
   const std::string where = req.grasps_path + " (rank " + std::to_string(req.rank) + ")";
   if (!fs::is_regular_file(req.view_path)) throw InputError(req.view_path, "view file not found");
   const std::string view_hash = file_hash(req.view_path);
@@ -100,13 +100,6 @@ json make_record(const ApprovalRequest& req) {
 
 }  // namespace
 
-json grasp_content(const json& candidate) {
-  json c = json::object();
-  for (const char* key : {"wrist", "joints", "trajectory"})
-    if (candidate.contains(key)) c[key] = candidate[key];
-  return c;
-}
-
 std::string approval_record_hash(const json& record) {
   json r = record;
   r.erase("record_hash");
@@ -126,14 +119,6 @@ json read_grasps_file(const std::string& path) {
   if (j.value("version", 0) != 1) throw InputError(path, "is a grasps file of a version other than 1");
   if (!j.contains("candidates") || !j["candidates"].is_array()) throw InputError(path, "has no 'candidates' list");
   return j;
-}
-
-const json& grasps_candidate(const json& grasps, int rank, const std::string& path) {
-  const json& list = grasps["candidates"];
-  for (const json& c : list)
-    if (c.is_object() && c.value("rank", -1) == rank) return c;
-  throw InputError(path, "has no candidate of rank " + std::to_string(rank) + " (it holds " +
-                             std::to_string(list.size()) + ", ranked from 1)");
 }
 
 HandModel load_gate_hand(const std::string& urdf) {

@@ -45,16 +45,12 @@ struct ApprovalRequest {
   bool check_safety = true;   // off only in tests that need an unsafe approval to refuse at the gate
 };
 
-// The part of a GRASPS.json candidate that moves the hand: wrist, joints, trajectory.
-nlohmann::json grasp_content(const nlohmann::json& candidate);
-
 // Hash of a record's fields other than "record_hash".
 std::string approval_record_hash(const nlohmann::json& record);
 
 // Reads and checks a GRASPS.json; throws InputError naming the file.
 nlohmann::json read_grasps_file(const std::string& path);
-// The candidate of rank `rank`; throws InputError naming `path` when there is none.
-const nlohmann::json& grasps_candidate(const nlohmann::json& grasps, int rank, const std::string& path);
+// Its candidates: sim::grasps_candidate and sim::grasp_content (hardware/sim/grasp.h).
 
 // Loads the hand a record or GRASPS.json names (collision geometry only).
 HandModel load_gate_hand(const std::string& urdf);

@@ -9,8 +9,6 @@
 namespace gengrasp::hardware {
 namespace {
 
-double rotation_angle(const Eigen::Matrix3d& R) { return std::acos(std::clamp(0.5 * (R.trace() - 1.0), -1.0, 1.0)); }
-
 // Appends the samples of one segment (its start is the previous segment's end).
 void sample_segment(const TrajectorySegment& seg, const WristPathInterpolator& path, const Pose& X_hold, double period,
                     TimedTrajectory& out) {
@@ -33,16 +31,6 @@ void sample_segment(const TrajectorySegment& seg, const WristPathInterpolator& p
 }
 
 }  // namespace
-
-double smoothstep(double f) {
-  f = std::clamp(f, 0.0, 1.0);
-  return f * f * (3.0 - 2.0 * f);
-}
-
-double smoothstep_rate(double f) {
-  f = std::clamp(f, 0.0, 1.0);
-  return 6.0 * f * (1.0 - f);
-}
 
 nlohmann::json timing_to_json(const TrajectoryTiming& t) {
   return {{"pregrasp_time", t.pregrasp_time}, {"reach_speed", t.reach_speed}, {"min_reach_time", t.min_reach_time},
@@ -71,29 +59,6 @@ TrajectoryTiming timing_from_json(const nlohmann::json& j, const std::string& wh
   return t;
 }
 
-WristPathInterpolator::WristPathInterpolator(std::vector<Pose> poses) : poses_(std::move(poses)) {
-  length_.push_back(0.0);
-  for (size_t i = 1; i < poses_.size(); ++i) {
-    const double d = (poses_[i].translation() - poses_[i - 1].translation()).norm() +
-                     0.1 * rotation_angle(poses_[i - 1].rotation().transpose() * poses_[i].rotation());
-    length_.push_back(length_.back() + d);
-  }
-}
-
-Pose WristPathInterpolator::at(double s) const {
-  if (poses_.size() == 1 || length() <= 0) return poses_.back();
-  const double x = std::clamp(s, 0.0, 1.0) * length();
-  size_t i = 1;
-  while (i + 1 < poses_.size() && length_[i] < x) ++i;
-  const double seg = length_[i] - length_[i - 1];
-  const double t = seg > 0 ? (x - length_[i - 1]) / seg : 1.0;
-  const Eigen::Quaterniond qa(poses_[i - 1].rotation()), qb(poses_[i].rotation());
-  Pose X = Pose::Identity();
-  X.linear() = qa.slerp(t, qb).toRotationMatrix();
-  X.translation() = (1 - t) * poses_[i - 1].translation() + t * poses_[i].translation();
-  return X;
-}
-
 TimedTrajectory time_parametrise(const HandModel& hand, const sim::Grasp& grasp, const TrajectoryTiming& timing) {
   if (grasp.wrist_path.empty()) throw InputError(grasp.where, "grasp has no wrist pose");
   const int n = hand.num_dof();
@@ -102,20 +67,17 @@ TimedTrajectory time_parametrise(const HandModel& hand, const sim::Grasp& grasp,
   const WristPathInterpolator path(grasp.wrist_path);
   TimedTrajectory out;
   out.wrist_path_length = path.length();
-  const double reach_time = std::max({timing.min_reach_time, path.length() / timing.reach_speed,
-                                      sim::min_segment_time(hand, grasp.pregrasp, grasp.grasp, timing.joint_speed_fraction,
-                                                            timing.default_velocity_limit)});
-  const double close_time = std::max(timing.close_time, sim::min_segment_time(hand, grasp.grasp, grasp.squeeze,
-                                                                             timing.joint_speed_fraction,
-                                                                             timing.default_velocity_limit));
+  const sim::ReachAndClose T =
+      sim::reach_and_close_times(hand, grasp, path.length(), timing.reach_speed, timing.min_reach_time, timing.close_time,
+                                 timing.joint_speed_fraction, timing.default_velocity_limit);
   double t = 0.0;
   auto add = [&](const char* phase, double T, const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, bool wrist) {
     out.segments.push_back({phase, t, t + T, q0, q1, wrist});
     t += T;
   };
   add("pregrasp", timing.pregrasp_time, grasp.pregrasp, grasp.pregrasp, false);
-  add("reach", reach_time, grasp.pregrasp, grasp.grasp, true);
-  add("close", close_time, grasp.grasp, grasp.squeeze, false);
+  add("reach", T.reach, grasp.pregrasp, grasp.grasp, true);
+  add("close", T.close, grasp.grasp, grasp.squeeze, false);
   add("grip", timing.close_hold, grasp.squeeze, grasp.squeeze, false);
   out.duration = t;
 

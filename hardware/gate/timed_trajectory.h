@@ -10,7 +10,7 @@
 // with T0 = pregrasp_time, Tr = max(min_reach_time, L / reach_speed, Tq) where L
 // is the wrist path's length (metres plus 0.1 m per radian of turning),
 // Tc = max(close_time, Tq) and Th = close_hold; Tq is the segment's
-// min_segment_time (hardware/sim/grasp.h): no joint passes joint_speed_fraction
+// min_segment_time (hardware/sim/motion.h): no joint passes joint_speed_fraction
 // of its velocity limit. Within reach and close the progress is
 // the smoothstep s(f) = 3f^2 - 2f^3 of the segment's time fraction f, so every
 // segment starts and ends at rest and a joint moving by dq in time T peaks at
@@ -26,6 +26,7 @@
 #include "core/common/pose.h"
 #include "core/hand/hand_model.h"
 #include "hardware/sim/grasp.h"
+#include "hardware/sim/motion.h"
 
 namespace gengrasp::hardware {
 
@@ -69,21 +70,10 @@ struct TimedTrajectory {
   double wrist_path_length = 0.0;  // m (plus 0.1 m per rad)
 };
 
-// The wrist path by arc length (0.1 m per radian of turning counts), as the
-// trial follows it: pose at fraction s in [0, 1], slerp within a segment.
-class WristPathInterpolator {
- public:
-  explicit WristPathInterpolator(std::vector<Pose> poses);
-  double length() const { return length_.back(); }
-  Pose at(double s) const;
-
- private:
-  std::vector<Pose> poses_;
-  std::vector<double> length_;
-};
-
-double smoothstep(double f);
-double smoothstep_rate(double f);  // ds/df = 6 f (1 - f)
+// The motion law both drivers follow (hardware/sim/motion.h).
+using sim::smoothstep;
+using sim::smoothstep_rate;
+using sim::WristPathInterpolator;
 
 // The grasp's motion under `timing`. The grasp's joint vectors must have hand.num_dof() values.
 TimedTrajectory time_parametrise(const HandModel& hand, const sim::Grasp& grasp, const TrajectoryTiming& timing);

@@ -168,24 +168,21 @@ Grasp grasp_from_candidate(const json& content, const HandModel& hand, const std
   return g;
 }
 
-namespace {
-
-// A candidate of `gengrasp plan`'s GRASPS.json by rank (its joints must all be the hand's).
-Grasp grasp_from_grasps_file(const json& j, const std::string& path, const HandModel& hand, int rank) {
-  const json& list = j["candidates"];
+const json& grasps_candidate(const json& grasps, int rank, const std::string& path) {
+  const json& list = grasps["candidates"];
   if (!list.is_array()) throw InputError(path, "'candidates' must be a list");
   for (const json& c : list)
-    if (c.is_object() && c.value("rank", -1) == rank) {
-      json content = json::object();
-      for (const char* key : {"wrist", "joints", "trajectory"})
-        if (c.contains(key)) content[key] = c[key];
-      return grasp_from_candidate(content, hand, path + " (rank " + std::to_string(rank) + ")");
-    }
-  throw InputError(path, "has no candidate of rank " + std::to_string(rank) + " (it holds " + std::to_string(list.size()) +
-                             ", ranked from 1)");
+    if (c.is_object() && c.value("rank", -1) == rank) return c;
+  throw InputError(path, "has no candidate of rank " + std::to_string(rank) + " (it holds " +
+                             std::to_string(list.size()) + ", ranked from 1)");
 }
 
-}  // namespace
+json grasp_content(const json& candidate) {
+  json c = json::object();
+  for (const char* key : {"wrist", "joints", "trajectory"})
+    if (candidate.contains(key)) c[key] = candidate[key];
+  return c;
+}
 
 int count_grasps(const std::string& path) {
   const json j = read_json(path);
@@ -196,7 +193,9 @@ int count_grasps(const std::string& path) {
 
 Grasp load_grasp(const std::string& path, const HandModel& hand, int rank) {
   const json j = read_json(path);
-  if (j.is_object() && j.contains("candidates")) return grasp_from_grasps_file(j, path, hand, rank);
+  if (j.is_object() && j.contains("candidates"))
+    return grasp_from_candidate(grasp_content(grasps_candidate(j, rank, path)), hand,
+                                path + " (rank " + std::to_string(rank) + ")");
   if (j.is_object() && j.contains("grasps")) {
     const json& list = j["grasps"];
     if (!list.is_array() || list.empty()) throw InputError(path, "'grasps' must be a non-empty list");
@@ -222,19 +221,6 @@ Grasp parse_grasp(const std::string& text, const std::string& where, const HandM
 Eigen::VectorXd extrapolate_squeeze(const HandModel& hand, const Eigen::VectorXd& pregrasp,
                                     const Eigen::VectorXd& grasp, double factor) {
   return clamp_to_limits(hand, grasp + factor * (grasp - pregrasp));
-}
-
-double min_segment_time(const HandModel& hand, const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
-                        double fraction, double default_limit) {
-  double T = 0.0;
-  for (int j = 0; j < hand.num_joints(); ++j) {
-    const HandJoint& J = hand.joint(j);
-    if (!J.moves() || J.q_source < 0) continue;
-    const double dq = std::abs(J.q_multiplier * (q1[J.q_source] - q0[J.q_source]));
-    const double limit = (J.velocity > 0 ? J.velocity : default_limit) * fraction;
-    if (dq > 0 && limit > 0) T = std::max(T, 1.5 * dq / limit);
-  }
-  return T;
 }
 
 }  // namespace gengrasp::sim

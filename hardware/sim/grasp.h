@@ -48,6 +48,13 @@ int count_grasps(const std::string& path);
 // non-rigid wrist path.
 Grasp load_grasp(const std::string& path, const HandModel& hand, int rank = 1);
 
+// The candidate of rank `rank` of a GRASPS.json's "candidates"; throws
+// InputError naming `path` when there is none.
+const nlohmann::json& grasps_candidate(const nlohmann::json& grasps, int rank, const std::string& path);
+
+// The part of a GRASPS.json candidate that moves the hand: wrist, joints, trajectory.
+nlohmann::json grasp_content(const nlohmann::json& candidate);
+
 // A GRASPS.json candidate's grasp ({"wrist", "joints", "trajectory"}): wrist path = the trajectory's
 // wrists up to its "grasp" point, pre-grasp = the first point's joints, grasp =
 // the "grasp" point's joints (the candidate's "joints" without a trajectory),
@@ -62,14 +69,5 @@ Grasp parse_grasp(const std::string& text, const std::string& where, const HandM
 // grasp + factor (grasp - pregrasp), clamped to the limits.
 Eigen::VectorXd extrapolate_squeeze(const HandModel& hand, const Eigen::VectorXd& pregrasp,
                                     const Eigen::VectorXd& grasp, double factor = 2.0);
-
-// The shortest time a smoothstep segment (peak speed 1.5 |dq| / T) from q0 to
-// q1 may take so that no moving joint (mimic joints through their source)
-// exceeds `fraction` of its velocity limit: the URDF's <limit velocity>, or
-// `default_limit` [rad/s, m/s] where the URDF gives none. The trial and the
-// gate's timed trajectory both stretch their reach and close to it, so a grasp
-// never moves faster than the hand allows.
-double min_segment_time(const HandModel& hand, const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
-                        double fraction, double default_limit);
 
 }  // namespace gengrasp::sim

@@ -8,59 +8,14 @@
 #include "core/common/error.h"
 #include "core/common/pose_json.h"
 #include "core/common/random.h"
+#include "hardware/sim/motion.h"
 #include "hardware/sim/trial_world.h"
 
 namespace gengrasp::sim {
 namespace {
 
-double smoothstep(double x) {
-  x = std::clamp(x, 0.0, 1.0);
-  return x * x * (3.0 - 2.0 * x);
-}
-
-double rotation_angle(const Eigen::Matrix3d& R) {
-  return std::acos(std::clamp(0.5 * (R.trace() - 1.0), -1.0, 1.0));
-}
-
-// The wrist path as a function of its arc length (0.1 m per radian of turning counts).
-class WristPath {
- public:
-  explicit WristPath(const std::vector<Pose>& poses) : poses_(poses) {
-    length_.push_back(0.0);
-    for (size_t i = 1; i < poses.size(); ++i) {
-      const double d = (poses[i].translation() - poses[i - 1].translation()).norm() +
-                       0.1 * rotation_angle(poses[i - 1].rotation().transpose() * poses[i].rotation());
-      length_.push_back(length_.back() + d);
-    }
-  }
-  double length() const { return length_.back(); }
-  // Pose at fraction s in [0, 1] of the length.
-  Pose at(double s) const {
-    if (poses_.size() == 1 || length() <= 0) return poses_.back();
-    const double x = std::clamp(s, 0.0, 1.0) * length();
-    size_t i = 1;
-    while (i + 1 < poses_.size() && length_[i] < x) ++i;
-    const double seg = length_[i] - length_[i - 1];
-    const double t = seg > 0 ? (x - length_[i - 1]) / seg : 1.0;
-    const Eigen::Quaterniond qa(poses_[i - 1].rotation()), qb(poses_[i].rotation());
-    Pose X = Pose::Identity();
-    X.linear() = qa.slerp(t, qb).toRotationMatrix();
-    X.translation() = (1 - t) * poses_[i - 1].translation() + t * poses_[i].translation();
-    return X;
-  }
-
- private:
-  std::vector<Pose> poses_;
-  std::vector<double> length_;
-};
-
 // The object's pose in the palm (wrist) frame.
 Pose object_in_palm(const TrialWorld& w) { return w.wrist_pose().inverse() * w.object_pose(); }
-
-void motion_between(const Pose& a, const Pose& b, double* displacement, double* rotation_deg) {
-  *displacement = (b.translation() - a.translation()).norm();
-  *rotation_deg = rotation_angle(a.rotation().transpose() * b.rotation()) * 180.0 / M_PI;
-}
 
 Pose jittered(const Pose& X, double jitter, std::uint64_t seed) {
   if (jitter <= 0) return X;
@@ -113,21 +68,18 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
   run_for("pregrasp", params.pregrasp_time, [&](double) {});
 
   // Reach along the path while the fingers move from the pre-grasp to the grasp shape.
-  const WristPath path(grasp.wrist_path);
-  const double reach_time =
-      std::max({params.min_reach_time, path.length() / params.reach_speed,
-                min_segment_time(hand, grasp.pregrasp, grasp.grasp, params.joint_speed_fraction, params.default_velocity_limit)});
-  const double close_time = std::max(params.close_time, min_segment_time(hand, grasp.grasp, grasp.squeeze,
-                                                                        params.joint_speed_fraction,
-                                                                        params.default_velocity_limit));
-  run_for("reach", reach_time, [&](double f) {
+  const WristPathInterpolator path(grasp.wrist_path);
+  const ReachAndClose T = reach_and_close_times(hand, grasp, path.length(), params.reach_speed, params.min_reach_time,
+                                                params.close_time, params.joint_speed_fraction,
+                                                params.default_velocity_limit);
+  run_for("reach", T.reach, [&](double f) {
     const double s = smoothstep(f);
     w.command(path.at(s), grasp.pregrasp + s * (grasp.grasp - grasp.pregrasp));
   });
   snapshot("grasp");
   const Pose X_grasp = grasp.wrist_path.back();
   // Close towards the squeeze configuration; the actuators' force bounds limit the grip.
-  run_for("close", close_time, [&](double f) {
+  run_for("close", T.close, [&](double f) {
     w.command(X_grasp, grasp.grasp + smoothstep(f) * (grasp.squeeze - grasp.grasp));
   });
   run_for("grip", params.close_hold, [&](double) { w.command(X_grasp, grasp.squeeze); });

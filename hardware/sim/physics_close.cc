@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.h"
+#include "hardware/sim/motion.h"
 #include "hardware/sim/trial_world.h"
 
 namespace gengrasp::sim {
@@ -27,13 +28,6 @@ std::vector<std::vector<int>> links_moved_by_dof(const HandModel& hand) {
     }
   }
   return out;
-}
-
-// How far a body moved from pose a to pose b: distance [m] and turn [deg].
-void motion(const Pose& a, const Pose& b, double* displacement, double* rotation_deg) {
-  *displacement = (b.translation() - a.translation()).norm();
-  const Eigen::Matrix3d R = a.rotation().transpose() * b.rotation();
-  *rotation_deg = std::acos(std::clamp(0.5 * (R.trace() - 1.0), -1.0, 1.0)) * 180.0 / M_PI;
 }
 
 // A dof still closing: what remains when time runs out.
@@ -133,7 +127,7 @@ PhysicsCloseResult close_in_physics(const Scene& scene, const ObjectModel& objec
   if (distance > 0) {
     const double T = std::max(params.min_approach_time, distance / std::max(params.approach_speed, 1e-9));
     run(T, [&](double f) {
-      const double s = f * f * (3.0 - 2.0 * f);  // smoothstep
+      const double s = smoothstep(f);
       Pose X = X_WH;
       X.translation() = (1 - s) * X_WS.translation() + s * X_WH.translation();
       w.command(X, c.open);
@@ -170,8 +164,8 @@ PhysicsCloseResult close_in_physics(const Scene& scene, const ObjectModel& objec
   for (int d = 0; d < n; ++d)
     r.dofs.push_back({hand.dof_names()[static_cast<size_t>(d)], c.stop[static_cast<size_t>(d)],
                       c.progress[static_cast<size_t>(d)]});
-  motion(settled.X_WO, X_WO_grasp, &r.approach_displacement_m, &r.approach_rotation_deg);
-  motion(X_WO_grasp, w.object_pose(), &r.object_displacement_m, &r.object_rotation_deg);
+  motion_between(settled.X_WO, X_WO_grasp, &r.approach_displacement_m, &r.approach_rotation_deg);
+  motion_between(X_WO_grasp, w.object_pose(), &r.object_displacement_m, &r.object_rotation_deg);
   r.simulated_time_s = w.time();
   for (const std::string& warning : w.mj().warnings()) r.warnings.push_back("MuJoCo: " + warning);
   return r;
