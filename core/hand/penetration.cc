@@ -122,4 +122,52 @@ void PenetrationQuery::evaluate(const HandWorkspace& ws, PenetrationResult& out)
   }
 }
 
+double PenetrationQuery::deepest(const HandWorkspace& ws, double above, double give_up, bool* complete) const {
+  double depth = std::max(0.0, above);
+  *complete = true;
+  if (points_.empty()) return above;
+  const Eigen::Vector3i last = dims_ - Eigen::Vector3i::Ones();
+  const Eigen::Array3d top = last.cast<double>().array() + 1.0;
+  // Bounds shrunk by d, with a nanometre to spare for rounding.
+  auto shrunk = [](const LinkEntry& e, double d) { return (e.half_L - Eigen::Vector3d::Constant(d - 1e-9)).eval(); };
+  // Raises `depth` by the points inside one link; true when it reached give_up.
+  auto search = [&](const LinkEntry& e) {
+    Eigen::Vector3d half = shrunk(e, depth);
+    if (half.minCoeff() <= 0.0) return false;  // too thin to hold a point deeper than `depth`
+    const Pose& X_WL = ws.X_WL[static_cast<std::size_t>(e.link)];
+    const Eigen::Matrix3d& R_WL = X_WL.linear();
+    const Eigen::Vector3d c_W = X_WL * e.center_L;
+    const Eigen::Vector3d h_W = R_WL.cwiseAbs() * half;
+    const Eigen::Vector3i lo =
+        ((c_W - h_W - origin_) / cell_).array().floor().max(-1.0).min(top).cast<int>().matrix().cwiseMax(0);
+    const Eigen::Vector3i hi =
+        ((c_W + h_W - origin_) / cell_).array().floor().max(-1.0).min(top).cast<int>().matrix().cwiseMin(last);
+    if ((lo.array() > hi.array()).any()) return false;
+    const Eigen::Matrix3d R_LW = R_WL.transpose();
+    const Eigen::Vector3d p_LW = -(R_LW * X_WL.translation());
+    for (int z = lo.z(); z <= hi.z(); ++z)
+      for (int y = lo.y(); y <= hi.y(); ++y) {
+        const int row = (z * dims_.y() + y) * dims_.x();
+        const int begin = cell_start_[row + lo.x()], end = cell_start_[row + hi.x() + 1];
+        for (int i = begin; i < end; ++i) {
+          const Eigen::Vector3d p_L = R_LW * points_[i] + p_LW;
+          if (((p_L - e.center_L).cwiseAbs() - half).maxCoeff() > 0.0) continue;
+          const double d = e.surface.penetration_depth(p_L, depth);
+          if (d <= depth) continue;
+          depth = d;
+          if (depth >= give_up) return true;
+          half = shrunk(e, depth);
+          if (half.minCoeff() <= 0.0) return false;
+        }
+      }
+    return false;
+  };
+  for (const LinkEntry& e : links_) {
+    if (e.surface.empty() || !search(e)) continue;
+    *complete = false;
+    return depth;
+  }
+  return std::max(above, depth);
+}
+
 }  // namespace gengrasp

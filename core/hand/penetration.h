@@ -46,6 +46,14 @@ class PenetrationQuery {
   // `out` came from make_result. Thread-safe: const, one result per thread.
   void evaluate(const HandWorkspace& ws, PenetrationResult& out) const;
 
+  // The deepest penetration [m] of any cloud point into any contact link for the hand
+  // pose in ws, when it exceeds `above`; `above` otherwise. Only deeper points matter, so
+  // each link is searched within its bounds shrunk by the depth found so far (a point
+  // deeper than d inside a link lies at least d inside its bounding box). Stops as soon
+  // as the depth reaches `give_up` (then *complete = false and the value is a lower
+  // bound on the deepest penetration). The same depth as evaluate() when complete.
+  double deepest(const HandWorkspace& ws, double above, double give_up, bool* complete) const;
+
   int num_points() const { return static_cast<int>(points_.size()); }
   double cell_size() const { return cell_; }
 

@@ -44,6 +44,10 @@ struct AnnealingParams {
   double final_scale = 0.1;
   // Acceptance: exp(delta log L / (temperature * scale)), the scale falling with the steps.
   double temperature = 0.05;
+  // Reject a proposal as soon as bounds on its unevaluated link terms prove
+  // the Metropolis rule will reject it (planner.cc, proposal_objective). The
+  // result is the same bit for bit; false evaluates every proposal in full.
+  bool early_rejection = true;
 };
 
 struct ExpertParams {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <numeric>
@@ -80,10 +81,24 @@ struct Chain {
   Rng rng;
 };
 
+// Chain indices ordered by grasp-view pair (then index): chains of one pair
+// read the same query densities, so running them together keeps those in
+// cache. Only the order of independent work changes, never a result.
+std::vector<std::size_t> by_grasp_view(const std::vector<Chain>& chains) {
+  std::vector<std::size_t> order(chains.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return chains[a].gv < chains[b].gv; });
+  return order;
+}
+
 struct Worker {
   HandWorkspace ws, ws_table;
   PenetrationResult pen;
   Eigen::VectorXd q_prop, q_path;
+  // Per link of a grasp-view pair: bound, term and evaluation order (proposal_objective).
+  std::vector<double> bound, term;
+  std::vector<int> order;
+  std::size_t proposals = 0, early_rejections = 0;
 };
 
 class Optimiser {
@@ -114,6 +129,9 @@ class Optimiser {
       w.pen = penetration_.make_result();
       w.q_prop = Eigen::VectorXd::Zero(hand_.num_dof());
       w.q_path = Eigen::VectorXd::Zero(hand_.num_dof());
+      w.bound.assign(static_cast<std::size_t>(n_max_), 0.0);
+      w.term.assign(static_cast<std::size_t>(n_max_), 0.0);
+      w.order.assign(static_cast<std::size_t>(n_max_), 0);
     }
   }
 
@@ -131,8 +149,11 @@ class Optimiser {
 
  private:
   double objective(const Chain& c, const Pose& X, const Eigen::VectorXd& q, Worker& w, double* log_c) const;
+  bool proposal_objective(Chain& c, const Pose& X, const Eigen::VectorXd& q, double temperature, Worker& w,
+                          double* log_c, double* L) const;
   double link_term(const GraspView& gv, std::size_t k, const Worker& w) const;
   void generate(std::size_t j, Chain& c, Worker& w) const;
+  Rng generation_stream(std::size_t j) const { return Rng::stream(p_.seed ^ 0x6E6572617465ULL, j); }
   void anneal_step(Chain& c, int step, Worker& w) const;
   void evaluate_path(Chain& c, Worker& w, bool depth_if_pruned, double cut = -INFINITY) const;
   double score_bound(const Chain& c) const;
@@ -175,10 +196,63 @@ double Optimiser::link_term(const GraspView& gv, std::size_t k, const Worker& w)
   return lq;
 }
 
+// The objective of an annealing proposal, or the proof that the Metropolis
+// rule will reject it. The uniform draw u the rule would make is drawn ahead
+// (on a copy of the chain's generator): the proposal is accepted only if
+// L > objective + T log u. The link terms are evaluated lowest bound first
+// (QueryDensityIndex::log_pdf_bound at each link's position; most proposals
+// drop by several nats, and the low-bound links reveal it soonest); once the
+// terms so far plus the bounds of the rest fall below that threshold, no
+// value of the rest can change the decision, the rule's draw is consumed as
+// it would have been, and false is returned. Otherwise *L is the objective,
+// summed in the order objective() sums it, so the result is bit for bit the
+// one full evaluation gives.
+bool Optimiser::proposal_objective(Chain& c, const Pose& X, const Eigen::VectorXd& q, double temperature, Worker& w,
+                                   double* log_c, double* L) const {
+  const GraspView& gv = model_.grasp_views[static_cast<std::size_t>(c.gv)];
+  forward_kinematics(hand_, X, q, w.ws);
+  *log_c = model_.hand_configs[static_cast<std::size_t>(gv.grasp)].log_density(q);
+  const std::size_t n = gv.links.size();
+  assert(n <= w.term.size());
+  const double floor = p_.experts.log_query_floor;
+  double rest = 0.0;  // sum of the bounds of the terms not yet evaluated
+  for (std::size_t k = 0; k < n; ++k) {
+    const QueryDensity& qd = qds_[static_cast<std::size_t>(gv.prototypes[k])];
+    const Eigen::Vector3d& p = w.ws.X_WL[static_cast<std::size_t>(gv.links[k])].translation();
+    w.bound[k] = qd.empty() ? floor : std::max(floor, qd.index.log_pdf_bound(p));
+    w.order[k] = static_cast<int>(k);
+    rest += w.bound[k];
+  }
+  std::sort(w.order.begin(), w.order.begin() + static_cast<long>(n),
+            [&](int i, int j) { return w.bound[i] < w.bound[j] || (w.bound[i] == w.bound[j] && i < j); });
+  Rng peek = c.rng;
+  const double u = peek.uniform();
+  // A margin covers the rounding of these sums against objective()'s.
+  const double threshold = p_.annealing.early_rejection
+                               ? c.objective + temperature * std::log(u) - 1e-9 * (1.0 + std::abs(c.objective))
+                               : -INFINITY;
+  double known = *log_c;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (known + rest < threshold) {
+      ++w.early_rejections;
+      c.rng = peek;
+      return false;
+    }
+    const std::size_t k = static_cast<std::size_t>(w.order[i]);
+    w.term[k] = link_term(gv, k, w);
+    known += w.term[k];
+    rest -= w.bound[k];
+  }
+  double sum = *log_c;
+  for (std::size_t k = 0; k < n; ++k) sum += w.term[k];
+  *L = sum;
+  return true;
+}
+
 // Sec. 6.2: a grasp-view pair, one of its links, a link pose from that link's
 // query density, a hand configuration from C^g, the wrist by kinematics.
 void Optimiser::generate(std::size_t j, Chain& c, Worker& w) const {
-  c.rng = Rng::stream(p_.seed ^ 0x6E6572617465ULL, j);
+  c.rng = generation_stream(j);
   const Eigen::VectorXd& lo = hand_.lower_limits();
   const Eigen::VectorXd& hi = hand_.upper_limits();
   for (int attempt = 0; attempt < 64; ++attempt) {
@@ -213,8 +287,9 @@ void Optimiser::anneal_step(Chain& c, int step, Worker& w) const {
   if (omega.norm() > 0) X.linear() = X.linear() * Eigen::AngleAxisd(omega.norm(), omega.normalized()).toRotationMatrix();
   for (Eigen::Index i = 0; i < c.q.size(); ++i)
     w.q_prop[i] = std::clamp(c.q[i] + c.rng.normal() * a.joint_step * s, hand_.lower_limits()[i], hand_.upper_limits()[i]);
-  double log_c;
-  const double L = objective(c, X, w.q_prop, w, &log_c);
+  double log_c, L;
+  ++w.proposals;
+  if (!proposal_objective(c, X, w.q_prop, a.temperature * s, w, &log_c, &L)) return;
   const double delta = L - c.objective;
   if (delta >= 0 || c.rng.uniform() < std::exp(delta / (a.temperature * s))) {
     c.X = X;
@@ -265,12 +340,20 @@ void Optimiser::evaluate_path(Chain& c, Worker& w, bool depth_if_pruned, double 
     return normalised_log_likelihood(log_collision_expert(d, p_.experts), c.best_log_c, c.best_objective - c.best_log_c,
                                      n_max_, n_links);
   };
+  // The depth beyond which the score is below `cut` (the search may stop there).
+  double give_up = INFINITY;
+  if (!c.pruned && std::isfinite(cut)) {
+    const double room = score_at(0.0) - cut;  // > 0, or the bound would have cut the chain
+    give_up = room > 0 ? p_.experts.collision_scale * std::log1p(room / p_.experts.collision_weight) : 0.0;
+  }
   double depth = 0.0;
   for (int k = 0; k < S; ++k) {
     forward_kinematics(hand_, at(k == 0 ? S - 1 : k - 1), w.q_path, w.ws);
-    penetration_.evaluate(w.ws, w.pen);
-    depth = std::max(depth, w.pen.max_depth);
+    bool complete = true;
+    depth = penetration_.deepest(w.ws, depth, give_up, &complete);
     if (!c.pruned && score_at(depth) < cut) return;
+    // Stopped at give_up but (by rounding) not below the cut: search this configuration in full.
+    if (!complete) depth = penetration_.deepest(w.ws, depth, INFINITY, &complete);
   }
   c.depth = depth;
   c.depth_known = true;
@@ -375,7 +458,16 @@ std::vector<RankedGrasp> Optimiser::run(PlanTiming* timing, PlanStats* stats) {
   auto t0 = Clock::now();
   const double c0 = process_cpu_seconds();
   std::vector<Chain> chains(static_cast<std::size_t>(std::max(1, p_.initial_grasps)));
-  parallel_for(chains.size(), workers_, [&](std::size_t j, Worker& w) { generate(j, chains[j], w); });
+  // Generated in the order of their first grasp-view pair draw (see by_grasp_view).
+  std::vector<std::size_t> order(chains.size());
+  {
+    std::vector<std::uint32_t> first_gv(chains.size());
+    for (std::size_t j = 0; j < chains.size(); ++j)
+      first_gv[j] = static_cast<std::uint32_t>(generation_stream(j).index(model_.grasp_views.size()));
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return first_gv[a] < first_gv[b]; });
+  }
+  parallel_for(chains.size(), workers_, [&](std::size_t i, Worker& w) { generate(order[i], chains[order[i]], w); });
   if (timing) timing->generation = seconds_since(t0), timing->cpu_generation = process_cpu_seconds() - c0;
   if (stats) stats->generated = chains.size();
 
@@ -392,16 +484,21 @@ std::vector<RankedGrasp> Optimiser::run(PlanTiming* timing, PlanStats* stats) {
   if (stops.empty() || stops.back() != a.steps) stops.push_back(a.steps);
   int first = 1;
   for (int stop : stops) {
-    parallel_for(chains.size(), workers_, [&](std::size_t j, Worker& w) {
-      for (int step = first; step <= stop; ++step) anneal_step(chains[j], step, w);
+    const std::vector<std::size_t> order = by_grasp_view(chains);
+    parallel_for(chains.size(), workers_, [&](std::size_t i, Worker& w) {
+      for (int step = first; step <= stop; ++step) anneal_step(chains[order[i]], step, w);
     }, 16);
     first = stop + 1;
     if (std::find(a.selection_steps.begin(), a.selection_steps.end(), stop) != a.selection_steps.end()) {
       const std::size_t keep = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(chains.size() * a.keep_fraction)));
+      const auto ts = Clock::now();
       select(chains, keep);
+      if (timing) timing->selection += seconds_since(ts);
     }
   }
+  const auto ts = Clock::now();
   select(chains, chains.size());
+  if (timing) timing->selection += seconds_since(ts);
   std::vector<RankedGrasp> out;
   std::size_t pruned = 0;
   for (const Chain& c : chains) {
@@ -414,7 +511,10 @@ std::vector<RankedGrasp> Optimiser::run(PlanTiming* timing, PlanStats* stats) {
     out.back().rank = static_cast<int>(out.size());
   }
   if (timing) timing->optimisation = seconds_since(t1), timing->cpu_optimisation = process_cpu_seconds() - c1;
-  if (stats) stats->table_pruned = pruned;
+  if (stats) {
+    stats->table_pruned = pruned;
+    for (const Worker& w : workers_) stats->proposals += w.proposals, stats->early_rejections += w.early_rejections;
+  }
   return out;
 }
 

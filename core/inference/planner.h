@@ -56,6 +56,7 @@ struct RankedGrasp {
 // the work cost.
 struct PlanTiming {
   double preparation = 0, query_densities = 0, generation = 0, optimisation = 0, total = 0;
+  double selection = 0;  // the part of optimisation spent ranking (collision expert and table checks)
   double cpu_query_densities = 0, cpu_generation = 0, cpu_optimisation = 0;
 };
 
@@ -64,6 +65,8 @@ struct PlanStats {
   std::size_t query_densities = 0, empty_query_densities = 0;
   std::size_t generated = 0;
   std::size_t table_pruned = 0;
+  std::size_t proposals = 0;        // annealing proposals made
+  std::size_t early_rejections = 0; // ... rejected before every link term was evaluated
 };
 
 struct PlanResult {

@@ -116,18 +116,32 @@ QueryDensityIndex::QueryDensityIndex(const KernelDensity& d, std::size_t max_cel
   std::iota(order.begin(), order.end(), 0u);
   std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return cell_of[a] < cell_of[b]; });
   // Padded positions: each row starts at a multiple of 4.
-  std::vector<std::uint32_t> count(static_cast<std::size_t>(nx_ + 1) * ny_ * nz_, 0);
+  const std::size_t row_cells = static_cast<std::size_t>(nx_ + 1);
+  std::vector<std::uint32_t> count(row_cells * ny_ * nz_, 0);
   for (std::size_t i = 0; i < n_; ++i) ++count[cell_of[i]];
-  start_.assign(count.size(), 0);
+  // Dense starts first (construction only), then each row's occupied span.
+  std::vector<std::uint32_t> dense(count.size(), 0);
+  rows_.assign(static_cast<std::size_t>(ny_) * nz_, Row{});
+  start_.clear();
   std::uint32_t at = 0;
-  for (std::size_t row = 0; row < count.size(); row += static_cast<std::size_t>(nx_ + 1)) {
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    const std::size_t row = r * row_cells;
     at = (at + 3) & ~3u;
-    for (int x = 0; x <= nx_; ++x) start_[row + x] = at, at += count[row + x];
+    for (int x = 0; x <= nx_; ++x) dense[row + x] = at, at += count[row + x];
+    int xlo = 0, xhi = nx_ - 1;
+    while (xlo < nx_ && count[row + xlo] == 0) ++xlo;
+    while (xhi >= xlo && count[row + xhi] == 0) --xhi;
+    if (xlo > xhi) continue;  // empty row: Row{} has xlo > xhi
+    Row& R = rows_[r];
+    R.xlo = xlo, R.xhi = xhi;
+    R.off = static_cast<std::uint32_t>(start_.size());
+    for (int x = R.xlo; x <= R.xhi + 1; ++x) start_.push_back(dense[row + x]);
   }
+  start_.shrink_to_fit();
   const std::size_t padded = (at + 3) & ~3u;
   kernels_.assign(padded, Exact{INFINITY, INFINITY, INFINITY, 0, 0, 0, 0, 0});
   blocks_.assign(padded / 4, Block{});
-  std::vector<std::uint32_t> next(start_);
+  std::vector<std::uint32_t> next(std::move(dense));
   auto fix = [&](double v, double o) {
     return static_cast<std::int16_t>(std::clamp(std::lround((v - o) * inv_unit_), 0L, 16383L));
   };
@@ -145,10 +159,70 @@ QueryDensityIndex::QueryDensityIndex(const KernelDensity& d, std::size_t max_cel
     const double c[4] = {q.w(), q.x(), q.y(), q.z()};
     for (int a = 0; a < 4; ++a) B.q[4 * l + a] = static_cast<std::int16_t>(std::lround(c[a] * S));
   }
+  if (n_ > 0) build_bound_grid(max_cells);
+}
+
+// The bound grid of log_pdf_bound: cells of edge r, so the kernels within r
+// of any point of a cell lie in it or its 26 neighbours.
+void QueryDensityIndex::build_bound_grid(std::size_t max_cells) {
+  double cell = r_;
+  const Eigen::Vector3d extent = box_max_ - origin_ + Eigen::Vector3d::Constant(2 * r_);
+  auto dims_for = [&](double c) {
+    bx_ = static_cast<int>(std::floor(extent.x() / c)) + 1;
+    by_ = static_cast<int>(std::floor(extent.y() / c)) + 1;
+    bz_ = static_cast<int>(std::floor(extent.z() / c)) + 1;
+    return static_cast<std::size_t>(bx_) * by_ * bz_;
+  };
+  while (dims_for(cell) > std::max<std::size_t>(max_cells, 1)) cell *= 1.25;
+  bound_origin_ = origin_ - Eigen::Vector3d::Constant(r_);
+  inv_bound_cell_ = 1.0 / cell;
+  auto index = [&](int x, int y, int z) { return (static_cast<std::size_t>(z) * by_ + y) * bx_ + x; };
+  std::vector<double> sum(static_cast<std::size_t>(bx_) * by_ * bz_, 0.0);
+  for (std::size_t k = 0; k < kernels_.size(); ++k) {
+    const Exact& K = kernels_[k];
+    if (!(K.w > 0)) continue;  // padding
+    const Eigen::Vector3d g = (Eigen::Vector3d(K.x, K.y, K.z) + Eigen::Vector3d::Constant(r_)) * inv_bound_cell_;
+    sum[index(std::clamp(static_cast<int>(g.x()), 0, bx_ - 1), std::clamp(static_cast<int>(g.y()), 0, by_ - 1),
+              std::clamp(static_cast<int>(g.z()), 0, bz_ - 1))] += K.w;
+  }
+  // 3 x 3 x 3 box sums, one axis at a time.
+  std::vector<double> tmp(sum.size());
+  const int dims[3] = {bx_, by_, bz_};
+  const std::size_t stride[3] = {1, static_cast<std::size_t>(bx_), static_cast<std::size_t>(bx_) * by_};
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int z = 0; z < bz_; ++z)
+      for (int y = 0; y < by_; ++y)
+        for (int x = 0; x < bx_; ++x) {
+          const int c[3] = {x, y, z};
+          const std::size_t i = index(x, y, z);
+          double v = sum[i];
+          if (c[axis] > 0) v += sum[i - stride[axis]];
+          if (c[axis] + 1 < dims[axis]) v += sum[i + stride[axis]];
+          tmp[i] = v;
+        }
+    sum.swap(tmp);
+  }
+  // Rounded up: the bound must hold for log_pdf as computed, so a small margin
+  // covers the different summation order and the float.
+  bound_.assign(sum.size(), -std::numeric_limits<float>::infinity());
+  for (std::size_t i = 0; i < sum.size(); ++i)
+    if (sum[i] > 0) {
+      const double b = std::log(sum[i] * (1 + 1e-9)) + log_scale_ + 1e-5;
+      bound_[i] = std::nextafter(static_cast<float>(b), std::numeric_limits<float>::infinity());
+      max_bound_ = std::max(max_bound_, static_cast<double>(bound_[i]));
+    }
+}
+
+double QueryDensityIndex::log_pdf_bound(const Eigen::Vector3d& p) const {
+  const Eigen::Vector3d g = (p - bound_origin_) * inv_bound_cell_;
+  if (!(g.minCoeff() >= 0.0) || g.x() >= bx_ || g.y() >= by_ || g.z() >= bz_)
+    return -std::numeric_limits<double>::infinity();
+  return bound_[(static_cast<std::size_t>(g.z()) * by_ + static_cast<std::size_t>(g.y())) * bx_ +
+                static_cast<std::size_t>(g.x())];
 }
 
 std::size_t QueryDensityIndex::memory_bytes() const {
-  return start_.size() * sizeof(std::uint32_t) + kernels_.size() * sizeof(Exact) + blocks_.size() * sizeof(Block);
+  return bound_.size() * sizeof(float) + rows_.size() * sizeof(Row) + start_.size() * sizeof(std::uint32_t) + kernels_.size() * sizeof(Exact) + blocks_.size() * sizeof(Block);
 }
 
 double QueryDensityIndex::log_pdf(const Eigen::Vector3d& p, const Eigen::Quaterniond& q,
@@ -303,19 +377,20 @@ double QueryDensityIndex::evaluate(const Eigen::Vector3d& p_W, const Eigen::Quat
     const double dy = gap(p.y(), (y0 + k) * cell_, cell_);
     dy2[k] = dy * dy;
   }
-  const std::size_t row_stride = static_cast<std::size_t>(nx_ + 1);
   for (int z = z0; z <= z1; ++z) {
     const double dz = gap(p.z(), z * cell_, cell_);
     const double rem_z = r2_ - dz * dz;
     if (rem_z < 0) continue;
-    const std::uint32_t* rows = start_.data() + (static_cast<std::size_t>(z) * ny_ + y0) * row_stride;
-    for (int k = 0; k < ny; ++k, rows += row_stride) {
+    const Row* row = rows_.data() + static_cast<std::size_t>(z) * ny_ + y0;
+    for (int k = 0; k < ny; ++k, ++row) {
       const double rem = rem_z - dy2[k];
-      if (rem < 0) continue;
+      if (rem < 0 || row->xlo > row->xhi) continue;
       const double half = std::sqrt(rem);
-      const int x0 = std::max(0, cell_floor_x(p.x() - half)), x1 = std::min(nx_ - 1, cell_floor_x(p.x() + half));
+      const int x0 = std::max(row->xlo, cell_floor_x(p.x() - half));
+      const int x1 = std::min(row->xhi, cell_floor_x(p.x() + half));
       if (x0 > x1) continue;
-      const std::uint32_t b = rows[x0], e = rows[x1 + 1];
+      const std::uint32_t* starts = start_.data() + row->off - row->xlo;
+      const std::uint32_t b = starts[x0], e = starts[x1 + 1];
       if (kStats) ++stats->rows, stats->visited += e - b;
       // In pieces of at most half the buffer, so survivors always fit.
       if (e - b <= kBuf / 2) {

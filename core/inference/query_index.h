@@ -8,10 +8,12 @@
 // KernelDensity::log_pdf_pose sums. Only the data layout and the order of
 // the work differ:
 //
-//   - a dense grid over the kernels' bounding box (cells r / 1.3 in y and z,
+//   - a grid over the kernels' bounding box (cells r / 1.3 in y and z,
 //     eight times finer in x, r the position cut-off), kernels sorted by cell
 //     (z, y, x): each grid row clipped to the sphere of radius r about p is
 //     one contiguous run of kernels, and rows beyond r are never touched;
+//     each row keeps the starts of its occupied cells only, so the table of
+//     a density is a few kilobytes and stays in cache;
 //   - a first, branch-free pass over those runs on compact copies of the
 //     kernels (16-bit fixed-point positions and quaternions, four kernels in
 //     one 64-byte cache line, tested four at a time with SSE2 integer
@@ -30,6 +32,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "core/density/kernel_density.h"
@@ -69,6 +72,13 @@ class QueryDensityIndex {
   // The same, adding what the evaluation visited to *stats.
   double log_pdf(const Eigen::Vector3d& p, const Eigen::Quaterniond& q, QueryIndexStats* stats) const;
 
+  // An upper bound on log_pdf(p, q) for every q and every p in the bound
+  // grid's cell holding p: the log of the summed weights of the kernels that
+  // can be within the position cut-off of that cell, times the peak factor
+  // (each kernel's factors are at most 1). -inf where no kernel is within reach.
+  double log_pdf_bound(const Eigen::Vector3d& p) const;
+  double max_log_pdf_bound() const { return max_bound_; }
+
   // One cache line of four kernels for the first pass, in fixed point:
   // positions in units of unit_ from fixed_origin_ (0 .. 16383), quaternion
   // components times 32767.
@@ -82,17 +92,25 @@ class QueryDensityIndex {
   struct alignas(64) Exact {  // one cache line: position relative to origin_, quaternion, weight
     double x, y, z, qw, qx, qy, qz, w;
   };
+  void build_bound_grid(std::size_t max_cells);
   template <bool kStats>
   double evaluate(const Eigen::Vector3d& p, const Eigen::Quaterniond& q, QueryIndexStats* stats) const;
 
   // Grid: origin (min corner of the kernels' box), cell edge, dimensions. Row
-  // (z, y) holds cells x = 0 .. nx-1; its kernels start at a multiple of 4
-  // (the rows are padded), cell x's at start_[(z ny + y)(nx + 1) + x], and
-  // start_[(z ny + y)(nx + 1) + nx] ends the row.
+  // (z, y) holds cells x = 0 .. nx-1 but stores only its occupied ones,
+  // xlo .. xhi (the kernels lie near a surface, so most of the box is empty,
+  // and a dense table would not stay in cache): its kernels start at a
+  // multiple of 4 (the rows are padded), cell x's at start_[off + x - xlo],
+  // and start_[off + xhi + 1 - xlo] ends the row.
+  struct Row {
+    std::uint32_t off = 0;  // into start_
+    std::int32_t xlo = 1, xhi = 0;  // occupied cells (none: xlo > xhi)
+  };
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero(), box_max_ = Eigen::Vector3d::Zero();
   double cell_ = 1.0, inv_cell_ = 1.0;  // cell edge in y and z
   double inv_cell_x_ = 1.0;              // 1 / cell edge in x
   int nx_ = 0, ny_ = 0, nz_ = 0;
+  std::vector<Row> rows_;             // (z ny + y)
   std::vector<std::uint32_t> start_;
   // Kernels in padded cell order (padding never read): exact copies and
   // the first pass's blocks (kernels 4b .. 4b+3 in block b).
@@ -109,6 +127,13 @@ class QueryDensityIndex {
   double kappa_ = 0, cut_q_ = -1;  // concentration; least |q . q_j| kept
   bool antipodal_flat_ = true;     // (1 + e^{-2 kappa t}) / 2 == 1/2 for every kept t
   double log_scale_ = 0;           // log of the common peak factor (normalisers)
+  // Bound grid: cubic cells of edge r over the box grown by r; per cell the
+  // log bound of log_pdf_bound.
+  Eigen::Vector3d bound_origin_ = Eigen::Vector3d::Zero();
+  double inv_bound_cell_ = 1.0;
+  int bx_ = 0, by_ = 0, bz_ = 0;
+  std::vector<float> bound_;
+  double max_bound_ = -std::numeric_limits<double>::infinity();
 };
 
 }  // namespace gengrasp

@@ -71,6 +71,17 @@ void compare_with_brute_force(const HandModel& m, std::uint64_t seed) {
     }
     EXPECT_NEAR(got.max_depth, want.max_depth, 1e-12);
     EXPECT_EQ(got.deepest_link, want.deepest_link);
+    // deepest(): the same depth; `above` it when nothing is deeper; stopped at
+    // give_up with a depth that is reached but not beyond the deepest.
+    bool complete = false;
+    EXPECT_NEAR(query.deepest(ws, 0.0, INFINITY, &complete), want.max_depth, 1e-12);
+    EXPECT_TRUE(complete);
+    EXPECT_NEAR(query.deepest(ws, 0.5 * want.max_depth, INFINITY, &complete), want.max_depth, 1e-12);
+    EXPECT_EQ(query.deepest(ws, want.max_depth + 0.01, INFINITY, &complete), want.max_depth + 0.01);
+    const double stopped = query.deepest(ws, 0.0, 0.25 * want.max_depth, &complete);
+    EXPECT_FALSE(complete);
+    EXPECT_GE(stopped, 0.25 * want.max_depth);
+    EXPECT_LE(stopped, want.max_depth + 1e-12);
     EXPECT_GT(links_hit, 5);  // the test means something
     // The grid spares most points an exact test.
     EXPECT_LT(got.points_tested, 15000L * static_cast<long>(m.contact_links().size()) / 4);

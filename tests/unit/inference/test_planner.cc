@@ -149,6 +149,24 @@ TEST(Planner, SameSeedSameListWhateverTheThreads) {
   EXPECT_EQ(ja.dump(), jb.dump());
 }
 
+// Early rejection (bounds on the link terms not yet evaluated) only skips work:
+// the ranked list is the one full evaluation of every proposal gives.
+TEST(Planner, EarlyRejectionChangesNothingButTheWork) {
+  World& w = world();
+  PlanParams on = small_params(), off = small_params();
+  on.initial_grasps = off.initial_grasps = 600;
+  on.annealing.steps = off.annealing.steps = 60;
+  off.annealing.early_rejection = false;
+  const PlanResult a = plan_grasps(w.model, w.learn.hand, w.test_view, on);
+  const PlanResult b = plan_grasps(w.model, w.learn.hand, w.test_view, off);
+  EXPECT_GT(a.stats.early_rejections, a.stats.proposals / 10);
+  EXPECT_EQ(b.stats.early_rejections, 0u);
+  EXPECT_EQ(a.stats.proposals, b.stats.proposals);
+  const PlanSources src;
+  EXPECT_EQ(grasps_to_json(a, w.model, w.learn.hand, on, src)["candidates"].dump(),
+            grasps_to_json(b, w.model, w.learn.hand, off, src)["candidates"].dump());
+}
+
 TEST(Planner, BadInputIsRefused) {
   World& w = world();
   PointCloud tiny;

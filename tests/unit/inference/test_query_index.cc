@@ -94,6 +94,32 @@ TEST(QueryDensityIndex, CountsWhatAnEvaluationVisits) {
   EXPECT_EQ(far.rows, 0);
 }
 
+// log_pdf_bound bounds log_pdf from above at every pose (the annealing loop's
+// early rejection relies on it), is not wildly loose at the kernels, and is
+// -inf where no kernel is within reach.
+TEST(QueryDensityIndex, BoundHoldsAtEveryPose) {
+  for (const double kappa : {vmf_kappa_for_rotation_stddev(0.3), 2.0}) {
+    const KernelDensity d = make_density(kappa, 2000, 9);
+    for (const std::size_t max_cells : {std::size_t(1) << 20, std::size_t(64)}) {
+      const QueryDensityIndex index(d, max_cells);
+      Rng rng(13);
+      double worst_slack_at_kernels = 0;
+      for (int i = 0; i < 4000; ++i) {
+        const std::size_t j = d.sample_kernel(rng);
+        const double spread = i % 3 == 0 ? 0.0 : (i % 3 == 1 ? 0.008 : 0.05);
+        const Eigen::Vector3d p = d.position(j) + spread * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
+        const Eigen::Quaterniond q = i % 2 ? d.orientation(j) : random_unit_quaternion(rng);
+        const double v = index.log_pdf(p, q), b = index.log_pdf_bound(p);
+        EXPECT_GE(b, v) << i;
+        EXPECT_LE(b, index.max_log_pdf_bound()) << i;
+        if (spread == 0.0 && i % 2) worst_slack_at_kernels = std::max(worst_slack_at_kernels, b - v);
+      }
+      EXPECT_LT(worst_slack_at_kernels, 12.0);
+      EXPECT_EQ(index.log_pdf_bound(Eigen::Vector3d(5, 5, 5)), -INFINITY);
+    }
+  }
+}
+
 TEST(QueryDensityIndex, RefusesDensitiesItCannotIndex) {
   KernelDensity unfinalised(0);
   unfinalised.add(Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), nullptr);
