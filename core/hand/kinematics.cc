@@ -57,6 +57,42 @@ inline bool rotate_about_unit_axis(const Eigen::Matrix3d& R_WJ, const Eigen::Vec
 
 }  // namespace
 
+namespace {
+
+// X_WL of joint j's child from its parent's pose.
+inline void place_child(const HandJoint& joint, const Eigen::VectorXd& q, std::size_t j, HandWorkspace& ws) {
+  const double value = joint.q_source >= 0 ? joint.q_multiplier * q[joint.q_source] + joint.q_offset : 0.0;
+  ws.joint_position[j] = value;
+  const Pose& X_WP = ws.X_WL[joint.parent_link];
+  Pose& X_WL = ws.X_WL[joint.child_link];
+  // X_WL = X_WP * X_PJ * X_JL, written out to keep it to two 3x3 products
+  // (fewer for joint origins without rotation and axes along x, y or z).
+  const Eigen::Matrix3d R_WJ = is_identity(joint.X_PJ.linear()) ? Eigen::Matrix3d(X_WP.linear())
+                                                                 : Eigen::Matrix3d(X_WP.linear() * joint.X_PJ.linear());
+  const Eigen::Vector3d p_WJ = X_WP.linear() * joint.X_PJ.translation() + X_WP.translation();
+  switch (joint.type) {
+    case JointType::kRevolute:
+    case JointType::kContinuous: {
+      Eigen::Matrix3d R_WL;
+      if (!rotate_about_unit_axis(R_WJ, joint.axis, value, R_WL))
+        R_WL = R_WJ * Eigen::AngleAxisd(value, joint.axis).toRotationMatrix();
+      X_WL.linear() = R_WL;
+      X_WL.translation() = p_WJ;
+      break;
+    }
+    case JointType::kPrismatic:
+      X_WL.linear() = R_WJ;
+      X_WL.translation() = p_WJ + R_WJ * (value * joint.axis);
+      break;
+    case JointType::kFixed:
+      X_WL.linear() = R_WJ;
+      X_WL.translation() = p_WJ;
+      break;
+  }
+}
+
+}  // namespace
+
 void forward_kinematics(const HandModel& model, const Pose& X_W_wrist, const Eigen::VectorXd& q,
                         HandWorkspace& ws) {
   assert(q.size() == model.num_dof());
@@ -64,38 +100,28 @@ void forward_kinematics(const HandModel& model, const Pose& X_W_wrist, const Eig
   assert(static_cast<int>(ws.joint_position.size()) == model.num_joints());
   ws.X_WL[0] = X_W_wrist;
   const std::vector<HandJoint>& joints = model.joints();
-  for (size_t j = 0; j < joints.size(); ++j) {
-    const HandJoint& joint = joints[j];
-    const double value =
-        joint.q_source >= 0 ? joint.q_multiplier * q[joint.q_source] + joint.q_offset : 0.0;
-    ws.joint_position[j] = value;
-    const Pose& X_WP = ws.X_WL[joint.parent_link];
-    Pose& X_WL = ws.X_WL[joint.child_link];
-    // X_WL = X_WP * X_PJ * X_JL, written out to keep it to two 3x3 products
-    // (fewer for joint origins without rotation and axes along x, y or z).
-    const Eigen::Matrix3d R_WJ = is_identity(joint.X_PJ.linear()) ? Eigen::Matrix3d(X_WP.linear())
-                                                                   : Eigen::Matrix3d(X_WP.linear() * joint.X_PJ.linear());
-    const Eigen::Vector3d p_WJ = X_WP.linear() * joint.X_PJ.translation() + X_WP.translation();
-    switch (joint.type) {
-      case JointType::kRevolute:
-      case JointType::kContinuous: {
-        Eigen::Matrix3d R_WL;
-        if (!rotate_about_unit_axis(R_WJ, joint.axis, value, R_WL))
-          R_WL = R_WJ * Eigen::AngleAxisd(value, joint.axis).toRotationMatrix();
-        X_WL.linear() = R_WL;
-        X_WL.translation() = p_WJ;
-        break;
-      }
-      case JointType::kPrismatic:
-        X_WL.linear() = R_WJ;
-        X_WL.translation() = p_WJ + R_WJ * (value * joint.axis);
-        break;
-      case JointType::kFixed:
-        X_WL.linear() = R_WJ;
-        X_WL.translation() = p_WJ;
-        break;
-    }
-  }
+  for (std::size_t j = 0; j < joints.size(); ++j) place_child(joints[j], q, j, ws);
+}
+
+std::vector<int> joints_placing(const HandModel& model, const std::vector<int>& links) {
+  std::vector<bool> needed(static_cast<std::size_t>(model.num_links()), false);
+  for (int l : links) needed[static_cast<std::size_t>(l)] = true;
+  const std::vector<HandJoint>& joints = model.joints();
+  // Joints are in kinematic order (parents first), so one backward pass marks every ancestor.
+  for (std::size_t j = joints.size(); j-- > 0;)
+    if (needed[static_cast<std::size_t>(joints[j].child_link)]) needed[static_cast<std::size_t>(joints[j].parent_link)] = true;
+  std::vector<int> out;
+  for (std::size_t j = 0; j < joints.size(); ++j)
+    if (needed[static_cast<std::size_t>(joints[j].child_link)]) out.push_back(static_cast<int>(j));
+  return out;
+}
+
+void forward_kinematics_of(const HandModel& model, const std::vector<int>& joint_list, const Pose& X_W_wrist,
+                           const Eigen::VectorXd& q, HandWorkspace& ws) {
+  assert(q.size() == model.num_dof());
+  ws.X_WL[0] = X_W_wrist;
+  const std::vector<HandJoint>& joints = model.joints();
+  for (int j : joint_list) place_child(joints[static_cast<std::size_t>(j)], q, static_cast<std::size_t>(j), ws);
 }
 
 Pose wrist_pose_for_link(const HandModel& model, int link, const Pose& X_WL,

@@ -28,6 +28,15 @@ Pose joint_transform(const HandJoint& joint, double value);
 void forward_kinematics(const HandModel& model, const Pose& X_W_wrist, const Eigen::VectorXd& q,
                         HandWorkspace& ws);
 
+// The joints (indices into HandModel::joints(), in kinematic order) whose child links
+// are `links` or their ancestors: what forward_kinematics_of needs to place those links.
+std::vector<int> joints_placing(const HandModel& model, const std::vector<int>& links);
+
+// forward_kinematics for the listed joints only (from joints_placing): the poses of
+// their child links and of the wrist are set, the other links' are left as they were.
+void forward_kinematics_of(const HandModel& model, const std::vector<int>& joints, const Pose& X_W_wrist,
+                           const Eigen::VectorXd& q, HandWorkspace& ws);
+
 // The wrist pose that puts link `link` at X_WL for joint values q: X_W_wrist = X_WL * X_wrist_L^-1
 // (method.md, generation step 3: a link pose sampled from a query density gives the wrist).
 // Uses ws as scratch (its link poses are for the wrist at the identity afterwards).

@@ -119,7 +119,7 @@ json grasps_to_json(const PlanResult& result, const GraspModel& model, const Han
           {"stats", {{"view_points", s.view_points}, {"object_points", s.object_points}, {"features", s.features},
                      {"query_densities", s.query_densities}, {"empty_query_densities", s.empty_query_densities},
                      {"generated", s.generated}, {"table_pruned", s.table_pruned},
-                     {"proposals", s.proposals}, {"early_rejections", s.early_rejections}}},
+                     {"proposals", s.proposals}, {"early_rejections", s.early_rejections}, {"link_terms", s.link_terms}}},
           {"params", plan_params_json(params)},
           {"seed", params.seed},
           {"variant", describe(model.variant)},

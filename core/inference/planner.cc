@@ -78,6 +78,7 @@ struct Chain {
   double depth = 0.0, log_collision = 0.0;
   bool pruned = false;        // the path hits the table (or generation failed)
   bool depth_known = false;   // depth, log_collision and score are those of the current best state
+  std::vector<float> terms;  // the current state's link terms (only to order proposal_objective's work)
   Rng rng;
 };
 
@@ -96,9 +97,9 @@ struct Worker {
   PenetrationResult pen;
   Eigen::VectorXd q_prop, q_path;
   // Per link of a grasp-view pair: bound, term and evaluation order (proposal_objective).
-  std::vector<double> bound, term;
+  std::vector<double> bound, term, key;
   std::vector<int> order;
-  std::size_t proposals = 0, early_rejections = 0;
+  std::size_t proposals = 0, early_rejections = 0, link_terms = 0;
 };
 
 class Optimiser {
@@ -108,6 +109,7 @@ class Optimiser {
         penetration_(hand_, in.object_points), collision_(hand_) {
     for (const auto& gv : model_.grasp_views) n_max_ = std::max(n_max_, static_cast<int>(gv.links.size()));
     for (const auto& h : model_.hand_configs) approach_delta_.push_back(h.approach() - h.grasp());
+    for (const auto& gv : model_.grasp_views) gv_joints_.push_back(joints_placing(hand_, gv.links));
     if (in.table) {
       // Frame P with the table plane as z = 0 and +z towards the camera side.
       const Eigen::Vector3d n = in.table->coefficients.head<3>();
@@ -131,6 +133,7 @@ class Optimiser {
       w.q_path = Eigen::VectorXd::Zero(hand_.num_dof());
       w.bound.assign(static_cast<std::size_t>(n_max_), 0.0);
       w.term.assign(static_cast<std::size_t>(n_max_), 0.0);
+      w.key.assign(static_cast<std::size_t>(n_max_), 0.0);
       w.order.assign(static_cast<std::size_t>(n_max_), 0);
     }
   }
@@ -170,6 +173,7 @@ class Optimiser {
   HandCollision collision_;
   std::vector<Worker> workers_;
   std::vector<Eigen::VectorXd> approach_delta_;  // per grasp: h^t - h^g
+  std::vector<std::vector<int>> gv_joints_;       // per grasp-view pair: the joints placing its links
   int n_max_ = 1;
   bool has_table_ = false;
   Pose X_PW_ = Pose::Identity();
@@ -179,10 +183,10 @@ class Optimiser {
 // *log_c receives the first term.
 double Optimiser::objective(const Chain& c, const Pose& X, const Eigen::VectorXd& q, Worker& w, double* log_c) const {
   const GraspView& gv = model_.grasp_views[static_cast<std::size_t>(c.gv)];
-  forward_kinematics(hand_, X, q, w.ws);
+  forward_kinematics_of(hand_, gv_joints_[static_cast<std::size_t>(c.gv)], X, q, w.ws);
   *log_c = model_.hand_configs[static_cast<std::size_t>(gv.grasp)].log_density(q);
   double sum = *log_c;
-  for (std::size_t k = 0; k < gv.links.size(); ++k) sum += link_term(gv, k, w);
+  for (std::size_t k = 0; k < gv.links.size(); ++k) sum += (w.term[k] = link_term(gv, k, w));
   return sum;
 }
 
@@ -210,7 +214,7 @@ double Optimiser::link_term(const GraspView& gv, std::size_t k, const Worker& w)
 bool Optimiser::proposal_objective(Chain& c, const Pose& X, const Eigen::VectorXd& q, double temperature, Worker& w,
                                    double* log_c, double* L) const {
   const GraspView& gv = model_.grasp_views[static_cast<std::size_t>(c.gv)];
-  forward_kinematics(hand_, X, q, w.ws);
+  forward_kinematics_of(hand_, gv_joints_[static_cast<std::size_t>(c.gv)], X, q, w.ws);
   *log_c = model_.hand_configs[static_cast<std::size_t>(gv.grasp)].log_density(q);
   const std::size_t n = gv.links.size();
   assert(n <= w.term.size());
@@ -223,8 +227,11 @@ bool Optimiser::proposal_objective(Chain& c, const Pose& X, const Eigen::VectorX
     w.order[k] = static_cast<int>(k);
     rest += w.bound[k];
   }
+  // Most likely to fall furthest below its bound first: the bound at the new
+  // pose less the term at the current one.
+  for (std::size_t k = 0; k < n; ++k) w.key[k] = w.bound[k] - c.terms[k];
   std::sort(w.order.begin(), w.order.begin() + static_cast<long>(n),
-            [&](int i, int j) { return w.bound[i] < w.bound[j] || (w.bound[i] == w.bound[j] && i < j); });
+            [&](int i, int j) { return w.key[i] > w.key[j] || (w.key[i] == w.key[j] && i < j); });
   Rng peek = c.rng;
   const double u = peek.uniform();
   // A margin covers the rounding of these sums against objective()'s.
@@ -240,6 +247,7 @@ bool Optimiser::proposal_objective(Chain& c, const Pose& X, const Eigen::VectorX
     }
     const std::size_t k = static_cast<std::size_t>(w.order[i]);
     w.term[k] = link_term(gv, k, w);
+    ++w.link_terms;
     known += w.term[k];
     rest -= w.bound[k];
   }
@@ -268,6 +276,7 @@ void Optimiser::generate(std::size_t j, Chain& c, Worker& w) const {
     c.q = model_.hand_configs[static_cast<std::size_t>(gv.grasp)].sample(c.rng, &lo, &hi);
     c.X = wrist_pose_for_link(hand_, c.seed_link, make_pose(p, q), c.q, w.ws);
     c.objective = objective(c, c.X, c.q, w, &c.best_log_c);
+    c.terms.assign(w.term.begin(), w.term.begin() + static_cast<long>(gv.links.size()));
     c.best_X = c.X, c.best_q = c.q, c.best_objective = c.objective;
     return;
   }
@@ -295,6 +304,7 @@ void Optimiser::anneal_step(Chain& c, int step, Worker& w) const {
     c.X = X;
     c.q = w.q_prop;
     c.objective = L;
+    std::copy(w.term.begin(), w.term.begin() + static_cast<long>(c.terms.size()), c.terms.begin());
     if (L > c.best_objective) c.best_X = X, c.best_q = c.q, c.best_objective = L, c.best_log_c = log_c;
   }
 }
@@ -513,7 +523,8 @@ std::vector<RankedGrasp> Optimiser::run(PlanTiming* timing, PlanStats* stats) {
   if (timing) timing->optimisation = seconds_since(t1), timing->cpu_optimisation = process_cpu_seconds() - c1;
   if (stats) {
     stats->table_pruned = pruned;
-    for (const Worker& w : workers_) stats->proposals += w.proposals, stats->early_rejections += w.early_rejections;
+    for (const Worker& w : workers_)
+      stats->proposals += w.proposals, stats->early_rejections += w.early_rejections, stats->link_terms += w.link_terms;
   }
   return out;
 }

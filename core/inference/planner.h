@@ -67,6 +67,7 @@ struct PlanStats {
   std::size_t table_pruned = 0;
   std::size_t proposals = 0;        // annealing proposals made
   std::size_t early_rejections = 0; // ... rejected before every link term was evaluated
+  std::size_t link_terms = 0;       // query density evaluations the proposals needed
 };
 
 struct PlanResult {

@@ -1,6 +1,7 @@
 #include "core/inference/query_index.h"
 
 #include <algorithm>
+#include <cassert>
 #include <array>
 #include <cstring>
 #include <cmath>
@@ -162,10 +163,12 @@ QueryDensityIndex::QueryDensityIndex(const KernelDensity& d, std::size_t max_cel
   if (n_ > 0) build_bound_grid(max_cells);
 }
 
-// The bound grid of log_pdf_bound: cells of edge r, so the kernels within r
-// of any point of a cell lie in it or its 26 neighbours.
+// The bound grid of log_pdf_bound: cells of edge r / 2; a cell's bound sums,
+// over the kernels within r of the cell, the weight times the position factor
+// at the cell's nearest point, exp(-dist^2 / (2 sigma_p^2)): no query in the
+// cell is nearer to a kernel, and the orientation factors are at most 1.
 void QueryDensityIndex::build_bound_grid(std::size_t max_cells) {
-  double cell = r_;
+  double cell = r_ / 2;
   const Eigen::Vector3d extent = box_max_ - origin_ + Eigen::Vector3d::Constant(2 * r_);
   auto dims_for = [&](double c) {
     bx_ = static_cast<int>(std::floor(extent.x() / c)) + 1;
@@ -176,35 +179,41 @@ void QueryDensityIndex::build_bound_grid(std::size_t max_cells) {
   while (dims_for(cell) > std::max<std::size_t>(max_cells, 1)) cell *= 1.25;
   bound_origin_ = origin_ - Eigen::Vector3d::Constant(r_);
   inv_bound_cell_ = 1.0 / cell;
-  auto index = [&](int x, int y, int z) { return (static_cast<std::size_t>(z) * by_ + y) * bx_ + x; };
+  const int dims[3] = {bx_, by_, bz_};
   std::vector<double> sum(static_cast<std::size_t>(bx_) * by_ * bz_, 0.0);
+  // Per axis, the cells within r of the kernel: first index, gaps^2 and factors.
+  constexpr int kMaxSpan = 64;
+  int first[3], span[3];
+  double gap2[3][kMaxSpan], factor[3][kMaxSpan];
   for (std::size_t k = 0; k < kernels_.size(); ++k) {
     const Exact& K = kernels_[k];
     if (!(K.w > 0)) continue;  // padding
-    const Eigen::Vector3d g = (Eigen::Vector3d(K.x, K.y, K.z) + Eigen::Vector3d::Constant(r_)) * inv_bound_cell_;
-    sum[index(std::clamp(static_cast<int>(g.x()), 0, bx_ - 1), std::clamp(static_cast<int>(g.y()), 0, by_ - 1),
-              std::clamp(static_cast<int>(g.z()), 0, bz_ - 1))] += K.w;
-  }
-  // 3 x 3 x 3 box sums, one axis at a time.
-  std::vector<double> tmp(sum.size());
-  const int dims[3] = {bx_, by_, bz_};
-  const std::size_t stride[3] = {1, static_cast<std::size_t>(bx_), static_cast<std::size_t>(bx_) * by_};
-  for (int axis = 0; axis < 3; ++axis) {
-    for (int z = 0; z < bz_; ++z)
-      for (int y = 0; y < by_; ++y)
-        for (int x = 0; x < bx_; ++x) {
-          const int c[3] = {x, y, z};
-          const std::size_t i = index(x, y, z);
-          double v = sum[i];
-          if (c[axis] > 0) v += sum[i - stride[axis]];
-          if (c[axis] + 1 < dims[axis]) v += sum[i + stride[axis]];
-          tmp[i] = v;
-        }
-    sum.swap(tmp);
+    const double v[3] = {K.x + r_, K.y + r_, K.z + r_};  // in the bound grid's frame
+    for (int a = 0; a < 3; ++a) {
+      const int lo = std::max(0, static_cast<int>(std::floor((v[a] - r_) * inv_bound_cell_)));
+      const int hi = std::min(dims[a] - 1, static_cast<int>(std::floor((v[a] + r_) * inv_bound_cell_)));
+      first[a] = lo;
+      span[a] = std::min(kMaxSpan, hi - lo + 1);
+      for (int i = 0; i < span[a]; ++i) {
+        const double g = gap(v[a], (lo + i) * cell, cell);
+        gap2[a][i] = g * g;
+        factor[a][i] = std::exp(-g * g * inv_2sp2_);
+      }
+    }
+    for (int z = 0; z < span[2]; ++z)
+      for (int y = 0; y < span[1]; ++y) {
+        const double gyz = gap2[2][z] + gap2[1][y];
+        if (gyz > r2_) continue;
+        const double wyz = K.w * factor[2][z] * factor[1][y];
+        double* row = sum.data() + (static_cast<std::size_t>(first[2] + z) * by_ + (first[1] + y)) * bx_ + first[0];
+        for (int x = 0; x < span[0]; ++x)
+          if (gyz + gap2[0][x] <= r2_) row[x] += wyz * factor[0][x];
+      }
   }
   // Rounded up: the bound must hold for log_pdf as computed, so a small margin
-  // covers the different summation order and the float.
+  // covers the different order of the sums and the float.
   bound_.assign(sum.size(), -std::numeric_limits<float>::infinity());
+  max_bound_ = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < sum.size(); ++i)
     if (sum[i] > 0) {
       const double b = std::log(sum[i] * (1 + 1e-9)) + log_scale_ + 1e-5;
@@ -377,6 +386,13 @@ double QueryDensityIndex::evaluate(const Eigen::Vector3d& p_W, const Eigen::Quat
     const double dy = gap(p.y(), (y0 + k) * cell_, cell_);
     dy2[k] = dy * dy;
   }
+  // The runs of kernels first, then their first passes: the runs' table
+  // loads are independent of each other and overlap, and every run's first
+  // block is requested before any is read (the evaluation waits on memory).
+  // At most 4 z rows (cell_ >= r / 1.3) of at most 8 y rows each.
+  constexpr int kMaxRuns = 32;
+  std::uint32_t run_b[kMaxRuns], run_e[kMaxRuns];
+  int runs = 0;
   for (int z = z0; z <= z1; ++z) {
     const double dz = gap(p.z(), z * cell_, cell_);
     const double rem_z = r2_ - dz * dz;
@@ -389,19 +405,19 @@ double QueryDensityIndex::evaluate(const Eigen::Vector3d& p_W, const Eigen::Quat
       const int x0 = std::max(row->xlo, cell_floor_x(p.x() - half));
       const int x1 = std::min(row->xhi, cell_floor_x(p.x() + half));
       if (x0 > x1) continue;
+      assert(runs < kMaxRuns);
       const std::uint32_t* starts = start_.data() + row->off - row->xlo;
-      const std::uint32_t b = starts[x0], e = starts[x1 + 1];
-      if (kStats) ++stats->rows, stats->visited += e - b;
-      // In pieces of at most half the buffer, so survivors always fit.
-      if (e - b <= kBuf / 2) {
-        n = first_pass(blocks_.data(), b, e, fq, cand, n);
-        if (n > kBuf / 2) flush();
-      } else {
-        for (std::uint32_t c = b; c < e; c += kBuf / 2) {
-          n = first_pass(blocks_.data(), c, std::min(e, c + kBuf / 2), fq, cand, n);
-          if (n > kBuf / 2) flush();
-        }
-      }
+      run_b[runs] = starts[x0], run_e[runs] = starts[x1 + 1];
+      if (kStats) ++stats->rows, stats->visited += run_e[runs] - run_b[runs];
+      ++runs;
+    }
+  }
+  for (int r = 0; r < runs; ++r) __builtin_prefetch(blocks_.data() + run_b[r] / 4);
+  for (int r = 0; r < runs; ++r) {
+    // In pieces of at most half the buffer, so survivors always fit.
+    for (std::uint32_t c = run_b[r]; c < run_e[r]; c += kBuf / 2) {
+      n = first_pass(blocks_.data(), c, std::min(run_e[r], c + kBuf / 2), fq, cand, n);
+      if (n > kBuf / 2) flush();
     }
   }
   flush();

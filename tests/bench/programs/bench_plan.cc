@@ -68,7 +68,7 @@ void run(const std::string& label, bool is_a4, const GraspModel& model, const Ha
   PlanParams p;
   p.threads = threads;
   Series qd, qd_cpu, go, go_cpu, gen, opt, sel, total;
-  std::size_t cands = 0, prototypes = model.prototypes.size(), proposals = 0, early = 0;
+  std::size_t cands = 0, prototypes = model.prototypes.size(), proposals = 0, early = 0, terms = 0;
   for (int r = 0; r < runs; ++r) {
     p.seed = static_cast<std::uint64_t>(r + 1);
     const PlanResult res = plan_grasps(model, hand, view, p);
@@ -81,7 +81,7 @@ void run(const std::string& label, bool is_a4, const GraspModel& model, const Ha
     sel.v.push_back(res.timing.selection);
     total.v.push_back(res.timing.total);
     cands = res.candidates.size();
-    proposals = res.stats.proposals, early = res.stats.early_rejections;
+    proposals = res.stats.proposals, early = res.stats.early_rejections, terms = res.stats.link_terms;
   }
   std::printf("%s: trained on %zu demonstrated grasps, %zu grasp-view pairs, %zu prototypes; %zu candidates\n",
               label.c_str(), model.hand_configs.size(), model.grasp_views.size(), prototypes, cands);
@@ -89,8 +89,9 @@ void run(const std::string& label, bool is_a4, const GraspModel& model, const Ha
   print_stage("generation + optimisation", go, go_cpu, 1.0);
   std::printf("  %-26s wall %7.3f s + %.3f s (of which selection %.3f s); whole plan (with view preparation) %.3f s\n",
               "(generation, optimisation)", gen.median(), opt.median(), sel.median(), total.median());
-  std::printf("  %-26s %zu proposals, %.0f%% rejected early by the link bounds\n", "(annealing, last run)", proposals,
-              proposals ? 100.0 * static_cast<double>(early) / static_cast<double>(proposals) : 0.0);
+  std::printf("  %-26s %zu proposals, %.0f%% rejected early by the link bounds, %.2f link terms evaluated per proposal\n",
+              "(annealing, last run)", proposals, proposals ? 100.0 * static_cast<double>(early) / static_cast<double>(proposals) : 0.0,
+              proposals ? static_cast<double>(terms) / static_cast<double>(proposals) : 0.0);
   std::printf("  paper, Table 9, %s:", is_a4 ? "A4" : "A1");
   for (const PaperRow& row : kTable9)
     std::printf("  %s (%d grasps) %.2f s / %.2f s;", row.experiment, row.grasps, is_a4 ? row.a4_qd : row.a1_qd,

@@ -1,6 +1,7 @@
 // Forward kinematics against chains multiplied out by hand; joint-space helpers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -188,6 +189,33 @@ TEST(Kinematics, WristPoseForLinkInvertsForwardKinematics) {
     const Pose X_W_wrist = wrist_pose_for_link(m, link, X_WL, q, ws);
     forward_kinematics(m, X_W_wrist, q, ws);
     expect_pose_near(ws.X_WL[link], X_WL, 1e-12, m.link(link).name);
+  }
+}
+
+// Placing a few links needs only their ancestors' joints, and gives exactly the
+// poses full forward kinematics gives them.
+TEST(Kinematics, PlacingSomeLinksMatchesFullKinematics) {
+  const HandModel m = load_hand(test::allegro_path());
+  HandWorkspace full = make_workspace(m), part = make_workspace(m);
+  Rng rng(12);
+  for (int n = 0; n < 10; ++n) {
+    std::vector<int> links;
+    for (int k = 0; k < 3; ++k) links.push_back(1 + static_cast<int>(rng.index(m.num_links() - 1)));
+    const std::vector<int> joints = joints_placing(m, links);
+    EXPECT_LT(joints.size(), m.joints().size());
+    EXPECT_TRUE(std::is_sorted(joints.begin(), joints.end()));
+    Eigen::VectorXd q(m.num_dof());
+    for (int i = 0; i < q.size(); ++i) q[i] = rng.uniform(m.lower_limits()[i], m.upper_limits()[i]);
+    const Pose X_W = make_pose(rng.normal(), rng.normal(), rng.normal(), rng.normal(), rng.normal(), rng.normal(),
+                               rng.normal());
+    forward_kinematics(m, X_W, q, full);
+    forward_kinematics_of(m, joints, X_W, q, part);
+    for (int l : links) {
+      EXPECT_TRUE(part.X_WL[l].matrix() == full.X_WL[l].matrix()) << m.link(l).name;
+      // Every joint placing the link is listed: its parent chain up to the wrist.
+      for (int c = l; c != 0; c = m.joints()[c - 1].parent_link)
+        EXPECT_TRUE(std::binary_search(joints.begin(), joints.end(), c - 1)) << m.link(c).name;
+    }
   }
 }
 
