@@ -199,4 +199,16 @@ bool HandCollision::table_collision(const HandWorkspace& ws, double table_height
   return any;
 }
 
+bool HandCollision::table_collision(const HandWorkspace& ws, const Pose& X_PW, double table_height) const {
+  const fcl::Halfspaced table(Eigen::Vector3d::UnitZ(), table_height);
+  for (const Impl::Body& body : impl_->bodies) {
+    const Pose& X_WL = ws.X_WL[body.link];
+    if ((X_PW * (X_WL * body.center_L)).z() - body.radius > table_height) continue;
+    const Pose X_PL = X_PW * X_WL;
+    for (const Impl::Part& part : body.parts)
+      if (collide(part.geometry.get(), X_PL * part.X_LS, &table, Pose::Identity())) return true;
+  }
+  return false;
+}
+
 }  // namespace gengrasp

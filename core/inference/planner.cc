@@ -93,7 +93,7 @@ std::vector<std::size_t> by_grasp_view(const std::vector<Chain>& chains) {
 }
 
 struct Worker {
-  HandWorkspace ws, ws_table;
+  HandWorkspace ws;
   PenetrationResult pen;
   Eigen::VectorXd q_prop, q_path;
   // Per link of a grasp-view pair: bound, term and evaluation order (proposal_objective).
@@ -127,7 +127,6 @@ class Optimiser {
     workers_.resize(static_cast<std::size_t>(thread_count(p.threads, 1 << 20)));
     for (auto& w : workers_) {
       w.ws = make_workspace(hand_);
-      w.ws_table = make_workspace(hand_);
       w.pen = penetration_.make_result();
       w.q_prop = Eigen::VectorXd::Zero(hand_.num_dof());
       w.q_path = Eigen::VectorXd::Zero(hand_.num_dof());
@@ -331,20 +330,8 @@ void Optimiser::evaluate_path(Chain& c, Worker& w, bool depth_if_pruned, double 
       w.q_path[i] = std::clamp(c.best_q[i] + (1 - alpha) * dq[i], hand_.lower_limits()[i], hand_.upper_limits()[i]);
     return X;
   };
-  // The table first: it is cheap, and a pruned chain needs no depth unless
-  // too few chains are left unpruned to fill a selection.
-  if (!c.pruned && has_table_) {
-    for (int t = 0; t < S && !c.pruned; ++t) {
-      forward_kinematics(hand_, X_PW_ * at(t), w.q_path, w.ws_table);
-      c.pruned = collision_.table_collision(w.ws_table, p_.experts.table_clearance);
-    }
-  }
   c.depth_known = false;
   c.score = -INFINITY;
-  if (c.pruned && !depth_if_pruned) return;
-  // The grasp itself first, where the hand is closest to the object: once the
-  // deepest penetration so far puts the score below `cut`, the rest cannot
-  // lift it back (score and depth known stay unset).
   const int n_links = static_cast<int>(gv.links.size());
   auto score_at = [&](double d) {
     return normalised_log_likelihood(log_collision_expert(d, p_.experts), c.best_log_c, c.best_objective - c.best_log_c,
@@ -356,11 +343,23 @@ void Optimiser::evaluate_path(Chain& c, Worker& w, bool depth_if_pruned, double 
     const double room = score_at(0.0) - cut;  // > 0, or the bound would have cut the chain
     give_up = room > 0 ? p_.experts.collision_scale * std::log1p(room / p_.experts.collision_weight) : 0.0;
   }
+  // One pass, one forward kinematics per configuration for the table and the
+  // depth, the grasp itself first (the hand is closest to the object there).
+  // A pruned chain needs no depth unless too few chains are left unpruned to
+  // fill a selection. Once the deepest penetration so far puts the score
+  // below `cut`, the rest cannot lift it back: the check stops (score and
+  // depth known stay unset, and the rest of the path is not checked against
+  // the table either: a finite cut means `keep` chains already score above
+  // it, so select() drops this one whether it is pruned or not).
   double depth = 0.0;
   for (int k = 0; k < S; ++k) {
     forward_kinematics(hand_, at(k == 0 ? S - 1 : k - 1), w.q_path, w.ws);
+    if (!c.pruned && has_table_ && collision_.table_collision(w.ws, X_PW_, p_.experts.table_clearance)) {
+      c.pruned = true;
+      if (!depth_if_pruned) return;
+    }
     bool complete = true;
-    depth = penetration_.deepest(w.ws, depth, give_up, &complete);
+    depth = penetration_.deepest(w.ws, depth, c.pruned ? INFINITY : give_up, &complete);
     if (!c.pruned && score_at(depth) < cut) return;
     // Stopped at give_up but (by rounding) not below the cut: search this configuration in full.
     if (!complete) depth = penetration_.deepest(w.ws, depth, INFINITY, &complete);
