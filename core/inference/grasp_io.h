@@ -14,9 +14,12 @@
 //     "grasp_view": {"index": i, "grasp": g, "demonstration": NAME, "view": m},
 //     "seed_link": NAME
 //   }, ...],
-//   "timing_s": {"preparation", "query_densities", "generation", "optimisation", "total"},
+//   "timing_s": {"preparation", "query_densities", "generation", "optimisation", "selection", "total"}
+//               (selection: the part of optimisation spent ranking),
 //   "cpu_s": {"query_densities", "generation", "optimisation"}   (process CPU seconds, all threads),
-//   "stats": {...}, "params": {...}, "seed": N,
+//   "stats": {"view_points", "object_points", "features", "query_densities", "empty_query_densities",
+//             "generated", "table_pruned", "proposals", "early_rejections", "link_terms"},
+//   "params": {...}, "seed": N,
 //   "model": {"path", "hash", "variant"}, "hand": {"urdf", "hash"}, "cloud": {"path", "hash", "camera": {...}}
 // }
 #pragma once
