@@ -108,6 +108,12 @@ void KernelDensity::finalize(const KernelBandwidth& bw, const DensityCutoffs& cu
   cumulative_.resize(weights_.size());
   double acc = 0;
   for (std::size_t i = 0; i < weights_.size(); ++i) cumulative_[i] = (acc += weights_[i]);
+  guide_.assign(weights_.size() + 1, 0);
+  for (std::size_t b = 0, i = 0; b < guide_.size(); ++b) {
+    const double lo = acc * static_cast<double>(b) / static_cast<double>(guide_.size());
+    while (i < cumulative_.size() && cumulative_[i] <= lo) ++i;
+    guide_[b] = static_cast<std::uint32_t>(i);
+  }
 
   log_norm_p_ = -1.5 * std::log(2 * kPi * bw.sigma_p * bw.sigma_p);
   log_norm_q_peak_ = vmf_log_normaliser(bw.kappa) + bw.kappa;
@@ -238,9 +244,15 @@ double KernelDensity::log_pdf_exact(const Eigen::Vector3d& p, const Eigen::Quate
 
 std::size_t KernelDensity::sample_kernel(Rng& rng) const {
   require_finalized();
-  const double u = rng.uniform() * cumulative_.back();
-  const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), u);
-  return std::min<std::size_t>(it - cumulative_.begin(), cumulative_.size() - 1);
+  const std::size_t n = cumulative_.size();
+  const double total = cumulative_.back();
+  const double u = rng.uniform() * total;
+  const std::size_t m = guide_.size();
+  std::size_t i = guide_[std::min(m - 1, static_cast<std::size_t>(u / total * static_cast<double>(m)))];
+  // The guide is only a start: settle on the first prefix sum above u exactly.
+  while (i > 0 && cumulative_[i - 1] > u) --i;
+  while (i < n && cumulative_[i] <= u) ++i;
+  return std::min(i, n - 1);
 }
 
 void KernelDensity::sample_from_kernel(std::size_t j, Rng& rng, Eigen::Vector3d* p,

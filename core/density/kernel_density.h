@@ -105,7 +105,8 @@ class KernelDensity {
   // Eq. 2 without index or cut-offs, summing every kernel: the reference for tests.
   double log_pdf_exact(const Eigen::Vector3d& p, const Eigen::Quaterniond& q, const float* r) const;
 
-  // A kernel index drawn with probability w_j.
+  // A kernel index drawn with probability w_j: the first whose prefix sum of
+  // weights exceeds one uniform draw (a guide table starts the search next to it).
   std::size_t sample_kernel(Rng& rng) const;
   // A sample of kernel j: p ~ N_3(p_j, sigma_p), q ~ Theta(q_j, kappa),
   // r ~ N_Nr(r_j, sigma_r) (r may be null to skip it).
@@ -140,6 +141,8 @@ class KernelDensity {
   std::vector<float> descriptors_;  // size() * nr_
   std::vector<double> weights_;
   std::vector<double> cumulative_;  // prefix sums of weights_, for sampling
+  // guide_[b]: the first kernel whose prefix sum exceeds b / guide_.size() of the total.
+  std::vector<std::uint32_t> guide_;
   std::vector<std::size_t> source_;
   std::size_t added_ = 0;  // kernels ever added: the next insertion index
   SpatialGrid grid_;

@@ -26,47 +26,14 @@ double transformed_divergence(const SurfacePatch& patch, const std::vector<int>&
 
 namespace {
 
-// Draws kernel indices of a finalised density exactly as
-// KernelDensity::sample_kernel does (one uniform, the same index: the first
-// whose prefix sum of weights exceeds it), through a guide table that starts
-// the search next to the answer instead of a binary search over all kernels.
-class KernelSampler {
- public:
-  explicit KernelSampler(const KernelDensity& d) : cum_(d.size()), guide_(d.size() + 1) {
-    double acc = 0;  // the prefix sums as finalize() computes them
-    for (std::size_t i = 0; i < cum_.size(); ++i) cum_[i] = (acc += d.weight(i));
-    total_ = cum_.empty() ? 0.0 : cum_.back();
-    const std::size_t m = guide_.size();
-    std::size_t i = 0;
-    for (std::size_t b = 0; b < m; ++b) {
-      const double lo = total_ * static_cast<double>(b) / static_cast<double>(m);
-      while (i < cum_.size() && cum_[i] <= lo) ++i;
-      guide_[b] = i;
-    }
-  }
-  std::size_t sample(Rng& rng) const {
-    const double u = rng.uniform() * total_;
-    const std::size_t m = guide_.size();
-    std::size_t i = guide_[std::min(m - 1, static_cast<std::size_t>(u / total_ * static_cast<double>(m)))];
-    while (i > 0 && cum_[i - 1] > u) --i;  // the guide is only a start: settle on upper_bound(u) exactly
-    while (i < cum_.size() && cum_[i] <= u) ++i;
-    return std::min(i, cum_.size() - 1);
-  }
-
- private:
-  std::vector<double> cum_;
-  std::vector<std::size_t> guide_;
-  double total_ = 0;
-};
-
 // Draws kernel k of M with probability w_k N(r | r_k, sigma_r) (Eq. 7) by
 // rejection: propose by weight, accept with the descriptor factor.
-bool draw_conditional_kernel(const KernelDensity& M, const KernelSampler& by_weight, const float* r, int tries,
+bool draw_conditional_kernel(const KernelDensity& M, const float* r, int tries,
                              Rng& rng, std::size_t* k) {
   const int nr = M.descriptor_dim();
   const double inv2s2 = 0.5 / (M.bandwidth().sigma_r * M.bandwidth().sigma_r);
   for (int t = 0; t < tries; ++t) {
-    const std::size_t j = by_weight.sample(rng);
+    const std::size_t j = M.sample_kernel(rng);
     const float* rj = M.descriptor(j);
     double d2 = 0.0;
     for (int i = 0; i < nr; ++i) d2 += double(r[i] - rj[i]) * double(r[i] - rj[i]);
@@ -103,8 +70,8 @@ std::vector<std::size_t> spatial_order(const std::vector<Pose>& poses) {
   return order;
 }
 
-// Alg. 2 (Eqs. 27-33) for prototype l; `test_sampler` draws O's kernels.
-QueryDensity build_one(const GraspModel& model, int l, const ObjectViewModel& test, const KernelSampler& test_sampler,
+// Alg. 2 (Eqs. 27-33) for prototype l.
+QueryDensity build_one(const GraspModel& model, int l, const ObjectViewModel& test,
                        const SurfaceLookup& lookup, const PlanParams& params) {
   QueryDensity qd;
   qd.prototype = l;
@@ -119,7 +86,6 @@ QueryDensity build_one(const GraspModel& model, int l, const ObjectViewModel& te
   for (int i = 0; i < m; ++i) subset.push_back(static_cast<int>(rng.index(static_cast<std::uint64_t>(n_patch))));
 
   const int nr = O.descriptor_dim();
-  const KernelSampler proto_sampler(M);
   std::vector<float> r(static_cast<size_t>(std::max(nr, 1)));
   std::vector<Pose> drawn;
   drawn.reserve(static_cast<size_t>(params.query.kernels));
@@ -128,11 +94,11 @@ QueryDensity build_one(const GraspModel& model, int l, const ObjectViewModel& te
     // Alg. 2 line 2: (v, r) ~ O.
     Eigen::Vector3d p_v;
     Eigen::Quaterniond q_v;
-    O.sample_from_kernel(test_sampler.sample(rng), rng, &p_v, &q_v, r.data());
+    O.sample_from_kernel(O.sample_kernel(rng), rng, &p_v, &q_v, r.data());
     // Line 3: u ~ M_l(u | r).
     std::size_t k;
     if (nr != M.descriptor_dim() ||
-        !draw_conditional_kernel(M, proto_sampler, r.data(), params.query.rejection_tries, rng, &k)) {
+        !draw_conditional_kernel(M, r.data(), params.query.rejection_tries, rng, &k)) {
       ++qd.rejected;
       continue;
     }
@@ -178,11 +144,10 @@ std::vector<QueryDensity> build_query_densities(const GraspModel& model, const O
   std::vector<QueryDensity> out(static_cast<size_t>(n));
   int threads = params.threads > 0 ? params.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = std::max(1, std::min(threads, n));
-  const KernelSampler test_sampler(test.density);
   std::atomic<int> next{0};
   auto work = [&] {
     for (int l = next++; l < n; l = next++)
-      out[static_cast<size_t>(l)] = build_one(model, l, test, test_sampler, lookup, params);
+      out[static_cast<size_t>(l)] = build_one(model, l, test, lookup, params);
   };
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(work);

@@ -2,6 +2,7 @@
 // normalisation, invariance, sampling, marginals and conditionals.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -162,6 +163,28 @@ TEST(KernelDensity, SamplesFollowTheKernels) {
   d.sample(s2, &p2, &q2, nullptr);
   EXPECT_EQ(p1, p2);
   EXPECT_EQ(q1.coeffs(), q2.coeffs());
+}
+
+// The guide table only starts the search: every draw is the kernel a binary
+// search over the prefix sums of the weights picks for the same uniform.
+TEST(KernelDensity, KernelDrawsAreTheFirstPrefixSumAboveTheUniform) {
+  Rng build(21);
+  for (const int n : {1, 2, 7, 500}) {
+    KernelDensity d(0);
+    for (int i = 0; i < n; ++i)
+      d.add(Eigen::Vector3d(build.normal(), build.normal(), build.normal()), Eigen::Quaterniond::Identity(), nullptr,
+            i % 5 == 0 ? 1e-6 : std::exp(4.0 * build.normal()));  // very uneven weights
+    d.finalize(KernelBandwidth{});
+    std::vector<double> cum(d.size());
+    double acc = 0;
+    for (std::size_t i = 0; i < d.size(); ++i) cum[i] = (acc += d.weight(i));
+    Rng a(5), b(5);
+    for (int k = 0; k < 20000; ++k) {
+      const double u = b.uniform() * cum.back();
+      const std::size_t want = std::min<std::size_t>(std::upper_bound(cum.begin(), cum.end(), u) - cum.begin(), d.size() - 1);
+      ASSERT_EQ(d.sample_kernel(a), want) << n << " " << k;
+    }
+  }
 }
 
 TEST(KernelDensity, DescriptorMarginalAndConditional) {
