@@ -180,14 +180,20 @@ bool HandCollision::mesh_collision(const HandWorkspace& ws, const CollisionMesh&
 
 bool HandCollision::table_collision(const HandWorkspace& ws, double table_height,
                                     std::vector<int>* links) const {
+  return table_collision(ws, Pose::Identity(), table_height, links);
+}
+
+bool HandCollision::table_collision(const HandWorkspace& ws, const Pose& X_PW, double table_height,
+                                    std::vector<int>* links) const {
   bool any = false;
   const fcl::Halfspaced table(Eigen::Vector3d::UnitZ(), table_height);
   for (const Impl::Body& body : impl_->bodies) {
     const Pose& X_WL = ws.X_WL[body.link];
-    if ((X_WL * body.center_L).z() - body.radius > table_height) continue;
+    if ((X_PW * (X_WL * body.center_L)).z() - body.radius > table_height) continue;
+    const Pose X_PL = X_PW * X_WL;
     bool hit = false;
     for (const Impl::Part& part : body.parts)
-      if (collide(part.geometry.get(), X_WL * part.X_LS, &table, Pose::Identity())) {
+      if (collide(part.geometry.get(), X_PL * part.X_LS, &table, Pose::Identity())) {
         hit = true;
         break;
       }
@@ -197,18 +203,6 @@ bool HandCollision::table_collision(const HandWorkspace& ws, double table_height
     links->push_back(body.link);
   }
   return any;
-}
-
-bool HandCollision::table_collision(const HandWorkspace& ws, const Pose& X_PW, double table_height) const {
-  const fcl::Halfspaced table(Eigen::Vector3d::UnitZ(), table_height);
-  for (const Impl::Body& body : impl_->bodies) {
-    const Pose& X_WL = ws.X_WL[body.link];
-    if ((X_PW * (X_WL * body.center_L)).z() - body.radius > table_height) continue;
-    const Pose X_PL = X_PW * X_WL;
-    for (const Impl::Part& part : body.parts)
-      if (collide(part.geometry.get(), X_PL * part.X_LS, &table, Pose::Identity())) return true;
-  }
-  return false;
 }
 
 }  // namespace gengrasp

@@ -71,7 +71,8 @@ class HandCollision {
                        std::vector<int>* links = nullptr) const;
   // The same for a table given in frame P: the half-space z <= table_height of P, X_PW
   // taking world coordinates to P (the link poses in ws stay in the world).
-  bool table_collision(const HandWorkspace& ws, const Pose& X_PW, double table_height) const;
+  bool table_collision(const HandWorkspace& ws, const Pose& X_PW, double table_height,
+                       std::vector<int>* links = nullptr) const;
 
  private:
   struct Impl;

@@ -66,6 +66,19 @@ PenetrationResult PenetrationQuery::make_result() const {
   return r;
 }
 
+bool PenetrationQuery::cell_range(const Pose& X_WL, const Eigen::Vector3d& center_L, const Eigen::Vector3d& half_L,
+                                  Eigen::Vector3i* lo, Eigen::Vector3i* hi) const {
+  // The box in the world: centre and half extents |R| h.
+  const Eigen::Vector3d c_W = X_WL * center_L;
+  const Eigen::Vector3d h_W = X_WL.linear().cwiseAbs() * half_L;
+  // Clamped in floating point first, so a hand far from the cloud cannot overflow.
+  const Eigen::Vector3i last = dims_ - Eigen::Vector3i::Ones();
+  const Eigen::Array3d top = last.cast<double>().array() + 1.0;
+  *lo = ((c_W - h_W - origin_) / cell_).array().floor().max(-1.0).min(top).cast<int>().matrix().cwiseMax(0);
+  *hi = ((c_W + h_W - origin_) / cell_).array().floor().max(-1.0).min(top).cast<int>().matrix().cwiseMin(last);
+  return !(lo->array() > hi->array()).any();
+}
+
 void PenetrationQuery::evaluate(const HandWorkspace& ws, PenetrationResult& out) const {
   if (out.link_depth.size() != links_.size()) out = make_result();
   out.max_depth = 0.0;
@@ -74,26 +87,14 @@ void PenetrationQuery::evaluate(const HandWorkspace& ws, PenetrationResult& out)
   std::fill(out.link_depth.begin(), out.link_depth.end(), 0.0);
   std::fill(out.link_points.begin(), out.link_points.end(), 0);
   if (points_.empty()) return;
-  const Eigen::Vector3i last = dims_ - Eigen::Vector3i::Ones();
   for (size_t li = 0; li < links_.size(); ++li) {
     const LinkEntry& e = links_[li];
     if (e.surface.empty()) continue;
     assert(e.link < static_cast<int>(ws.X_WL.size()));
     const Pose& X_WL = ws.X_WL[e.link];
-    const Eigen::Matrix3d& R_WL = X_WL.linear();
-    // The link's box in the world: centre and half extents |R| h.
-    const Eigen::Vector3d c_W = X_WL * e.center_L;
-    const Eigen::Vector3d h_W = R_WL.cwiseAbs() * e.half_L;
-    // Clamped in floating point first, so a hand far from the cloud cannot overflow.
-    const Eigen::Array3d top = last.cast<double>().array() + 1.0;
-    const Eigen::Vector3i lo = ((c_W - h_W - origin_) / cell_)
-                                   .array().floor().max(-1.0).min(top).cast<int>().matrix()
-                                   .cwiseMax(0);
-    const Eigen::Vector3i hi = ((c_W + h_W - origin_) / cell_)
-                                   .array().floor().max(-1.0).min(top).cast<int>().matrix()
-                                   .cwiseMin(last);
-    if ((lo.array() > hi.array()).any()) continue;
-    const Eigen::Matrix3d R_LW = R_WL.transpose();
+    Eigen::Vector3i lo, hi;
+    if (!cell_range(X_WL, e.center_L, e.half_L, &lo, &hi)) continue;
+    const Eigen::Matrix3d R_LW = X_WL.linear().transpose();
     const Eigen::Vector3d p_LW = -(R_LW * X_WL.translation());
     double depth = 0.0;
     int inside = 0;
@@ -126,8 +127,6 @@ double PenetrationQuery::deepest(const HandWorkspace& ws, double above, double g
   double depth = std::max(0.0, above);
   *complete = true;
   if (points_.empty()) return above;
-  const Eigen::Vector3i last = dims_ - Eigen::Vector3i::Ones();
-  const Eigen::Array3d top = last.cast<double>().array() + 1.0;
   // Bounds shrunk by d, with a nanometre to spare for rounding.
   auto shrunk = [](const LinkEntry& e, double d) { return (e.half_L - Eigen::Vector3d::Constant(d - 1e-9)).eval(); };
   // Raises `depth` by the points inside one link; true when it reached give_up.
@@ -135,15 +134,9 @@ double PenetrationQuery::deepest(const HandWorkspace& ws, double above, double g
     Eigen::Vector3d half = shrunk(e, depth);
     if (half.minCoeff() <= 0.0) return false;  // too thin to hold a point deeper than `depth`
     const Pose& X_WL = ws.X_WL[static_cast<std::size_t>(e.link)];
-    const Eigen::Matrix3d& R_WL = X_WL.linear();
-    const Eigen::Vector3d c_W = X_WL * e.center_L;
-    const Eigen::Vector3d h_W = R_WL.cwiseAbs() * half;
-    const Eigen::Vector3i lo =
-        ((c_W - h_W - origin_) / cell_).array().floor().max(-1.0).min(top).cast<int>().matrix().cwiseMax(0);
-    const Eigen::Vector3i hi =
-        ((c_W + h_W - origin_) / cell_).array().floor().max(-1.0).min(top).cast<int>().matrix().cwiseMin(last);
-    if ((lo.array() > hi.array()).any()) return false;
-    const Eigen::Matrix3d R_LW = R_WL.transpose();
+    Eigen::Vector3i lo, hi;
+    if (!cell_range(X_WL, e.center_L, half, &lo, &hi)) return false;
+    const Eigen::Matrix3d R_LW = X_WL.linear().transpose();
     const Eigen::Vector3d p_LW = -(R_LW * X_WL.translation());
     for (int z = lo.z(); z <= hi.z(); ++z)
       for (int y = lo.y(); y <= hi.y(); ++y) {

@@ -63,6 +63,11 @@ class PenetrationQuery {
     LinkSurface surface;
     Eigen::Vector3d center_L, half_L;  // link-frame bounds
   };
+  // The grid cells [lo, hi] covering the world box of a link-frame box (centre
+  // center_L, half extents half_L) at X_WL; false when it misses the grid.
+  bool cell_range(const Pose& X_WL, const Eigen::Vector3d& center_L, const Eigen::Vector3d& half_L,
+                  Eigen::Vector3i* lo, Eigen::Vector3i* hi) const;
+
   std::vector<LinkEntry> links_;
   std::vector<Eigen::Vector3d> points_;  // sorted by cell
   std::vector<int> cell_start_;          // points of cell c: [cell_start_[c], cell_start_[c+1])

@@ -82,19 +82,25 @@ struct Chain {
   Rng rng;
 };
 
+// Indices 0 .. n-1 ordered by key (ties by index).
+std::vector<std::size_t> order_by(const std::vector<int>& key) {
+  std::vector<std::size_t> order(key.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
+  return order;
+}
+
 // Chain indices ordered by grasp-view pair (then index): chains of one pair
 // read the same query densities, so running them together keeps those in
 // cache. Only the order of independent work changes, never a result.
 std::vector<std::size_t> by_grasp_view(const std::vector<Chain>& chains) {
-  std::vector<std::size_t> order(chains.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return chains[a].gv < chains[b].gv; });
-  return order;
+  std::vector<int> gv(chains.size());
+  for (std::size_t i = 0; i < chains.size(); ++i) gv[i] = chains[i].gv;
+  return order_by(gv);
 }
 
 struct Worker {
   HandWorkspace ws;
-  PenetrationResult pen;
   Eigen::VectorXd q_prop, q_path;
   // Per link of a grasp-view pair: bound, term and evaluation order (proposal_objective).
   std::vector<double> bound, term, key;
@@ -127,7 +133,6 @@ class Optimiser {
     workers_.resize(static_cast<std::size_t>(thread_count(p.threads, 1 << 20)));
     for (auto& w : workers_) {
       w.ws = make_workspace(hand_);
-      w.pen = penetration_.make_result();
       w.q_prop = Eigen::VectorXd::Zero(hand_.num_dof());
       w.q_path = Eigen::VectorXd::Zero(hand_.num_dof());
       w.bound.assign(static_cast<std::size_t>(n_max_), 0.0);
@@ -202,9 +207,10 @@ double Optimiser::link_term(const GraspView& gv, std::size_t k, const Worker& w)
 // The objective of an annealing proposal, or the proof that the Metropolis
 // rule will reject it. The uniform draw u the rule would make is drawn ahead
 // (on a copy of the chain's generator): the proposal is accepted only if
-// L > objective + T log u. The link terms are evaluated lowest bound first
-// (QueryDensityIndex::log_pdf_bound at each link's position; most proposals
-// drop by several nats, and the low-bound links reveal it soonest); once the
+// L > objective + T log u. Each link term has an upper bound
+// (QueryDensityIndex::log_pdf_bound at the link's new position); the terms
+// are evaluated most likely to fall furthest below their bounds first (most
+// proposals drop by several nats, and those links reveal it soonest); once the
 // terms so far plus the bounds of the rest fall below that threshold, no
 // value of the rest can change the decision, the rule's draw is consumed as
 // it would have been, and false is returned. Otherwise *L is the objective,
@@ -223,12 +229,12 @@ bool Optimiser::proposal_objective(Chain& c, const Pose& X, const Eigen::VectorX
     const QueryDensity& qd = qds_[static_cast<std::size_t>(gv.prototypes[k])];
     const Eigen::Vector3d& p = w.ws.X_WL[static_cast<std::size_t>(gv.links[k])].translation();
     w.bound[k] = qd.empty() ? floor : std::max(floor, qd.index.log_pdf_bound(p));
+    // Most likely to fall furthest below its bound first: the bound at the
+    // new pose less the term at the current one.
+    w.key[k] = w.bound[k] - c.terms[k];
     w.order[k] = static_cast<int>(k);
     rest += w.bound[k];
   }
-  // Most likely to fall furthest below its bound first: the bound at the new
-  // pose less the term at the current one.
-  for (std::size_t k = 0; k < n; ++k) w.key[k] = w.bound[k] - c.terms[k];
   std::sort(w.order.begin(), w.order.begin() + static_cast<long>(n),
             [&](int i, int j) { return w.key[i] > w.key[j] || (w.key[i] == w.key[j] && i < j); });
   Rng peek = c.rng;
@@ -468,14 +474,10 @@ std::vector<RankedGrasp> Optimiser::run(PlanTiming* timing, PlanStats* stats) {
   const double c0 = process_cpu_seconds();
   std::vector<Chain> chains(static_cast<std::size_t>(std::max(1, p_.initial_grasps)));
   // Generated in the order of their first grasp-view pair draw (see by_grasp_view).
-  std::vector<std::size_t> order(chains.size());
-  {
-    std::vector<std::uint32_t> first_gv(chains.size());
-    for (std::size_t j = 0; j < chains.size(); ++j)
-      first_gv[j] = static_cast<std::uint32_t>(generation_stream(j).index(model_.grasp_views.size()));
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return first_gv[a] < first_gv[b]; });
-  }
+  std::vector<int> first_gv(chains.size());
+  for (std::size_t j = 0; j < chains.size(); ++j)
+    first_gv[j] = static_cast<int>(generation_stream(j).index(model_.grasp_views.size()));
+  const std::vector<std::size_t> order = order_by(first_gv);
   parallel_for(chains.size(), workers_, [&](std::size_t i, Worker& w) { generate(order[i], chains[order[i]], w); });
   if (timing) timing->generation = seconds_since(t0), timing->cpu_generation = process_cpu_seconds() - c0;
   if (stats) stats->generated = chains.size();
