@@ -1,4 +1,4 @@
-file(GLOB GENGRASP_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+file(GLOB_RECURSE GENGRASP_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(gengrasp ${GENGRASP_APP_SOURCES})
 target_link_libraries(gengrasp PRIVATE gengrasp::core gengrasp::render gengrasp::viewer gengrasp::hardware CLI11::CLI11)
 target_compile_definitions(gengrasp PRIVATE GENGRASP_SOURCE_DIR="${GENGRASP_SOURCE_ROOT}")

@@ -81,7 +81,8 @@ void register_approve_command(CLI::App& app) {
   c->add_option("--audit-log", a->audit_log, "audit log (JSON lines; default: audit.jsonl beside the approval)");
   c->add_option("--timing", a->timing,
                 "KEY=VALUE: how the motion is timed (pregrasp_time, reach_speed, min_reach_time, close_time, "
-                "close_hold, sample_period, joint_speed_fraction, default_velocity_limit); repeatable");
+                "close_hold, sample_period, joint_speed_fraction, default_velocity_limit, reach_style=open|blended, "
+                "shape_time); repeatable");
   c->add_flag("--json", a->json, "print the record as JSON");
   c->callback([a] { run_approve(*a); });
 }

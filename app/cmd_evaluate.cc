@@ -45,18 +45,6 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-// The trial's grasp from a ranked candidate: pre-grasp and grasp waypoints, then the squeeze.
-sim::Grasp grasp_of(const RankedGrasp& g, const std::string& where) {
-  sim::Grasp s;
-  s.where = where;
-  for (const TrajectoryPoint& t : g.trajectory)
-    if (t.label != "squeeze") s.wrist_path.push_back(t.X_WH);
-  s.pregrasp = g.trajectory.front().q;
-  s.grasp = g.q;
-  s.squeeze = g.trajectory.back().q;
-  return s;
-}
-
 // Autonomous training (Sec. 7, Exp. 3): the lifting grasp and its single view as a demonstration.
 std::string save_self_demonstration(const std::string& dir, const std::string& scene_path, const std::string& object,
                                     const hardware::Capture& cap, const RankedGrasp& g, const HandModel& hand) {
@@ -89,10 +77,13 @@ nlohmann::json evaluate_scene(const std::string& scene_path, const GraspModel& m
   row["lift_success"] = false;
   row["robust_success"] = false;
   row["first_lift_rank"] = nullptr;
+  sim::TrialParams tp;  // the motion the planner checked
+  tp.reach_style = params.experts.open_reach ? sim::ReachStyle::kOpenReach : sim::ReachStyle::kBlendedReach;
   for (int k = 0; k < std::min<int>(a.tries, static_cast<int>(plan.candidates.size())); ++k) {
     const RankedGrasp& g = plan.candidates[static_cast<size_t>(k)];
-    const sim::TrialOutcome out =
-        sim::run_trial(scene, object, settled, hand, grasp_of(g, scene_path + " rank " + std::to_string(k + 1)), scene.seed);
+    const sim::TrialOutcome out = sim::run_trial(
+        scene, object, settled, hand, sim::grasp_from_ranked(g, scene_path + " rank " + std::to_string(k + 1)),
+        scene.seed, tp);
     nlohmann::json t = sim::outcome_json(out);
     t["rank"] = k + 1;
     t["log_likelihood"] = g.log_likelihood;

@@ -78,6 +78,7 @@ struct TrialArgs {
   bool no_pushes = false;
   bool json = false;
   std::string record;  // TRIAL.json to write (the trial at its named moments)
+  std::string reach = "open";  // sim::ReachStyle by name
 };
 
 // `path` as seen from the folder of `from_file` (absolute when that fails).
@@ -116,6 +117,7 @@ void run_trial_command(const TrialArgs& a) {
   sim::check_placement(scene, object);
   const sim::SettledObject settled = sim::settle_object(scene, object);
   sim::TrialParams params;
+  params.reach_style = sim::parse_reach_style(a.reach, "--reach");
   params.pushes = !a.no_pushes;
   params.record_snapshots = !a.record.empty();
   const std::uint64_t seed = a.seed_given ? a.seed : scene.seed;
@@ -173,7 +175,7 @@ void register_sim_commands(CLI::App& app) {
 
   auto trial = std::make_shared<TrialArgs>();
   CLI::App* t = sim->add_subcommand(
-      "trial", "try a grasp in MuJoCo: reach, close, lift 20 cm, hold, six 10 mN pushes "
+      "trial", "try a grasp in MuJoCo: reach, close, lift 20 cm, hold, six pushes of 10 x m N "
                "(simulation.md); prints lift and robust success");
   t->add_option("SCENE", trial->scene, "scene file (JSON)")->required();
   t->add_option("GRASPS", trial->grasps, "grasp file: one grasp or {\"grasps\": [...]} (hardware/sim/grasp.h)")
@@ -182,6 +184,10 @@ void register_sim_commands(CLI::App& app) {
   t->add_option("--hand", trial->hand, "hand URDF (default: the bundled five_finger hand)");
   t->add_option("--seed", trial->seed, "trial seed (default: the scene's)")
       ->each([trial](const std::string&) { trial->seed_given = true; });
+  t->add_option("--reach", trial->reach,
+                 "open: the fingers keep the pre-shape on the reach and shape at the grasp pose (as planned "
+                 "with experts.open_reach); blended: they close while the wrist moves")
+      ->capture_default_str();
   t->add_flag("--no-pushes", trial->no_pushes, "skip the six pushes (lift success only)");
   t->add_flag("--json", trial->json, "print the outcome as JSON");
   t->add_option("--record", trial->record,

@@ -16,6 +16,7 @@ void register_learning_commands(CLI::App& app);
 void register_plan_command(CLI::App& app);
 void register_teach_command(CLI::App& app);
 void register_evaluate_command(CLI::App& app);
+void register_experiment_command(CLI::App& app);
 void register_approve_command(CLI::App& app);
 void register_execute_command(CLI::App& app);
 

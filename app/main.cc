@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   gengrasp::app::register_plan_command(app);
   gengrasp::app::register_teach_command(app);
   gengrasp::app::register_evaluate_command(app);
+  gengrasp::app::register_experiment_command(app);
   gengrasp::app::register_approve_command(app);
   gengrasp::app::register_execute_command(app);
   try {

@@ -59,7 +59,13 @@ struct ExpertParams {
   // the reach-to-grasp path.
   double collision_weight = 5.0;
   double collision_scale = 0.004;  // m
-  int path_samples = 5;            // configurations checked along the path
+  int path_samples = 5;            // wrist poses checked along the reach, pre-grasp to grasp
+  // The motion checked is the motion the hand runs (hardware/sim/motion.h):
+  // open reach (the fingers keep the pre-shape along the wrist path, then shape
+  // to the grasp at the grasp pose) or, false, the fingers moving with the wrist.
+  bool open_reach = true;
+  int shape_samples = 3;           // finger configurations checked while shaping (open reach)
+  bool check_squeeze = true;       // the squeeze configuration is checked against the table
   // The collision expert also sees the visible points mirrored to the object's
   // unseen side (unseen_side.h), so a reach through its back costs too. Off:
   // on the 11 evaluation objects it did not raise the success rate (README).

@@ -18,6 +18,8 @@ nlohmann::json SimDriver::run(const GateTicket& ticket) {
   p.pregrasp_time = t.pregrasp_time;
   p.reach_speed = t.reach_speed;
   p.min_reach_time = t.min_reach_time;
+  p.reach_style = t.reach_style;
+  p.shape_time = t.shape_time;
   p.close_time = t.close_time;
   p.close_hold = t.close_hold;
   p.joint_speed_fraction = t.joint_speed_fraction;

@@ -15,7 +15,7 @@ void sample_segment(const TrajectorySegment& seg, const WristPathInterpolator& p
   const double T = seg.t1 - seg.t0;
   if (T <= 0) return;
   const int n = std::max(1, static_cast<int>(std::ceil(T / period - 1e-9)));
-  const bool moves = seg.phase == "reach" || seg.phase == "close";
+  const bool moves = seg.phase == "reach" || seg.phase == "shape" || seg.phase == "close";
   for (int i = 1; i <= n; ++i) {
     const double f = static_cast<double>(i) / n;
     const double s = moves ? smoothstep(f) : 1.0;
@@ -35,7 +35,8 @@ void sample_segment(const TrajectorySegment& seg, const WristPathInterpolator& p
 nlohmann::json timing_to_json(const TrajectoryTiming& t) {
   return {{"pregrasp_time", t.pregrasp_time}, {"reach_speed", t.reach_speed}, {"min_reach_time", t.min_reach_time},
           {"close_time", t.close_time},       {"close_hold", t.close_hold},   {"sample_period", t.sample_period},
-          {"joint_speed_fraction", t.joint_speed_fraction}, {"default_velocity_limit", t.default_velocity_limit}};
+          {"joint_speed_fraction", t.joint_speed_fraction}, {"default_velocity_limit", t.default_velocity_limit},
+          {"reach_style", sim::reach_style_name(t.reach_style)}, {"shape_time", t.shape_time}};
 }
 
 TrajectoryTiming timing_from_json(const nlohmann::json& j, const std::string& where) {
@@ -56,6 +57,13 @@ TrajectoryTiming timing_from_json(const nlohmann::json& j, const std::string& wh
   // Records approved before these keys existed keep the defaults.
   if (j.contains("joint_speed_fraction")) get("joint_speed_fraction", t.joint_speed_fraction, false);
   if (j.contains("default_velocity_limit")) get("default_velocity_limit", t.default_velocity_limit, false);
+  // Records approved before the open reach existed were approved for the blended one.
+  t.reach_style = sim::ReachStyle::kBlendedReach;
+  if (j.contains("reach_style")) {
+    if (!j["reach_style"].is_string()) throw InputError(where, "timing.reach_style must be \"open\" or \"blended\"");
+    t.reach_style = sim::parse_reach_style(j["reach_style"].get<std::string>(), where);
+    get("shape_time", t.shape_time, false);
+  }
   return t;
 }
 
@@ -67,16 +75,22 @@ TimedTrajectory time_parametrise(const HandModel& hand, const sim::Grasp& grasp,
   const WristPathInterpolator path(grasp.wrist_path);
   TimedTrajectory out;
   out.wrist_path_length = path.length();
-  const sim::ReachAndClose T =
-      sim::reach_and_close_times(hand, grasp, path.length(), timing.reach_speed, timing.min_reach_time, timing.close_time,
-                                 timing.joint_speed_fraction, timing.default_velocity_limit);
+  const sim::ReachAndClose T = sim::reach_and_close_times(
+      hand, grasp, path.length(),
+      {timing.reach_style, timing.reach_speed, timing.min_reach_time, timing.shape_time, timing.close_time,
+       timing.joint_speed_fraction, timing.default_velocity_limit});
   double t = 0.0;
   auto add = [&](const char* phase, double T, const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, bool wrist) {
     out.segments.push_back({phase, t, t + T, q0, q1, wrist});
     t += T;
   };
   add("pregrasp", timing.pregrasp_time, grasp.pregrasp, grasp.pregrasp, false);
-  add("reach", T.reach, grasp.pregrasp, grasp.grasp, true);
+  if (timing.reach_style == sim::ReachStyle::kOpenReach) {
+    add("reach", T.reach, grasp.pregrasp, grasp.pregrasp, true);
+    add("shape", T.shape, grasp.pregrasp, grasp.grasp, false);
+  } else {
+    add("reach", T.reach, grasp.pregrasp, grasp.grasp, true);
+  }
   add("close", T.close, grasp.grasp, grasp.squeeze, false);
   add("grip", timing.close_hold, grasp.squeeze, grasp.squeeze, false);
   out.duration = t;

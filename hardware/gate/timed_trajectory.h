@@ -34,6 +34,10 @@ struct TrajectoryTiming {
   double pregrasp_time = 0.2;   // s at rest at the pre-grasp before moving
   double reach_speed = 0.15;    // m/s on average along the wrist path (0.1 m per rad of turning)
   double min_reach_time = 0.5;  // s, the shortest reach
+  // Open reach: the fingers keep the pre-grasp shape along the wrist path and
+  // shape to the grasp at the grasp pose, in shape_time at least (motion.h).
+  sim::ReachStyle reach_style = sim::ReachStyle::kOpenReach;
+  double shape_time = 0.4;      // s
   double close_time = 0.6;      // s from the grasp to the squeeze configuration
   double close_hold = 0.3;      // s holding the squeeze
   double joint_speed_fraction = 0.9;    // of each joint's velocity limit, at most (reach and close stretch)
@@ -49,7 +53,7 @@ TrajectoryTiming timing_from_json(const nlohmann::json& j, const std::string& wh
 // One phase of the motion: q and the wrist go from their start to their end
 // values along smoothstep progress (constant for pregrasp and grip).
 struct TrajectorySegment {
-  std::string phase;          // pregrasp, reach, close, grip
+  std::string phase;          // pregrasp, reach, shape (open reach), close, grip
   double t0 = 0.0, t1 = 0.0;  // s from the start
   Eigen::VectorXd q0, q1;     // joint values at its start and end (size num_dof)
   bool wrist_moves = false;   // reach only

@@ -6,6 +6,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/inference/planner.h"
 
 namespace gengrasp::sim {
 namespace {
@@ -221,6 +222,22 @@ Grasp parse_grasp(const std::string& text, const std::string& where, const HandM
 Eigen::VectorXd extrapolate_squeeze(const HandModel& hand, const Eigen::VectorXd& pregrasp,
                                     const Eigen::VectorXd& grasp, double factor) {
   return clamp_to_limits(hand, grasp + factor * (grasp - pregrasp));
+}
+
+}  // namespace gengrasp::sim
+
+namespace gengrasp::sim {
+
+Grasp grasp_from_ranked(const RankedGrasp& g, const std::string& where) {
+  if (g.trajectory.empty()) throw InputError(where, "candidate has no trajectory");
+  Grasp s;
+  s.where = where;
+  for (const TrajectoryPoint& t : g.trajectory)
+    if (t.label != "squeeze") s.wrist_path.push_back(t.X_WH);
+  s.pregrasp = g.trajectory.front().q;
+  s.grasp = g.q;
+  s.squeeze = g.trajectory.back().q;
+  return s;
 }
 
 }  // namespace gengrasp::sim

@@ -71,3 +71,16 @@ Eigen::VectorXd extrapolate_squeeze(const HandModel& hand, const Eigen::VectorXd
                                     const Eigen::VectorXd& grasp, double factor = 2.0);
 
 }  // namespace gengrasp::sim
+
+namespace gengrasp {
+struct RankedGrasp;
+}
+
+namespace gengrasp::sim {
+
+// A planned candidate's grasp: the trajectory's wrists except the squeeze as the path,
+// its first point's joints as the pre-grasp, the candidate's joints as the grasp and the
+// squeeze point's joints as the squeeze.
+Grasp grasp_from_ranked(const RankedGrasp& candidate, const std::string& where);
+
+}  // namespace gengrasp::sim

@@ -67,16 +67,24 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
   snapshot("pregrasp");
   run_for("pregrasp", params.pregrasp_time, [&](double) {});
 
-  // Reach along the path while the fingers move from the pre-grasp to the grasp shape.
+  // Reach along the path, the fingers open (or moving to the grasp shape: a blended reach).
   const WristPathInterpolator path(grasp.wrist_path);
-  const ReachAndClose T = reach_and_close_times(hand, grasp, path.length(), params.reach_speed, params.min_reach_time,
-                                                params.close_time, params.joint_speed_fraction,
-                                                params.default_velocity_limit);
+  const ReachAndClose T = reach_and_close_times(
+      hand, grasp, path.length(),
+      {params.reach_style, params.reach_speed, params.min_reach_time, params.shape_time, params.close_time,
+       params.joint_speed_fraction, params.default_velocity_limit});
+  const bool open_reach = params.reach_style == ReachStyle::kOpenReach;
   run_for("reach", T.reach, [&](double f) {
     const double s = smoothstep(f);
-    w.command(path.at(s), grasp.pregrasp + s * (grasp.grasp - grasp.pregrasp));
+    w.command(path.at(s), open_reach ? grasp.pregrasp : grasp.pregrasp + s * (grasp.grasp - grasp.pregrasp));
   });
+  const Pose X_reached = path.at(1.0);
+  if (open_reach)
+    run_for("shape", T.shape, [&](double f) {
+      w.command(X_reached, grasp.pregrasp + smoothstep(f) * (grasp.grasp - grasp.pregrasp));
+    });
   snapshot("grasp");
+  motion_between(X_WO0, w.object_pose(), &out.reach_displacement_m, &out.reach_rotation_deg);
   const Pose X_grasp = grasp.wrist_path.back();
   // Close towards the squeeze configuration; the actuators' force bounds limit the grip.
   run_for("close", T.close, [&](double f) {
@@ -84,6 +92,7 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
   });
   run_for("grip", params.close_hold, [&](double) { w.command(X_grasp, grasp.squeeze); });
   snapshot("closed");
+  out.closed_contact_links = static_cast<int>(w.contacts().object_links.size());
   out.X_W_wrist_reached = w.wrist_pose();
   out.wrist_error_m = (out.X_W_wrist_reached.translation() - X_grasp.translation()).norm();
   const Pose X_PO_closed = object_in_palm(w);
@@ -103,14 +112,14 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
   out.object_rise_m = w.object_pose().translation().z() - X_WO0.translation().z();
   out.lift_success = out.object_rise_m >= params.lift_success_height && !held.object_links.empty();
 
-  // Pushes: 10 mN along each axis in turn, measured against the palm.
+  // Pushes: 10 x m newtons along each axis in turn, measured against the palm.
   if (params.pushes) {
     const Pose X_PO_held = object_in_palm(w);
     const Eigen::Vector3d dirs[6] = {Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
                                      -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitZ()};
     const char* names[6] = {"push+x", "push-x", "push+y", "push-y", "push+z", "push-z"};
     for (int k = 0; k < 6; ++k) {
-      w.push(params.push_force * dirs[k]);
+      w.push(params.push_force_per_kg * object.mass * dirs[k]);
       run_for(names[k], params.push_time, [&](double) { w.command(X_lift, grasp.squeeze); });
       double disp, rot;
       motion_between(X_PO_held, object_in_palm(w), &disp, &rot);
@@ -142,6 +151,9 @@ nlohmann::json outcome_json(const TrialOutcome& o, bool trace) {
           {"push_displacement_m", o.push_displacement_m},
           {"push_rotation_deg", o.push_rotation_deg},
           {"hand_table_contact", o.hand_table_contact},
+          {"reach_displacement_m", o.reach_displacement_m},
+          {"reach_rotation_deg", o.reach_rotation_deg},
+          {"closed_contact_links", o.closed_contact_links},
           {"wrist_reached", pose_to_json(o.X_W_wrist_reached)},
           {"wrist_error_m", o.wrist_error_m},
           {"simulated_time_s", o.simulated_time_s},

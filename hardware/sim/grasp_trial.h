@@ -1,9 +1,12 @@
 // A grasp tried in MuJoCo, after the protocol of simulation.md:
 //   hand at the pre-grasp (first wrist pose, fingers at the pre-shape)
-//   -> reach along the wrist path while the fingers go to the grasp shape
+//   -> reach along the wrist path with the fingers at the pre-shape, then shape
+//      them to the grasp at the grasp pose (open reach; or, blended, the fingers
+//      go to the grasp shape while the wrist moves: motion.h)
 //   -> close towards the squeeze configuration (position control, bounded force)
 //   -> lift 20 cm in 2 s -> hold 1 s            => lift success
-//   -> six 10 mN pushes (+x, -x, +y, -y, +z, -z), 1 s each  => robust success.
+//   -> six pushes of 10 x m newtons (+x, -x, +y, -y, +z, -z; m the object's mass
+//      in kg, about its weight, as DexGraspBench applies them), 1 s each  => robust success.
 // The object starts at its settled pose. The hand's weight is compensated
 // (the arm carries it); the wrist follows a mocap body through a weld.
 // A trial is a pure function of (scene, grasp, seed): the seed only draws the
@@ -21,6 +24,7 @@
 #include "hardware/sim/grasp.h"
 #include "hardware/sim/hand_mjcf.h"
 #include "hardware/sim/mjcf.h"
+#include "hardware/sim/motion.h"
 #include "hardware/sim/object_model.h"
 #include "hardware/sim/scene.h"
 #include "hardware/sim/settle.h"
@@ -31,6 +35,8 @@ struct TrialParams {
   double pregrasp_time = 0.2;       // s at the pre-grasp before moving
   double reach_speed = 0.15;        // m/s along the wrist path (0.1 m per rad of turning counts too)
   double min_reach_time = 0.5;      // s
+  ReachStyle reach_style = ReachStyle::kOpenReach;  // the fingers stay open on the reach (motion.h)
+  double shape_time = 0.4;          // s shaping the fingers to the grasp at the grasp pose (open reach)
   double close_time = 0.6;          // s ramping the fingers from the grasp to the squeeze
   // Reach and close last long enough that no joint passes this fraction of its
   // velocity limit (min_segment_time in grasp.h; default_velocity_limit where
@@ -42,7 +48,7 @@ struct TrialParams {
   double lift_time = 2.0;           // s
   double hold_time = 1.0;           // s
   bool pushes = true;               // run the six pushes (robust success)
-  double push_force = 0.01;         // N (10 mN)
+  double push_force_per_kg = 10.0;  // N per kg of the object's mass (10 x m N, simulation.md)
   double push_time = 1.0;           // s per direction
   double lift_success_height = 0.10;  // m the object must have risen after the hold
   double max_displacement = 0.05;   // m, relative to the palm, for robust success
@@ -74,6 +80,9 @@ struct TrialOutcome {
   std::vector<std::string> links_in_contact;  // hand links touching the object after the hold
   double initial_penetration_m = 0.0;    // deepest hand-object or hand-table overlap at the pre-grasp
   bool hand_table_contact = false;       // the hand touched the table before the lift (to avoid)
+  double reach_displacement_m = 0.0;     // the object's motion in the world from the start to the
+  double reach_rotation_deg = 0.0;       //   end of the reach (the hand should not push it)
+  int closed_contact_links = 0;          // hand links touching the object once the grip is built
   Pose X_W_wrist_reached = Pose::Identity();  // wrist pose reached at the end of closing
   double wrist_error_m = 0.0;            // its distance from the commanded grasp pose
   double simulated_time_s = 0.0;

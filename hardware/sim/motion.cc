@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/common/error.h"
+
 namespace gengrasp::sim {
 
 double smoothstep(double f) {
@@ -58,15 +60,26 @@ double min_segment_time(const HandModel& hand, const Eigen::VectorXd& q0, const 
   return T;
 }
 
-ReachAndClose reach_and_close_times(const HandModel& hand, const Grasp& grasp, double path_length, double reach_speed,
-                                    double min_reach_time, double close_time, double joint_speed_fraction,
-                                    double default_velocity_limit) {
+ReachAndClose reach_and_close_times(const HandModel& hand, const Grasp& grasp, double path_length,
+                                    const ReachTiming& timing) {
+  const double f = timing.joint_speed_fraction, v = timing.default_velocity_limit;
+  const double shaping = min_segment_time(hand, grasp.pregrasp, grasp.grasp, f, v);
   ReachAndClose t;
-  t.reach = std::max({min_reach_time, path_length / reach_speed,
-                      min_segment_time(hand, grasp.pregrasp, grasp.grasp, joint_speed_fraction, default_velocity_limit)});
-  t.close = std::max(close_time,
-                     min_segment_time(hand, grasp.grasp, grasp.squeeze, joint_speed_fraction, default_velocity_limit));
+  t.reach = std::max(timing.min_reach_time, path_length / timing.reach_speed);
+  if (timing.style == ReachStyle::kOpenReach)
+    t.shape = std::max(timing.shape_time, shaping);
+  else
+    t.reach = std::max(t.reach, shaping);
+  t.close = std::max(timing.close_time, min_segment_time(hand, grasp.grasp, grasp.squeeze, f, v));
   return t;
+}
+
+const char* reach_style_name(ReachStyle style) { return style == ReachStyle::kOpenReach ? "open" : "blended"; }
+
+ReachStyle parse_reach_style(const std::string& name, const std::string& where) {
+  if (name == "open") return ReachStyle::kOpenReach;
+  if (name == "blended") return ReachStyle::kBlendedReach;
+  throw InputError(where, "reach style '" + name + "' is not 'open' or 'blended'");
 }
 
 }  // namespace gengrasp::sim

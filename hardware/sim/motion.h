@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "core/common/pose.h"
@@ -47,15 +48,39 @@ class WristPathInterpolator {
 double min_segment_time(const HandModel& hand, const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
                         double fraction, double default_limit);
 
-// The durations of the grasp's reach (pre-grasp -> grasp, wrist along a path
-// of `path_length`) and close (grasp -> squeeze): at least min_reach_time and
-// path_length / reach_speed, and close_time, each stretched to min_segment_time.
+// How the hand moves from the pre-grasp to the grasp. kOpenReach: the wrist
+// travels the path with the fingers held at the pre-grasp shape, then the
+// fingers shape to the grasp at the grasp pose (the planner's collision
+// expert checks exactly this: PathCheck in core/inference/plan_params.h).
+// kBlendedReach: the fingers move to the grasp shape while the wrist travels
+// (the protocol before issue 16; it knocked objects over between the samples
+// the planner checked).
+enum class ReachStyle { kOpenReach, kBlendedReach };
+
+// The durations of the grasp's reach (wrist along a path of `path_length`),
+// shape (pre-grasp -> grasp shape at the grasp pose; 0 for a blended reach)
+// and close (grasp -> squeeze): the reach at least min_reach_time and
+// path_length / reach_speed, the shape at least shape_time, the close at
+// least close_time, each stretched to min_segment_time.
 struct ReachAndClose {
   double reach = 0.0;  // s
+  double shape = 0.0;  // s
   double close = 0.0;  // s
 };
-ReachAndClose reach_and_close_times(const HandModel& hand, const Grasp& grasp, double path_length, double reach_speed,
-                                    double min_reach_time, double close_time, double joint_speed_fraction,
-                                    double default_velocity_limit);
+struct ReachTiming {
+  ReachStyle style = ReachStyle::kOpenReach;
+  double reach_speed = 0.15;      // m/s
+  double min_reach_time = 0.5;    // s
+  double shape_time = 0.4;        // s
+  double close_time = 0.6;        // s
+  double joint_speed_fraction = 0.9;
+  double default_velocity_limit = 1.0;
+};
+ReachAndClose reach_and_close_times(const HandModel& hand, const Grasp& grasp, double path_length,
+                                    const ReachTiming& timing);
+
+// "open" or "blended" (and back; throws InputError naming `where` otherwise).
+const char* reach_style_name(ReachStyle style);
+ReachStyle parse_reach_style(const std::string& name, const std::string& where);
 
 }  // namespace gengrasp::sim

@@ -6,14 +6,19 @@
 
 #include "core/common/error.h"
 #include "hardware/sim/convex_hull.h"
+#include "hardware/sim/procedural_object_parts.h"
 
 namespace gengrasp::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr int kSegments = 64;  // around the axis of revolved surfaces
-
-using Params = std::map<std::string, double>;
+using parts::add_circle;
+using parts::arc_tube;
+using parts::frustum_piece;
+using parts::kPi;
+using parts::kSegments;
+using parts::on_circle;
+using parts::Params;
+using parts::require;
 
 // Defaults merged with the user's values; unknown keys and bad sizes throw.
 Params resolve(const Params& defaults, const Params& user, const std::string& name,
@@ -34,28 +39,7 @@ Params resolve(const Params& defaults, const Params& user, const std::string& na
   return p;
 }
 
-void require(bool ok, const std::string& where, const std::string& what) {
-  if (!ok) throw InputError(where, what);
-}
-
-Eigen::Vector3d on_circle(double r, double theta, double z) {
-  return {r * std::cos(theta), r * std::sin(theta), z};
-}
-
-// Points of a circle of radius r at height z (polygon with n corners).
-void add_circle(std::vector<Eigen::Vector3d>& pts, double r, double z, int n) {
-  for (int i = 0; i < n; ++i) pts.push_back(on_circle(r, 2 * kPi * i / n, z));
-}
-
 TriMesh hull_of(const std::vector<Eigen::Vector3d>& pts) { return convex_hull(pts); }
-
-// A cylinder piece between heights z0 and z1 (a frustum when r0 != r1).
-TriMesh frustum_piece(double r0, double z0, double r1, double z1) {
-  std::vector<Eigen::Vector3d> pts;
-  add_circle(pts, r0, z0, 32);
-  add_circle(pts, r1, z1, 32);
-  return hull_of(pts);
-}
 
 ProceduralObject make_box(const Params& p) {
   const Eigen::Vector3d size(p.at("size_x"), p.at("size_y"), p.at("size_z"));
@@ -98,42 +82,6 @@ ProceduralObject make_bottle(const Params& p, const std::string& where) {
   o.pieces = {frustum_piece(r, 0, r, hb), frustum_piece(r, hb, rn, hb + hs),
               frustum_piece(rn, hb + hs, rn, h)};
   return o;
-}
-
-// A tube of radius `rt` swept along an arc in the xz-plane (centre (cx, cz),
-// radius ra, angles a0..a1 from +x), capped at both ends.
-TriMesh arc_tube(double cx, double cz, double ra, double a0, double a1, double rt, int steps, int sides) {
-  auto centre = [&](double a) { return Eigen::Vector3d(cx + ra * std::cos(a), 0, cz + ra * std::sin(a)); };
-  TriMesh m;
-  for (int s = 0; s <= steps; ++s) {
-    const double a = a0 + (a1 - a0) * s / steps;
-    const Eigen::Vector3d c = centre(a);
-    const Eigen::Vector3d radial(std::cos(a), 0, std::sin(a));
-    for (int k = 0; k < sides; ++k) {
-      const double b = 2 * kPi * k / sides;
-      m.vertices.push_back(c + rt * (std::cos(b) * radial + std::sin(b) * Eigen::Vector3d::UnitY()));
-    }
-  }
-  // Tube walls: the arc runs counter-clockwise in the xz-plane seen from -y.
-  for (int s = 0; s < steps; ++s)
-    for (int k = 0; k < sides; ++k) {
-      const int a = s * sides + k, b = s * sides + (k + 1) % sides;
-      const int c = a + sides, d = b + sides;
-      m.faces.emplace_back(a, c, b);
-      m.faces.emplace_back(b, c, d);
-    }
-  const int first = static_cast<int>(m.vertices.size());
-  m.vertices.push_back(centre(a0));
-  m.vertices.push_back(centre(a1));
-  for (int k = 0; k < sides; ++k) {
-    const int k1 = (k + 1) % sides;
-    m.faces.emplace_back(first, k, k1);
-    m.faces.emplace_back(first + 1, steps * sides + k1, steps * sides + k);
-  }
-  // Orientation depends on the sweep direction: flip when inside out.
-  if (mass_properties(m).volume < 0)
-    for (auto& f : m.faces) std::swap(f[1], f[2]);
-  return m;
 }
 
 ProceduralObject make_mug(const Params& p, const std::string& where) {
@@ -233,6 +181,25 @@ const std::map<std::string, Entry>& registry() {
                 {"handle_radius", 0.04}, {"handle_thickness", 0.009}}, 0.35, make_mug}},
       {"bowl", {{{"radius", 0.10}, {"height", 0.075}, {"wall", 0.006}, {"foot_radius", 0.045}}, 0.30,
                 make_bowl}},
+      {"cup", {{{"radius", 0.05}, {"bottom_radius", 0.036}, {"height", 0.11}, {"wall", 0.005}, {"bottom", 0.008}},
+               0.22, parts::make_cup}},
+      {"saucepan", {{{"radius", 0.09}, {"height", 0.10}, {"wall", 0.004}, {"bottom", 0.006},
+                     {"handle_length", 0.17}, {"handle_width", 0.025}, {"handle_thickness", 0.012},
+                     {"handle_height", 0.085}}, 0.70, parts::make_saucepan}},
+      {"kettle", {{{"radius", 0.08}, {"top_radius", 0.06}, {"height", 0.16}, {"shoulder_height", 0.05},
+                   {"handle_radius", 0.045}, {"handle_thickness", 0.009}, {"spout_radius", 0.012},
+                   {"spout_length", 0.07}}, 0.80, parts::make_kettle}},
+      {"funnel", {{{"radius", 0.08}, {"height", 0.09}, {"stem_radius", 0.013}, {"stem_height", 0.06},
+                   {"wall", 0.003}}, 0.12, parts::make_funnel}},
+      {"spray_can", {{{"radius", 0.034}, {"height", 0.19}, {"cap_radius", 0.029}, {"cap_height", 0.045},
+                      {"nozzle", 0.012}}, 0.35, parts::make_spray_can}},
+      {"half_pipe", {{{"radius", 0.055}, {"length", 0.25}, {"wall", 0.004}}, 0.20, parts::make_half_pipe}},
+      {"wedge", {{{"length", 0.20}, {"width", 0.05}, {"height", 0.075}, {"low_height", 0.045}}, 0.35,
+                 parts::make_wedge}},
+      {"tin", {{{"size_x", 0.14}, {"size_y", 0.09}, {"height", 0.09}, {"corner_radius", 0.02}, {"lip", 0.004},
+                {"lip_height", 0.006}}, 0.60, parts::make_tin}},
+      {"tube", {{{"radius", 0.02}, {"height", 0.25}}, 0.12,
+                [](const Params& p, const std::string&) { return make_cylinder(p); }}},
   };
   return r;
 }

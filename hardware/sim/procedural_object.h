@@ -14,6 +14,34 @@
 //   mug       radius [0.055] height [0.13] wall [0.006] bottom [0.008]
 //             handle_radius [0.04] handle_thickness [0.009]           mass 0.35 kg
 //   bowl      radius [0.10] height [0.075] wall [0.006] foot_radius [0.045]  mass 0.30 kg
+//   cup       tapered open cup, no handle: radius (rim) [0.05]
+//             bottom_radius [0.036] height [0.11] wall [0.005] bottom [0.008]   mass 0.22 kg
+//   saucepan  open pot, straight handle along +x: radius [0.09] height [0.10]
+//             wall [0.004] bottom [0.006] handle_length [0.17] (beyond the wall)
+//             handle_width [0.025] handle_thickness [0.012]
+//             handle_height [0.085] (its centre above the base)              mass 0.70 kg
+//   kettle    closed body, arched handle over the top (xz-plane), spout
+//             along +x: radius [0.08] top_radius [0.06] height [0.16] (body)
+//             shoulder_height [0.05] handle_radius [0.045] (arch, centred on
+//             the top) handle_thickness [0.009] spout_radius [0.012] (tip)
+//             spout_length [0.07] (beyond the wall)                          mass 0.80 kg
+//   funnel    open shell resting on its mouth: radius (mouth) [0.08]
+//             height [0.09] (cone) stem_radius [0.013] stem_height [0.06]
+//             wall [0.003]                                                   mass 0.12 kg
+//   spray_can radius [0.034] height [0.19] (can) cap_radius [0.029]
+//             cap_height [0.045] nozzle [0.012] (block on the cap)           mass 0.35 kg
+//   half_pipe guttering, axis along x, open side up: radius [0.055]
+//             length [0.25] wall [0.004]                                     mass 0.20 kg
+//   wedge     stapler-like block along x, top sloping down towards +x:
+//             length [0.20] width [0.05] height [0.075] low_height [0.045]   mass 0.35 kg
+//   tin       rounded-rectangle box with rims at bottom and top: size_x [0.14]
+//             size_y [0.09] height [0.09] corner_radius [0.02] lip [0.004]
+//             (outward) lip_height [0.006]                                   mass 0.60 kg
+//   tube      as cylinder, radius [0.02] height [0.25]                       mass 0.12 kg
+// (A flat box is a box with a small size_z.) The mass belongs to the default
+// size and scales with the volume of the pieces for other sizes; a scene's
+// "mass" overrides it. Visual surfaces may be several overlapping closed
+// parts (a handle on a body), each closed with outward faces.
 #pragma once
 
 #include <map>

@@ -35,6 +35,8 @@ TEST(TimedTrajectory, DefaultsAreTheSimulatedTrialsTiming) {
   EXPECT_EQ(t.min_reach_time, p.min_reach_time);
   EXPECT_EQ(t.close_time, p.close_time);
   EXPECT_EQ(t.close_hold, p.close_hold);
+  EXPECT_EQ(t.reach_style, p.reach_style);
+  EXPECT_EQ(t.shape_time, p.shape_time);
 }
 
 TEST(TimedTrajectory, PhasesTimesAndVelocities) {
@@ -42,12 +44,24 @@ TEST(TimedTrajectory, PhasesTimesAndVelocities) {
   const sim::Grasp g = to_grasp(test::book_grasp(hand));
   const TrajectoryTiming timing;
   const TimedTrajectory m = time_parametrise(hand, g, timing);
-  // 10 cm of straight reach at 0.15 m/s.
+  // 10 cm of straight reach at 0.15 m/s with the fingers at the pre-shape, then
+  // 0.4 s shaping them to the grasp at the grasp pose (the open reach).
   const double reach = 0.10 / 0.15;
-  ASSERT_EQ(m.segments.size(), 4u);
+  ASSERT_EQ(m.segments.size(), 5u);
+  EXPECT_EQ(m.segments[1].phase, "reach");
+  EXPECT_EQ(m.segments[2].phase, "shape");
   EXPECT_NEAR(m.wrist_path_length, 0.10, 1e-9);
   EXPECT_NEAR(m.segments[1].t1 - m.segments[1].t0, reach, 1e-9);
-  EXPECT_NEAR(m.duration, 0.2 + reach + 0.6 + 0.3, 1e-9);
+  EXPECT_NEAR(m.segments[2].t1 - m.segments[2].t0, 0.4, 1e-9);
+  EXPECT_NEAR(m.duration, 0.2 + reach + 0.4 + 0.6 + 0.3, 1e-9);
+  for (const TimedPoint& p : m.points) {
+    if (p.phase == "reach") {
+      EXPECT_TRUE(p.q.isApprox(g.pregrasp)) << "the fingers stay open on the reach, t = " << p.t;
+    }
+    if (p.phase == "shape") {
+      EXPECT_TRUE(p.X_W_wrist.isApprox(g.wrist_path.back())) << "the wrist holds the grasp pose, t = " << p.t;
+    }
+  }
   ASSERT_GE(m.points.size(), 2u);
   EXPECT_EQ(m.points.front().t, 0.0);
   EXPECT_NEAR(m.points.back().t, m.duration, 1e-9);
@@ -156,7 +170,7 @@ TEST(TimedTrajectory, ReachAndCloseStretchToKeepJointsWithinTheirLimits) {
   TrajectoryTiming quick;
   quick.close_time = 0.1;  // would be 15 rad/s; stretched to 1.5 * 1.0 rad / (0.9 * 3 rad/s)
   const TimedTrajectory m = time_parametrise(hand, g, quick);
-  const TrajectorySegment& close = m.segments[2];
+  const TrajectorySegment& close = m.segments[3];
   ASSERT_EQ(close.phase, "close");
   EXPECT_NEAR(close.t1 - close.t0, 1.5 * 1.0 / (0.9 * 3.0), 1e-9);
   const SafetyReport r = check_safety(hand, HandCollision(hand), g, m);
@@ -164,5 +178,25 @@ TEST(TimedTrajectory, ReachAndCloseStretchToKeepJointsWithinTheirLimits) {
   EXPECT_NEAR(r.peak_velocity_ratio, 0.9, 0.02);
   EXPECT_NEAR(sim::min_segment_time(hand, g.grasp, g.squeeze, 0.9, 1.0), close.t1 - close.t0, 1e-9);
   // The default timing is itself within the limits: nothing to stretch.
-  EXPECT_NEAR(time_parametrise(hand, g, {}).segments[2].t1 - time_parametrise(hand, g, {}).segments[2].t0, 0.6, 1e-12);
+  EXPECT_NEAR(time_parametrise(hand, g, {}).segments[3].t1 - time_parametrise(hand, g, {}).segments[3].t0, 0.6, 1e-12);
+}
+
+// A record approved before the open reach existed keeps the blended motion it was approved for;
+// the style round-trips through JSON.
+TEST(TimedTrajectory, BlendedReachForOldRecordsAndTheStyleRoundTrips) {
+  const HandModel& hand = test::five_finger();
+  const sim::Grasp g = to_grasp(test::book_grasp(hand));
+  nlohmann::json j = timing_to_json(TrajectoryTiming{});
+  EXPECT_EQ(j["reach_style"], "open");
+  EXPECT_EQ(timing_from_json(j, "t").reach_style, sim::ReachStyle::kOpenReach);
+  j.erase("reach_style");
+  j.erase("shape_time");
+  const TrajectoryTiming old = timing_from_json(j, "t");
+  EXPECT_EQ(old.reach_style, sim::ReachStyle::kBlendedReach);
+  const TimedTrajectory m = time_parametrise(hand, g, old);
+  ASSERT_EQ(m.segments.size(), 4u);
+  EXPECT_EQ(m.segments[2].phase, "close");
+  j["reach_style"] = "sideways";
+  j["shape_time"] = 0.4;
+  EXPECT_THROW(timing_from_json(j, "t"), InputError);
 }

@@ -101,7 +101,7 @@ TEST(Trial, PowerGraspLiftsTheBoxAndSurvivesThePushes) {
   EXPECT_FALSE(o.links_in_contact.empty());
   EXPECT_GT(o.links_in_contact.size(), 2u);  // the palm and several fingers
   EXPECT_LT(o.push_displacement_m, 0.02);
-  EXPECT_NEAR(o.simulated_time_s, 0.2 + 0.667 + 0.6 + 0.3 + 2 + 1 + 6, 0.01);
+  EXPECT_NEAR(o.simulated_time_s, 0.2 + 0.667 + 0.4 + 0.6 + 0.3 + 2 + 1 + 6, 0.01);  // open reach: + 0.4 s shaping
   EXPECT_TRUE(o.warnings.empty());
   // The motion is recorded every 0.1 s, phase by phase.
   ASSERT_GT(o.trace.size(), 100u);

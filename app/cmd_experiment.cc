@@ -1,0 +1,159 @@
+// `gengrasp experiment`: the paper's study in simulation as one command (app/experiment/study.h),
+// `gengrasp experiment merge` to combine shards, `gengrasp experiment report` to rewrite a report.
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "app/commands.h"
+#include "app/experiment/study.h"
+#include "app/experiment/study_report.h"
+#include "app/param_args.h"
+#include "core/common/error.h"
+#include "core/inference/grasp_io.h"
+
+namespace gengrasp::app {
+namespace fs = std::filesystem;
+namespace {
+
+struct ExperimentArgs {
+  std::vector<std::string> testsets;
+  std::string variants = "A1,A2,A3,A4,A5,A6";
+  std::string train = "5,10";
+  std::string at_variants = "A1,A4";
+  std::string demos;
+  std::string out;
+  std::string shard;
+  std::string records = "failures";
+  std::string config;
+  std::vector<std::string> sets;
+  std::uint64_t seed = 1;
+  int threads = 0;
+  bool no_pictures = false, progress = false, quiet = false;
+};
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+void parse_shard(const std::string& s, StudyOptions& o) {
+  if (s.empty()) return;
+  const auto slash = s.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    size_t used = 0;
+    o.shard = std::stoi(s.substr(0, slash), &used);
+    if (used != slash) throw std::invalid_argument("junk");
+    o.shards = std::stoi(s.substr(slash + 1), &used);
+    if (used != s.size() - slash - 1) throw std::invalid_argument("junk");
+  } catch (const std::exception&) {
+    throw InputError("--shard", "expected I/N (e.g. 0/4), got '" + s + "'");
+  }
+  if (o.shards < 1 || o.shards > 100000 || o.shard < 0 || o.shard >= o.shards)
+    throw InputError("--shard", "'" + s + "': need 0 <= I < N <= 100000");
+}
+
+int run_experiment(const ExperimentArgs& a) {
+  StudyOptions o;
+  o.testsets = a.testsets;
+  o.variants = split_list(a.variants);
+  o.regimes = split_list(a.train);
+  o.at_variants = split_list(a.at_variants);
+  if (o.variants.empty()) throw InputError("--variants", "names no variant");
+  if (o.regimes.empty()) throw InputError("--train", "names no training regime");
+  o.demos_dir = a.demos.empty() ? assets_dir() + "/demos" : a.demos;
+  o.out = a.out;
+  o.seed = a.seed;
+  o.threads = a.threads;
+  parse_shard(a.shard, o);
+  if (a.records == "none") o.records = TrialRecords::kNone;
+  else if (a.records == "failures") o.records = TrialRecords::kFailures;
+  else if (a.records == "all") o.records = TrialRecords::kAll;
+  else throw InputError("--records", "must be none, failures or all, not '" + a.records + "'");
+  o.pictures = !a.no_pictures;
+  o.progress = !a.quiet && (a.progress || isatty(STDERR_FILENO));
+  if (!a.config.empty()) apply_plan_json(read_json_file(a.config), o.plan, a.config);
+  for (const auto& s : a.sets) apply_plan_json(assignment_to_json(s), o.plan, "--set " + s);
+  const int n = run_study(o);
+  if (!a.quiet) {
+    std::cout << "experiment: " << n << " trials in " << a.out;
+    if (o.shards > 1)
+      std::cout << " (shard " << o.shard << "/" << o.shards << "; combine with `gengrasp experiment merge`)\n";
+    else
+      std::cout << "; report in " << a.out << "/report.md and report.json\n";
+  }
+  return 0;
+}
+
+void print_summary(const nlohmann::json& report, const std::string& dir) {
+  for (const auto& [set, t] : report["testsets"].items()) {
+    if (!t.contains("table7")) continue;
+    std::cout << set << ":\n";
+    for (const auto& r : t["table7"])
+      std::cout << "  " << r["condition"].get<std::string>() << ": lift " << r["lift"] << "/" << r["trials"]
+                << ", robust " << r["robust"] << "/" << r["trials"] << "\n";
+  }
+  std::cout << "report in " << dir << "/report.md and report.json\n";
+}
+
+}  // namespace
+
+void register_experiment_command(CLI::App& app) {
+  auto a = std::make_shared<ExperimentArgs>();
+  auto* cmd = app.add_subcommand(
+      "experiment",
+      "The paper's study in simulation: train every variant, plan on every test case seen once, execute the best "
+      "grasp in MuJoCo, report success, McNemar tests, failures and timings");
+  cmd->add_option("--testset", a->testsets, "Test set (assets/testsets/*.json); repeatable")->check(CLI::ExistingFile);
+  cmd->add_option("--variants", a->variants, "Variants, comma-separated (A1..A6)")->capture_default_str();
+  cmd->add_option("--train", a->train, "Training regimes: 5, 10 (demonstrations) and AT (autonomous training)")
+      ->capture_default_str();
+  cmd->add_option("--at-variants", a->at_variants, "The variants autonomous training is run for")->capture_default_str();
+  cmd->add_option("--demos", a->demos, "Folder of the ten demonstrations (default: the bundled assets/demos)");
+  cmd->add_option("-o,--output", a->out, "Study folder (trials, models, report)");
+  cmd->add_option("--shard", a->shard, "Run the trials numbered I mod N only (I/N, I from 0)");
+  cmd->add_option("--records", a->records, "Which trials keep a drawable TRIAL.json: none, failures or all")
+      ->capture_default_str();
+  cmd->add_flag("--no-pictures", a->no_pictures, "No failure.png per failed trial");
+  cmd->add_option("--config", a->config, "Planner parameters (JSON, as GRASPS.json's params)");
+  cmd->add_option("--set", a->sets, "Override a planner parameter, e.g. --set initial_grasps=5000");
+  cmd->add_option("--seed", a->seed, "Random seed of the study")->capture_default_str();
+  cmd->add_option("--threads", a->threads, "Worker threads (0: all cores); results do not depend on it")
+      ->capture_default_str();
+  cmd->add_flag("--progress", a->progress, "A line per trial on stderr even when it is not a terminal");
+  cmd->add_flag("--quiet", a->quiet, "No progress and no summary");
+
+  auto dirs = std::make_shared<std::vector<std::string>>();
+  auto merged = std::make_shared<std::string>();
+  auto* merge = cmd->add_subcommand("merge", "Combine shard folders into one study folder and write its report");
+  merge->add_option("SHARD_DIR", *dirs, "Study folders of the shards")->required()->check(CLI::ExistingDirectory);
+  merge->add_option("-o,--output", *merged, "The combined study folder")->required();
+  merge->callback([dirs, merged] {
+    print_summary(merge_study(*dirs, *merged), *merged);
+    set_exit_code(0);
+  });
+  auto rdir = std::make_shared<std::string>();
+  auto* report = cmd->add_subcommand("report", "Write a study folder's report again from its trials");
+  report->add_option("DIR", *rdir, "Study folder")->required()->check(CLI::ExistingDirectory);
+  report->callback([rdir] {
+    print_summary(write_study_report(*rdir), *rdir);
+    set_exit_code(0);
+  });
+
+  cmd->callback([a, cmd, merge, report] {
+    if (merge->parsed() || report->parsed()) return;
+    if (a->testsets.empty()) throw InputError("experiment", "--testset is required");
+    if (a->out.empty()) throw InputError("experiment", "-o DIR is required");
+    set_exit_code(run_experiment(*a));
+  });
+}
+
+}  // namespace gengrasp::app
