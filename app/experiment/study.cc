@@ -330,7 +330,9 @@ class Study {
   json rank1_json(const RankedGrasp& g, const GraspModel& model) const {
     json k = {{"log_likelihood", g.log_likelihood}, {"log_collision", g.log_collision},
               {"log_hand_config", g.log_hand_config}, {"log_query", g.log_query},
-              {"max_penetration_m", g.max_penetration}, {"grasp_view", g.grasp_view}};
+              {"max_penetration_m", g.max_penetration}, {"grasp_view", g.grasp_view},
+              {"grip", {{"pressing_links", g.grip.pressing_links}, {"opposition", g.grip.opposition},
+                        {"opposes", g.grip.opposes}}}};
     if (g.grasp_view >= 0 && g.grasp_view < static_cast<int>(model.grasp_views.size())) {
       const GraspView& gv = model.grasp_views[static_cast<size_t>(g.grasp_view)];
       if (gv.grasp >= 0 && gv.grasp < static_cast<int>(model.demonstrations.size()))
@@ -352,7 +354,12 @@ class Study {
     std::string why;
     if (!render::osmesa_available(&why)) return;
     render::TrialInputs in{rec, *hand_};
-    render::Picture pic = render::make_trial_picture(in);
+    // A grasp that did not lift leaves the object to the pushes, which send it across the
+    // table: drawn, they would shrink the rest to specks.
+    render::TrialStyle style;
+    style.moments = {"pregrasp", "grasp", "closed", "lifted"};
+    if (out.lift_success && o_.trial.pushes) style.moments.push_back("pushed");
+    render::Picture pic = render::make_trial_picture(in, style);
     pic.legend.insert(pic.legend.begin() + std::min<size_t>(1, pic.legend.size()),
                       render::LegendLine(r.value("failure", std::string("robust failure"))));
     const render::Camera cam = render::frame_picture(pic, 1000, 300);

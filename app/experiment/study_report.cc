@@ -125,6 +125,7 @@ SetTables set_tables(const std::string& set, const std::vector<Condition>& conds
       }
       if (r->contains("rank1") && (*r)["rank1"].contains("demonstration")) {
         json& d = demos[(*r)["rank1"]["demonstration"].get<std::string>()];
+        if (d.is_null()) d = {{"rank1", 0}, {"lifted", 0}};
         d["rank1"] = d.value("rank1", 0) + 1;
         d["lifted"] = d.value("lifted", 0) + (l ? 1 : 0);
       }

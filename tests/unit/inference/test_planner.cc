@@ -177,3 +177,37 @@ TEST(Planner, BadInputIsRefused) {
   other.dof_names = {"x"};
   EXPECT_THROW(plan_grasps(other, w.learn.hand, w.test_view, small_params()), InputError);
 }
+
+// The collision expert checks the motion the hand runs. Points just outside the grasp's fingers,
+// low beside the object: the open reach (fingers kept at the pre-shape until the grasp pose, then
+// shaped) passes its open fingers through them; the blended reach (fingers closing on the way
+// down) never does. The squeeze is checked against the table only: it may press into the object.
+TEST(Planner, OpenReachIsCheckedAsItRunsWithTheFingersOpenAtTheGraspPose) {
+  World& w = world();
+  PlanParams p = small_params();
+  const PointCloud cube = cube_view({0.4, 0.3, 0.4});
+  const SurfaceFeatures f = compute_features(cube, cube.viewpoint(), {});
+  const SurfaceLookup lookup(f, p.distance);
+  const auto qds = build_query_densities(w.model, build_object_view_model(f), lookup, p);
+  const Pose X_WH = w.learn.demos[0].grasp().X_WH;
+  InferenceInputs in;
+  in.model = &w.model;
+  in.hand = &w.learn.hand;
+  in.query_densities = &qds;
+  // The open fingers span hand x in +-[0.040, 0.050], the grasp's +-[0.030, 0.040].
+  for (double side : {-1.0, 1.0})
+    for (double z = -0.065; z <= -0.045; z += 0.002)
+      for (double y = -0.006; y <= 0.006; y += 0.002) in.object_points.push_back(X_WH * Eigen::Vector3d(side * 0.047, y, z));
+  Eigen::VectorXd q(2);
+  q << 0.01, 0.01;
+  p.experts.open_reach = false;
+  const RankedGrasp blended = evaluate_grasp(in, p, 0, X_WH, q);
+  p.experts.open_reach = true;
+  const RankedGrasp open = evaluate_grasp(in, p, 0, X_WH, q);
+  EXPECT_LT(blended.max_penetration, 1e-6);
+  EXPECT_NEAR(open.max_penetration, 0.003, 5e-4);
+  EXPECT_LT(open.log_likelihood, blended.log_likelihood);
+  // No shaping samples and the pre-shape at the grasp pose is still checked (the end of the reach).
+  p.experts.shape_samples = 0;
+  EXPECT_NEAR(evaluate_grasp(in, p, 0, X_WH, q).max_penetration, 0.003, 5e-4);
+}
