@@ -330,9 +330,7 @@ class Study {
   json rank1_json(const RankedGrasp& g, const GraspModel& model) const {
     json k = {{"log_likelihood", g.log_likelihood}, {"log_collision", g.log_collision},
               {"log_hand_config", g.log_hand_config}, {"log_query", g.log_query},
-              {"max_penetration_m", g.max_penetration}, {"grasp_view", g.grasp_view},
-              {"grip", {{"pressing_links", g.grip.pressing_links}, {"opposition", g.grip.opposition},
-                        {"opposes", g.grip.opposes}}}};
+              {"max_penetration_m", g.max_penetration}, {"grasp_view", g.grasp_view}};
     if (g.grasp_view >= 0 && g.grasp_view < static_cast<int>(model.grasp_views.size())) {
       const GraspView& gv = model.grasp_views[static_cast<size_t>(g.grasp_view)];
       if (gv.grasp >= 0 && gv.grasp < static_cast<int>(model.demonstrations.size()))

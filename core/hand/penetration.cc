@@ -63,7 +63,6 @@ PenetrationResult PenetrationQuery::make_result() const {
   PenetrationResult r;
   r.link_depth.assign(links_.size(), 0.0);
   r.link_points.assign(links_.size(), 0);
-  r.link_push_W.assign(links_.size(), Eigen::Vector3d::Zero());
   return r;
 }
 
@@ -87,7 +86,6 @@ void PenetrationQuery::evaluate(const HandWorkspace& ws, PenetrationResult& out)
   out.points_tested = 0;
   std::fill(out.link_depth.begin(), out.link_depth.end(), 0.0);
   std::fill(out.link_points.begin(), out.link_points.end(), 0);
-  std::fill(out.link_push_W.begin(), out.link_push_W.end(), Eigen::Vector3d::Zero());
   if (points_.empty()) return;
   for (size_t li = 0; li < links_.size(); ++li) {
     const LinkEntry& e = links_[li];
@@ -100,7 +98,6 @@ void PenetrationQuery::evaluate(const HandWorkspace& ws, PenetrationResult& out)
     const Eigen::Vector3d p_LW = -(R_LW * X_WL.translation());
     double depth = 0.0;
     int inside = 0;
-    Eigen::Vector3d sum_W = Eigen::Vector3d::Zero();
     for (int z = lo.z(); z <= hi.z(); ++z)
       for (int y = lo.y(); y <= hi.y(); ++y) {
         // Cells lo.x..hi.x of this row hold one contiguous run of points.
@@ -114,16 +111,11 @@ void PenetrationQuery::evaluate(const HandWorkspace& ws, PenetrationResult& out)
           if (d > 0.0) {
             ++inside;
             depth = std::max(depth, d);
-            sum_W += points_[i];
           }
         }
       }
     out.link_depth[li] = depth;
     out.link_points[li] = inside;
-    if (inside > 0) {
-      const Eigen::Vector3d push = sum_W / inside - X_WL * e.center_L;
-      if (push.norm() > 1e-9) out.link_push_W[li] = push.normalized();
-    }
     if (depth > out.max_depth) {
       out.max_depth = depth;
       out.deepest_link = e.link;

@@ -27,9 +27,6 @@ struct PenetrationResult {
   // cloud point inside that link (0 when none is) and how many points are inside.
   std::vector<double> link_depth;
   std::vector<int> link_points;
-  // Per contact link: the unit direction from the link's box centre to the centroid of the
-  // points inside it (zero when none is): the way the link pushes on what it presses.
-  std::vector<Eigen::Vector3d> link_push_W;
   double max_depth = 0.0;  // over all contact links [m]
   int deepest_link = -1;   // link index of the deepest point, -1 when no point is inside
   long points_tested = 0;  // points that reached a link-frame test (for tuning)

@@ -48,10 +48,6 @@ std::vector<ParamField> plan_fields(PlanParams& p) {
       field("experts.mirror_unseen", p.experts.mirror_unseen, "collision expert also sees the visible points mirrored to the unseen side"),
       field("experts.table_clearance", p.experts.table_clearance, "paths closer to the table are pruned [m]"),
       field("experts.squeeze_gamma", p.experts.squeeze_gamma, "squeeze: gamma past the grasp (Eq. 25)"),
-      field("grip.candidates", p.grip.candidates, "the best this many by Eq. 36 are re-ranked: grips that oppose first (0: off)"),
-      field("grip.min_opposition", p.grip.min_opposition, "-cos of the angle between the two most opposed pushes for a grip to oppose"),
-      field("grip.min_points", p.grip.min_points, "object points inside a link at the squeeze for it to press"),
-      field("grip.mirror_unseen", p.grip.mirror_unseen, "the grip check also sees the visible points mirrored to the unseen side"),
       field("candidates_out", p.candidates_out, "ranked candidates written"),
       field("seed", p.seed, "random seed"),
   };
@@ -110,11 +106,6 @@ json grasps_to_json(const PlanResult& result, const GraspModel& model, const Han
                                   {"query", g.log_query}, {"query_exponent", g.query_exponent},
                                   {"max_penetration_m", g.max_penetration}}},
                      {"links", links},
-                     {"grip", g.grip.pressing_links < 0
-                                  ? json(nullptr)
-                                  : json{{"pressing_links", g.grip.pressing_links},
-                                         {"opposition", g.grip.opposition},
-                                         {"opposes", g.grip.opposes}}},
                      {"grasp_view", {{"index", g.grasp_view}, {"grasp", gv.grasp}, {"demonstration", demo}, {"view", gv.view}}},
                      {"seed_link", g.seed_link >= 0 ? hand.link(g.seed_link).name : ""}});
   }

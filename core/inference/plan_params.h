@@ -8,7 +8,6 @@
 
 #include "core/cloud/features.h"
 #include "core/cloud/view_prep.h"
-#include "core/inference/grip_check.h"
 #include "core/inference/surface_lookup.h"
 #include "core/learning/model_distance.h"
 
@@ -89,7 +88,6 @@ struct PlanParams {
   int initial_grasps = 50000;      // H^1
   AnnealingParams annealing;       // Eq. 34
   ExpertParams experts;            // Eqs. 35-36
-  GripParams grip;                 // the squeeze must press from opposing sides (grip_check.h)
   int candidates_out = 20;         // ranked candidates written
   std::uint64_t seed = 1;
   int threads = 0;                 // 0: all hardware threads

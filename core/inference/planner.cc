@@ -5,7 +5,6 @@
 #include <cassert>
 #include <chrono>
 #include <cmath>
-#include <memory>
 #include <numeric>
 #include <thread>
 
@@ -102,7 +101,6 @@ std::vector<std::size_t> by_grasp_view(const std::vector<Chain>& chains) {
 
 struct Worker {
   HandWorkspace ws;
-  PenetrationResult grip;  // the grip check's scratch
   Eigen::VectorXd q_prop, q_path;
   // Per link of a grasp-view pair: bound, term and evaluation order (proposal_objective).
   std::vector<double> bound, term, key;
@@ -115,8 +113,6 @@ class Optimiser {
   Optimiser(const InferenceInputs& in, const PlanParams& p)
       : in_(in), p_(p), model_(*in.model), hand_(*in.hand), qds_(*in.query_densities),
         penetration_(hand_, in.object_points), collision_(hand_) {
-    if (p.grip.candidates > 0)
-      grip_query_ = std::make_unique<PenetrationQuery>(hand_, in.grip_points.empty() ? in.object_points : in.grip_points);
     for (const auto& gv : model_.grasp_views) n_max_ = std::max(n_max_, static_cast<int>(gv.links.size()));
     for (const auto& h : model_.hand_configs) approach_delta_.push_back(h.approach() - h.grasp());
     for (const auto& gv : model_.grasp_views) gv_joints_.push_back(joints_placing(hand_, gv.links));
@@ -170,11 +166,6 @@ class Optimiser {
   double score_bound(const Chain& c) const;
   void select(std::vector<Chain>& chains, std::size_t keep);
   RankedGrasp describe(const Chain& c, Worker& w) const;
-  // The squeeze configuration of a chain's best state: h_c(gamma) past the grasp (Eq. 25).
-  Eigen::VectorXd squeeze_of(const Chain& c) const {
-    const Eigen::VectorXd& dq = approach_delta(model_.grasp_views[static_cast<std::size_t>(c.gv)].grasp);
-    return (c.best_q + p_.experts.squeeze_gamma * dq).cwiseMax(hand_.lower_limits()).cwiseMin(hand_.upper_limits());
-  }
   const Eigen::VectorXd& approach_delta(int grasp) const { return approach_delta_[static_cast<std::size_t>(grasp)]; }
 
   const InferenceInputs& in_;
@@ -185,7 +176,6 @@ class Optimiser {
   PenetrationQuery penetration_;
   HandCollision collision_;
   std::vector<Worker> workers_;
-  std::unique_ptr<PenetrationQuery> grip_query_;  // object points for the grip check (grip_check.h)
   std::vector<Eigen::VectorXd> approach_delta_;  // per grasp: h^t - h^g
   std::vector<std::vector<int>> gv_joints_;       // per grasp-view pair: the joints placing its links
   int n_max_ = 1;
@@ -510,7 +500,7 @@ RankedGrasp Optimiser::describe(const Chain& c, Worker& w) const {
   TrajectoryPoint pre{"pregrasp", c.best_X * model_.approach_offsets[static_cast<std::size_t>(gv.grasp)],
                       (c.best_q + dq).cwiseMax(lo).cwiseMin(hi)};
   TrajectoryPoint grasp{"grasp", c.best_X, c.best_q};
-  TrajectoryPoint squeeze{"squeeze", c.best_X, squeeze_of(c)};
+  TrajectoryPoint squeeze{"squeeze", c.best_X, (c.best_q + p_.experts.squeeze_gamma * dq).cwiseMax(lo).cwiseMin(hi)};
   g.trajectory = {pre, grasp, squeeze};
   return g;
 }
@@ -558,26 +548,13 @@ std::vector<RankedGrasp> Optimiser::run(PlanTiming* timing, PlanStats* stats) {
   if (timing) timing->selection += seconds_since(ts);
   std::vector<RankedGrasp> out;
   std::size_t pruned = 0;
-  for (const Chain& c : chains) pruned += c.pruned;
-  // The grip check: of the best unpruned chains, those whose squeeze opposes first.
-  std::vector<GripAssessment> grips(chains.size(), GripAssessment{-1, -1.0, false});
-  std::vector<std::size_t> ranked(chains.size());
-  std::iota(ranked.begin(), ranked.end(), 0);
-  if (grip_query_) {
-    std::vector<std::size_t> top;
-    for (std::size_t i = 0; i < chains.size() && static_cast<int>(top.size()) < p_.grip.candidates; ++i)
-      if (!chains[i].pruned) top.push_back(i);
-    parallel_for(top.size(), workers_, [&](std::size_t k, Worker& w) {
-      const Chain& c = chains[top[k]];
-      grips[top[k]] = assess_grip(hand_, *grip_query_, c.best_X, squeeze_of(c), p_.grip, w.ws, w.grip);
-    }, 1);
-    std::stable_partition(ranked.begin(), ranked.end(), [&](std::size_t i) { return grips[i].opposes; });
-  }
-  for (std::size_t i : ranked) {
-    const Chain& c = chains[i];
-    if (c.pruned || static_cast<int>(out.size()) >= p_.candidates_out) continue;
+  for (const Chain& c : chains) {
+    if (c.pruned) {
+      ++pruned;
+      continue;
+    }
+    if (static_cast<int>(out.size()) >= p_.candidates_out) continue;
     out.push_back(describe(c, workers_[0]));
-    out.back().grip = grips[i];
     out.back().rank = static_cast<int>(out.size());
   }
   if (timing) timing->optimisation = seconds_since(t1), timing->cpu_optimisation = process_cpu_seconds() - c1;
@@ -655,14 +632,11 @@ PlanResult plan_grasps(const GraspModel& model, const HandModel& hand, const Poi
   in.hand = &hand;
   in.query_densities = &result.query_densities;
   for (const auto& p : pv.object.points) in.object_points.push_back(p.cast<double>());
-  std::vector<Eigen::Vector3d> back;
-  if ((params.experts.mirror_unseen || params.grip.mirror_unseen) && pv.plane)
-    back = mirror_unseen_side(in.object_points, view.viewpoint(), pv.plane->coefficients.head<3>());
-  if (params.grip.candidates > 0 && params.grip.mirror_unseen) {
-    in.grip_points = in.object_points;
-    in.grip_points.insert(in.grip_points.end(), back.begin(), back.end());
+  if (params.experts.mirror_unseen && pv.plane) {
+    const std::vector<Eigen::Vector3d> back =
+        mirror_unseen_side(in.object_points, view.viewpoint(), pv.plane->coefficients.head<3>());
+    in.object_points.insert(in.object_points.end(), back.begin(), back.end());
   }
-  if (params.experts.mirror_unseen) in.object_points.insert(in.object_points.end(), back.begin(), back.end());
   in.table = pv.plane;
   result.candidates = generate_and_optimise(in, params, &result.timing, &result.stats);
   say("generation: " + std::to_string(result.stats.generated) + " grasps in " + std::to_string(result.timing.generation) + " s");

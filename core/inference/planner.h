@@ -17,7 +17,6 @@
 #include "core/cloud/point_cloud.h"
 #include "core/common/pose.h"
 #include "core/hand/hand_model.h"
-#include "core/inference/grip_check.h"
 #include "core/inference/plan_params.h"
 #include "core/inference/query_density.h"
 #include "core/learning/grasp_model.h"
@@ -48,8 +47,6 @@ struct RankedGrasp {
   double log_query = 0.0;           // log L_Q = sum of link terms
   double query_exponent = 1.0;      // N_max / N_gm
   double max_penetration = 0.0;     // m, along the path
-  // The grip check at the squeeze (grip_check.h); pressing_links = -1 when not checked.
-  GripAssessment grip{-1, -1.0, false};
   std::vector<LinkTerm> links;
   std::vector<TrajectoryPoint> trajectory;
 };
@@ -96,7 +93,6 @@ struct InferenceInputs {
   const HandModel* hand = nullptr;
   const std::vector<QueryDensity>* query_densities = nullptr;
   std::vector<Eigen::Vector3d> object_points;  // for the collision expert
-  std::vector<Eigen::Vector3d> grip_points;    // for the grip check (empty: object_points)
   std::optional<PlaneFit> table;
 };
 std::vector<RankedGrasp> generate_and_optimise(const InferenceInputs& in, const PlanParams& params,

@@ -211,3 +211,4 @@ TEST(Planner, OpenReachIsCheckedAsItRunsWithTheFingersOpenAtTheGraspPose) {
   p.experts.shape_samples = 0;
   EXPECT_NEAR(evaluate_grasp(in, p, 0, X_WH, q).max_penetration, 0.003, 5e-4);
 }
+
