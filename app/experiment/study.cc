@@ -181,7 +181,9 @@ class Study {
   }
 
   std::string model_key(const Job& j, const std::vector<std::string>& folders) const {
-    std::string k = j.variant + "|" + to_json(o_.learn).dump();
+    // AT keys its own model even when no other object lifted (then it learns from the ten alone):
+    // the report's training table has a row for every condition.
+    std::string k = j.variant + (j.regime == "AT" ? "|AT|" : "|") + to_json(o_.learn).dump();
     for (const std::string& f : folders) k += "|" + file_hash((fs::path(f) / "demonstration.json").string());
     return content_hash(k);
   }

@@ -102,6 +102,7 @@ SetTables set_tables(const std::string& set, const std::vector<Condition>& conds
     cases[r["case"].get<std::string>()] = {{"name", r["case"]}, {"object", r["object"]}, {"thick", r["thick"]}};
   }
   SetTables t;
+  t.j["h2"] = json::array();
   for (const auto& [name, c] : cases) {
     t.j["cases"].push_back(c);
     t.case_names.push_back(name);
@@ -283,7 +284,7 @@ void markdown_set(std::ostringstream& md, const std::string& name, const SetTabl
       md << "| " << m["a"].get<std::string>() << " | " << m["b"].get<std::string>() << " | " << m["cases"] << " | "
          << m["only_a"] << " | " << m["only_b"] << " | " << pvalue(m["p"]) << " |\n";
   md << "\n### H2: A1 against A2 on thick objects whose back is unseen\n\n";
-  if (!t.j.contains("h2")) md << "(no thick cases run with both A1 and A2)\n";
+  if (t.j["h2"].empty()) md << "(no thick cases run with both A1 and A2)\n";
   else {
     md << "| regime | thick cases | A1 lifts | A2 lifts | p |\n|---|---|---|---|---|\n";
     for (const json& h : t.j["h2"])

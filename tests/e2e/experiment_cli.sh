@@ -28,7 +28,8 @@ PY
 
 set_=$src/tests/data/study/mini.json
 small=(--set initial_grasps=600 --set annealing.steps=30 --set 'annealing.selection_steps=[1,8]' --set query.kernels=1000)
-study=(--testset "$set_" --variants A1,A4 --at-variants A4 "${small[@]}")
+base=(--testset "$set_" --at-variants A4 "${small[@]}")
+study=("${base[@]}" --variants A1,A4)
 
 run 0 "report in $tmp/full/report.md" experiment "${study[@]}" --train 5,10,AT -o "$tmp/full" --progress
 grep -q -F "[15/15]" "$tmp/err" || fail "no progress line for the 15th trial: $(tail -c 300 "$tmp/err")"
@@ -67,7 +68,7 @@ PY
 # A rerun reuses every trial (nothing is planned again).
 cp "$tmp/full/report.json" "$tmp/report_first.json"
 start=$(date +%s)
-run 0 "15 trials" experiment "${study[@]}" --train 5,10,AT -o "$tmp/full" --quiet --no-pictures
+run 0 "15 trials" experiment "${study[@]}" --train 5,10,AT -o "$tmp/full" --no-pictures
 run 0 "report in" experiment report "$tmp/full"
 python3 - "$tmp/report_first.json" "$tmp/full/report.json" <<'PY' || fail "rerun changed the report"
 import json, sys
@@ -95,7 +96,7 @@ PY
 # AT in a shard before the 10-grasp results are all there is refused.
 run 2 "AT learns from every case's 10-grasp trial" experiment "${study[@]}" --train AT -o "$tmp/s0" --shard 0/2
 run 2 "--shard" experiment "${study[@]}" --train 5 -o "$tmp/bad" --shard 2/2
-run 2 "A9" experiment "${study[@]}" --variants A9 --train 5 -o "$tmp/bad"
+run 2 "A9" experiment "${base[@]}" --variants A9 --train 5 -o "$tmp/bad"
 run 2 "--train" experiment "${study[@]}" --train 7 -o "$tmp/bad"
 run 2 "--testset is required" experiment --train 5 -o "$tmp/bad"
 echo '{"format": "gengrasp-testset", "version": 1, "camera": {}, "cases": [{"name": "x"}]}' >"$tmp/bad.json"
