@@ -184,8 +184,10 @@ SetTables set_tables(const std::string& set, const std::vector<Condition>& conds
   return t;
 }
 
-json training_table(const fs::path& dir, const std::vector<Condition>& conds) {
-  std::map<std::string, std::vector<json>> by;
+// What training did, per condition: the summaries DIR/models/*.json (one per trained model).
+using ModelSummaries = std::map<std::string, std::vector<json>>;
+ModelSummaries model_summaries(const fs::path& dir) {
+  ModelSummaries by;
   const fs::path models = dir / "models";
   if (fs::is_directory(models))
     for (const auto& e : fs::directory_iterator(models))
@@ -193,6 +195,10 @@ json training_table(const fs::path& dir, const std::vector<Condition>& conds) {
         const json s = json::parse(read_file(e.path().string()));
         by[condition_name(s.value("variant", ""), s.value("regime", ""))].push_back(s);
       }
+  return by;
+}
+
+json training_table(const ModelSummaries& by, const std::vector<Condition>& conds) {
   json out = json::array();
   for (const Condition& c : conds) {
     auto it = by.find(c.name);
@@ -208,7 +214,7 @@ json training_table(const fs::path& dir, const std::vector<Condition>& conds) {
   return out;
 }
 
-json timing_table(const fs::path& dir, const std::vector<Condition>& conds, const std::vector<json>& results) {
+json timing_table(const ModelSummaries& models, const std::vector<Condition>& conds, const std::vector<json>& results) {
   json t = json::object();
   double total = 0;
   for (const Condition& c : conds) {
@@ -222,13 +228,8 @@ json timing_table(const fs::path& dir, const std::vector<Condition>& conds, cons
       total += tm.value("plan_s", 0.0) + tm.value("trial_s", 0.0);
     }
     std::vector<double> train;
-    const fs::path models = dir / "models";
-    if (fs::is_directory(models))
-      for (const auto& e : fs::directory_iterator(models))
-        if (e.path().extension() == ".json") {
-          const json s = json::parse(read_file(e.path().string()));
-          if (condition_name(s.value("variant", ""), s.value("regime", "")) == c.name) train.push_back(s.value("train_s", 0.0));
-        }
+    if (auto it = models.find(c.name); it != models.end())
+      for (const json& s : it->second) train.push_back(s.value("train_s", 0.0));
     if (qd.empty()) continue;
     t[c.name] = {{"train_s", median(train)}, {"query_densities_s", median(qd)},
                  {"generation_optimisation_s", median(go)}, {"trial_s", median(tr)}};
@@ -377,8 +378,9 @@ json write_study_report(const std::string& dir_s) {
     sets[s] = set_tables(s, conds, results);
     report["testsets"][s] = sets[s].j;
   }
-  report["training"] = training_table(dir, conds);
-  report["timing"] = timing_table(dir, conds, results);
+  const ModelSummaries models = model_summaries(dir);
+  report["training"] = training_table(models, conds);
+  report["timing"] = timing_table(models, conds, results);
   write_plots(dir, report, sets);
   write_file_atomic((dir / "report.json").string(), report.dump(1) + "\n");
   write_file_atomic((dir / "report.md").string(), markdown(report, sets));

@@ -6,22 +6,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "../common/expect_throws.h"
 #include "core/experiment/statistics.h"
 
 using namespace gengrasp;
 
 namespace {
 
-// Expects `statement` to throw std::invalid_argument whose message contains `part`.
-#define EXPECT_INVALID_ARGUMENT(statement, part)                                        \
-  do {                                                                                  \
-    try {                                                                               \
-      statement;                                                                        \
-      ADD_FAILURE() << #statement " did not throw";                                     \
-    } catch (const std::invalid_argument& e) {                                          \
-      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();       \
-    }                                                                                   \
-  } while (false)
 
 // Two-tailed exact p by exact integer binomial coefficients (n <= 60).
 long double exact_p_by_integers(int b, int c) {

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "../common/expect_throws.h"
 #include "render/image/png_io.h"
 #include "render/plots/plots.h"
 
@@ -17,15 +18,6 @@ using namespace gengrasp::render;
 
 namespace {
 
-#define EXPECT_INVALID_ARGUMENT(statement, part)                                  \
-  do {                                                                            \
-    try {                                                                         \
-      statement;                                                                  \
-      ADD_FAILURE() << #statement " did not throw";                               \
-    } catch (const std::invalid_argument& e) {                                    \
-      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what(); \
-    }                                                                             \
-  } while (false)
 
 bool has_color(const Image& image, int x, int y, const Color& c) {
   const std::uint8_t* p = image.pixel(x, y);

@@ -22,6 +22,16 @@ inline void write_text(const std::string& path, const std::string& text) {
   out << text;
 }
 
+// True when p lies inside the convex hull mesh (all faces' planes).
+inline bool inside_convex(const TriMesh& hull, const Eigen::Vector3d& p) {
+  for (const auto& f : hull.faces) {
+    const Eigen::Vector3d& a = hull.vertices[f[0]];
+    const Eigen::Vector3d n = (hull.vertices[f[1]] - a).cross(hull.vertices[f[2]] - a);
+    if (n.dot(p - a) > 1e-12) return false;
+  }
+  return true;
+}
+
 // Writes a mesh as Wavefront OBJ.
 inline void write_obj(const std::string& path, const TriMesh& mesh) {
   std::ofstream out(path);

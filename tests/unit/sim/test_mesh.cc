@@ -16,15 +16,7 @@ using namespace gengrasp::sim;
 
 namespace {
 
-// True when p lies inside the convex hull mesh (all faces' planes).
-bool inside_convex(const TriMesh& hull, const Eigen::Vector3d& p) {
-  for (const auto& f : hull.faces) {
-    const Eigen::Vector3d& a = hull.vertices[f[0]];
-    const Eigen::Vector3d n = (hull.vertices[f[1]] - a).cross(hull.vertices[f[2]] - a);
-    if (n.dot(p - a) > 1e-12) return false;
-  }
-  return true;
-}
+using test::inside_convex;
 
 // A closed cup: an open-topped box (outer 0.1 x 0.1 x 0.1, walls 0.01), made as
 // the boundary of the union of five boxes' voxels... built here from a lathe-

@@ -14,21 +14,14 @@
 #include "hardware/sim/convex_hull.h"
 #include "hardware/sim/procedural_object.h"
 #include "hardware/sim/tri_mesh.h"
+#include "sim_test_util.h"
 
 using namespace gengrasp;
 using namespace gengrasp::sim;
 
 namespace {
 
-// True when p lies inside the convex hull mesh (all faces' planes).
-bool inside_convex(const TriMesh& hull, const Eigen::Vector3d& p) {
-  for (const auto& f : hull.faces) {
-    const Eigen::Vector3d& a = hull.vertices[f[0]];
-    const Eigen::Vector3d n = (hull.vertices[f[1]] - a).cross(hull.vertices[f[2]] - a);
-    if (n.dot(p - a) > 1e-12) return false;
-  }
-  return true;
-}
+using test::inside_convex;
 
 // True when no piece of `o` holds the point p (an opening stays open).
 bool open_at(const ProceduralObject& o, const Eigen::Vector3d& p) {
