@@ -42,6 +42,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+// The cases' plan-seed mix: FNV-1a's step with an offset basis that lacks the standard one's
+// last digit (14695981039346656037, content_hash in core/common/atomic_file.h). Kept as it is:
+// every seed, and so every result the README reports, derives from it.
 std::uint64_t fnv64(const std::string& s) {
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
