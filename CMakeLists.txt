@@ -18,7 +18,10 @@ include(GengraspDependencies)
 
 # Project sources include each other as "core/...", "render/...", "hardware/...".
 set(GENGRASP_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
-set(GENGRASP_SHARED_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../shared)
+# Third-party data (hands, scans, YCB meshes) for the tests that use it; they skip
+# where it is absent. -DGENGRASP_SHARED_DIR=/path points them elsewhere.
+get_filename_component(_default_shared ${CMAKE_CURRENT_SOURCE_DIR}/../shared ABSOLUTE)
+set(GENGRASP_SHARED_DIR ${_default_shared} CACHE PATH "Folder of third-party test data (assets/hands, assets/scans, assets/objects/ycb)")
 
 add_subdirectory(core)
 add_subdirectory(render)

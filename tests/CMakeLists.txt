@@ -58,11 +58,12 @@ foreach(_script IN LISTS _e2e)
   get_filename_component(_name ${_script} NAME_WE)
   add_test(NAME e2e.${_name}
            COMMAND bash ${_script} $<TARGET_FILE:gengrasp> ${GENGRASP_SOURCE_ROOT} ${GENGRASP_SHARED_DIR})
-  set_tests_properties(e2e.${_name} PROPERTIES TIMEOUT 300 ENVIRONMENT "${GENGRASP_TEST_ENV}")
+  # Exit 77: skipped, with the reason printed (third-party data or Xvfb absent).
+  set_tests_properties(e2e.${_name} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 ENVIRONMENT "${GENGRASP_TEST_ENV}")
 endforeach()
 # Skipped (exit 77) where Xvfb is not installed.
 if(TEST e2e.view_cli)
-  set_tests_properties(e2e.view_cli PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${GENGRASP_WINDOW_TEST_ENV}")
+  set_tests_properties(e2e.view_cli PROPERTIES ENVIRONMENT "${GENGRASP_WINDOW_TEST_ENV}")
 endif()
 
 add_subdirectory(bench)

@@ -2,9 +2,11 @@
 # End-to-end: `gengrasp cloud inspect | convert` on the real scan and on bad inputs.
 # Usage: cloud_cli.sh GENGRASP_EXE SOURCE_ROOT SHARED_DIR
 set -u
-exe=$1; shared=$3
+exe=$1; shared=${GENGRASP_SHARED_DIR:-$3}  # the environment overrides the configured folder
 scan="$shared/assets/scans/milk_cartoon_all_small_clorox.pcd"
 ws="-0.6,-0.5,0.4,0.6,0.3,1.2"
+# Every check reads the real scan (third-party data): skipped (ctest's code 77) without it.
+if [ ! -f "$scan" ]; then echo "skip: needs $scan (third-party data, not here)"; exit 77; fi
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 fails=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }

@@ -2,7 +2,7 @@
 # gengrasp hand info / fk on the bundled hand and the Allegro hand: JSON forms and values.
 # Usage: bash hand_cli.sh GENGRASP_EXE SOURCE_ROOT SHARED_DIR
 set -euo pipefail
-exe=$1; src=$2; shared=$3
+exe=$1; src=$2; shared=${GENGRASP_SHARED_DIR:-$3}  # the environment overrides the configured folder
 five="$src/assets/hands/five_finger/five_finger.urdf"
 allegro="$shared/assets/hands/allegro_right/allegro_hand_right.urdf"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
@@ -25,22 +25,9 @@ assert abs(pip["upper"] - 1.57) < 1e-12
 assert abs(d["bounding_box"]["max"][2] - 0.2895) < 1e-9
 PY
 
-"$exe" hand info "$allegro" --json > "$tmp/allegro.json"
-python3 - "$tmp/allegro.json" <<'PY' || fail "allegro info JSON"
-import json, sys
-d = json.load(open(sys.argv[1]))
-assert d["dof"] == 16, d["dof"]
-assert sum(j["type"] == "revolute" for j in d["joints"]) == 16
-fixed = [j for j in d["joints"] if j["type"] == "fixed"]
-assert fixed and all(j["axis"] is None and j["lower"] is None for j in fixed)
-assert all(m["found"] for m in d["meshes"]) and len(d["meshes"]) == 25
-PY
-
 # Human-readable forms.
 # (Output captured first: grep -q closing the pipe early would fail the command under pipefail.)
 out=$("$exe" hand info "$five"); grep -q "15 actuated dof" <<< "$out" || fail "info text"
-out=$("$exe" hand info "$allegro")
-grep -q "link_3.0_tip collision: meshes/collision/link_tip.obj -> /" <<< "$out" || fail "info meshes"
 
 # hand fk --json: all joints at zero, then with --wrist and --joints.
 "$exe" hand fk "$five" --json > "$tmp/fk0.json"
@@ -60,30 +47,9 @@ q = b["index_middle"]["q"]
 assert abs(sum(c * c for c in q) - 1) < 1e-12 and q[0] >= 0
 PY
 
-"$exe" hand fk "$allegro" --json > "$tmp/fka0.json"
-"$exe" hand fk "$allegro" --json --joints joint_0.0=0.2,joint_1.0=0.5,joint_2.0=0.7,joint_3.0=0.4 > "$tmp/fka.json"
-python3 - "$tmp/fka0.json" "$tmp/fka.json" <<'PY' || fail "allegro fk JSON"
-import json, math, sys
-a = json.load(open(sys.argv[1]))["links"]
-b = json.load(open(sys.argv[2]))["links"]
-assert len(a) == 23
-# Straight index finger: 0.1475 m from its base, tilted 5 degrees about x.
-t = 0.08726646255
-tip = a["link_3.0_tip"]["p"]
-want = [0.0, 0.0435 + 0.1475 * math.sin(t), -0.001542 + 0.1475 * math.cos(t)]
-assert max(abs(x - y) for x, y in zip(tip, want)) < 1e-9, (tip, want)
-# Flexed, it curls towards +x (the palm side) and down.
-tip = b["link_3.0_tip"]["p"]
-assert tip[0] > 0.05 and tip[2] < want[2] - 0.05, tip
-PY
-out=$("$exe" hand fk "$allegro"); grep -q "^link_15.0_tip" <<< "$out" || fail "fk text"
-
 # --wrist-link picks a subtree; --package-path is repeatable and finds package:// meshes.
-"$exe" hand info "$allegro" --wrist-link link_4.0 --json |
-  python3 -c 'import json,sys; d=json.load(sys.stdin); assert d["dof"] == 3 and d["links"][0] == "link_4.0"' ||
-  fail "--wrist-link"
 mkdir -p "$tmp/share/mypkg/meshes"
-cp "$shared/assets/hands/allegro_right/meshes/collision/link_tip.obj" "$tmp/share/mypkg/meshes/tip.obj"
+printf 'v 0 0 0\nv 0.01 0 0\nv 0 0.01 0\nv 0 0 0.01\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n' > "$tmp/share/mypkg/meshes/tip.obj"
 cat > "$tmp/pkg.urdf" <<'XML'
 <robot name="pkg"><link name="a"><collision><geometry>
 <mesh filename="package://mypkg/meshes/tip.obj" scale="1 1 1"/></geometry></collision></link></robot>
@@ -101,7 +67,48 @@ out=$("$exe" hand fk "$five" --joints index_pip=abc 2>&1); rc=$?
 [ $rc -eq 2 ] && grep -q "'abc' is not a finite number" <<< "$out" || fail "bad value: rc=$rc $out"
 out=$("$exe" hand fk "$five" --wrist 1,2 2>&1); rc=$?
 [ $rc -eq 2 ] && grep -q "\-\-wrist" <<< "$out" || fail "bad wrist: rc=$rc $out"
-out=$("$exe" hand info "$allegro" --wrist-link nope 2>&1); rc=$?
-[ $rc -eq 2 ] && grep -q "wrist link 'nope' not found" <<< "$out" || fail "bad wrist link: rc=$rc $out"
 set -e
+# The Allegro hand (third-party data in the shared folder), when present.
+if [ -f "$allegro" ]; then
+  "$exe" hand info "$allegro" --json > "$tmp/allegro.json"
+  python3 - "$tmp/allegro.json" <<'PY' || fail "allegro info JSON"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["dof"] == 16, d["dof"]
+assert sum(j["type"] == "revolute" for j in d["joints"]) == 16
+fixed = [j for j in d["joints"] if j["type"] == "fixed"]
+assert fixed and all(j["axis"] is None and j["lower"] is None for j in fixed)
+assert all(m["found"] for m in d["meshes"]) and len(d["meshes"]) == 25
+PY
+
+  out=$("$exe" hand info "$allegro")
+  grep -q "link_3.0_tip collision: meshes/collision/link_tip.obj -> /" <<< "$out" || fail "info meshes"
+  "$exe" hand fk "$allegro" --json > "$tmp/fka0.json"
+  "$exe" hand fk "$allegro" --json --joints joint_0.0=0.2,joint_1.0=0.5,joint_2.0=0.7,joint_3.0=0.4 > "$tmp/fka.json"
+  python3 - "$tmp/fka0.json" "$tmp/fka.json" <<'PY' || fail "allegro fk JSON"
+import json, math, sys
+a = json.load(open(sys.argv[1]))["links"]
+b = json.load(open(sys.argv[2]))["links"]
+assert len(a) == 23
+# Straight index finger: 0.1475 m from its base, tilted 5 degrees about x.
+t = 0.08726646255
+tip = a["link_3.0_tip"]["p"]
+want = [0.0, 0.0435 + 0.1475 * math.sin(t), -0.001542 + 0.1475 * math.cos(t)]
+assert max(abs(x - y) for x, y in zip(tip, want)) < 1e-9, (tip, want)
+# Flexed, it curls towards +x (the palm side) and down.
+tip = b["link_3.0_tip"]["p"]
+assert tip[0] > 0.05 and tip[2] < want[2] - 0.05, tip
+PY
+  out=$("$exe" hand fk "$allegro"); grep -q "^link_15.0_tip" <<< "$out" || fail "fk text"
+
+  "$exe" hand info "$allegro" --wrist-link link_4.0 --json |
+    python3 -c 'import json,sys; d=json.load(sys.stdin); assert d["dof"] == 3 and d["links"][0] == "link_4.0"' ||
+    fail "--wrist-link"
+  set +e
+  out=$("$exe" hand info "$allegro" --wrist-link nope 2>&1); rc=$?
+  [ $rc -eq 2 ] && grep -q "wrist link 'nope' not found" <<< "$out" || fail "bad wrist link: rc=$rc $out"
+  set -e
+else
+  echo "skip: the Allegro hand tests need $allegro (third-party data, not here)"
+fi
 echo "hand_cli: ok"

@@ -4,7 +4,7 @@
 # the self-generated demonstration, and bad inputs.
 # Usage: bash learning_cli.sh GENGRASP_EXE SOURCE_ROOT SHARED_DIR
 set -u
-exe=$1; src=$2; shared=$3
+exe=$1; src=$2; shared=${GENGRASP_SHARED_DIR:-$3}  # the environment overrides the configured folder
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 fails=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }

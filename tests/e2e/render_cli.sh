@@ -2,7 +2,7 @@
 # e2e: `gengrasp render` writes real, deterministic PNGs with no display.
 # Usage: bash render_cli.sh GENGRASP_EXE SOURCE_ROOT SHARED_DIR
 set -u
-exe=$1; src=$2; shared=$3
+exe=$1; src=$2; shared=${GENGRASP_SHARED_DIR:-$3}  # the environment overrides the configured folder
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 unset DISPLAY WAYLAND_DISPLAY
 status=0

@@ -17,13 +17,13 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/random.h"
+#include "../common/shared_data.h"
 
 using namespace gengrasp;
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kScan = GENGRASP_SHARED_DIR "/assets/scans/milk_cartoon_all_small_clorox.pcd";
 
 // A fresh temporary folder per test.
 class CloudIo : public ::testing::Test {
@@ -171,7 +171,8 @@ TEST_F(CloudIo, PcdReadsOtherFieldTypesAndSkipsExtraFields) {
 }
 
 TEST(CloudIoScan, RealScanLoadsOrganisedWithNaNs) {
-  const PointCloud c = load_cloud(kScan);
+  GENGRASP_REQUIRE_SHARED(testdata::kMilkScan);
+  const PointCloud c = load_cloud(testdata::shared_path(testdata::kMilkScan));
   EXPECT_EQ(c.width, 640u);
   EXPECT_EQ(c.height, 480u);
   EXPECT_TRUE(c.is_organised());
@@ -193,7 +194,8 @@ TEST(CloudIoScan, RealScanLoadsOrganisedWithNaNs) {
 }
 
 TEST_F(CloudIo, TruncatedOrCorruptScanGivesInputErrorNeverACrash) {
-  const std::string bytes = read_file(kScan);
+  GENGRASP_REQUIRE_SHARED(testdata::kMilkScan);
+  const std::string bytes = read_file(testdata::shared_path(testdata::kMilkScan));
   const std::size_t header = bytes.find("DATA binary_compressed\n") + 23;
   std::uint32_t packed = 0;
   std::memcpy(&packed, bytes.data() + header, 4);

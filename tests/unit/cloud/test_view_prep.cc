@@ -14,12 +14,12 @@
 #include "core/cloud/view_prep.h"
 #include "core/common/error.h"
 #include "core/common/random.h"
+#include "../common/shared_data.h"
 
 using namespace gengrasp;
 
 namespace {
 
-const std::string kScan = GENGRASP_SHARED_DIR "/assets/scans/milk_cartoon_all_small_clorox.pcd";
 
 template <class F>
 std::string input_error_of(F&& f) {
@@ -191,7 +191,8 @@ TEST(ViewPrep, BadInputs) {
 }
 
 TEST(ViewPrepScan, RealScanTableRemovedObjectsClustered) {
-  const PointCloud scan = load_cloud(kScan);
+  GENGRASP_REQUIRE_SHARED(testdata::kMilkScan);
+  const PointCloud scan = load_cloud(testdata::shared_path(testdata::kMilkScan));
   ViewPrepParams p;
   // The table lies 0.5-1.2 m in front of the camera; the box drops far walls and floor.
   p.workspace = parse_workspace("-0.6,-0.5,0.4,0.6,0.3,1.2", "--workspace");

@@ -7,11 +7,11 @@
 #include "core/cloud/view_prep.h"
 #include "core/common/error.h"
 #include "core/density/object_view_model.h"
+#include "../common/shared_data.h"
 
 using namespace gengrasp;
 
 namespace {
-const std::string kScan = GENGRASP_SHARED_DIR "/assets/scans/milk_cartoon_all_small_clorox.pcd";
 
 PointCloud hemisphere(double R) {
   PointCloud c;
@@ -50,9 +50,10 @@ TEST(ObjectViewModel, EqualWeightKernelsAtTheFeatures) {
 }
 
 TEST(ObjectViewModel, FromTheRealScanWithFpfh) {
+  GENGRASP_REQUIRE_SHARED(testdata::kMilkScan);
   ViewPrepParams p;
   p.workspace = parse_workspace("-0.6,-0.5,0.4,0.6,0.3,1.2", "--workspace");
-  const PreparedView v = prepare_view(load_cloud(kScan), p);
+  const PreparedView v = prepare_view(load_cloud(testdata::shared_path(testdata::kMilkScan)), p);
   FeatureParams fp;
   fp.descriptor = DescriptorKind::kFpfh;
   const ObjectViewModel m = build_object_view_model(v.object, fp);

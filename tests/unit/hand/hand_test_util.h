@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/common/error.h"
+#include "../common/shared_data.h"
 
 namespace gengrasp::test {
 
@@ -18,7 +19,7 @@ inline std::string bundled_hand_path() {
 }
 
 inline std::string allegro_path() {
-  return std::string(GENGRASP_SHARED_DIR) + "/assets/hands/allegro_right/allegro_hand_right.urdf";
+  return testdata::shared_path(testdata::kAllegroUrdf);
 }
 
 // A fresh folder under the system temp dir, removed with the object.

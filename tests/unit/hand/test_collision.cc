@@ -8,6 +8,7 @@
 #include "core/hand/hand_model.h"
 #include "core/hand/kinematics.h"
 #include "hand_test_util.h"
+#include "../common/shared_data.h"
 
 using namespace gengrasp;
 
@@ -83,6 +84,7 @@ TEST(Collision, BundledHandAgainstAMesh) {
 }
 
 TEST(Collision, AllegroHandWithMeshLinks) {
+  GENGRASP_REQUIRE_SHARED(testdata::kAllegroUrdf);
   const HandModel m = load_hand(test::allegro_path());
   const HandCollision collision(m);
   EXPECT_FALSE(collision.self_pairs().empty());

@@ -11,6 +11,7 @@
 #include "core/hand/mesh_io.h"
 #include "core/hand/resource_path.h"
 #include "hand_test_util.h"
+#include "../common/shared_data.h"
 
 using namespace gengrasp;
 using test::input_error_of;
@@ -84,6 +85,7 @@ TEST(BundledHand, SizeIsAboutOneAndAHalfHumanHands) {
 }
 
 TEST(AllegroHand, LoadsUnchangedWith16RevoluteDof) {
+  GENGRASP_REQUIRE_SHARED(testdata::kAllegroUrdf);
   const HandModel m = load_hand(test::allegro_path());
   EXPECT_EQ(m.num_dof(), 16);
   EXPECT_EQ(m.link(0).name, "base_link");
@@ -112,6 +114,7 @@ TEST(AllegroHand, LoadsUnchangedWith16RevoluteDof) {
 }
 
 TEST(AllegroHand, WristLinkSelectsASubtree) {
+  GENGRASP_REQUIRE_SHARED(testdata::kAllegroUrdf);
   HandLoadOptions opts;
   opts.wrist_link = "link_4.0";
   const HandModel m = load_hand(test::allegro_path(), opts);
@@ -123,6 +126,7 @@ TEST(AllegroHand, WristLinkSelectsASubtree) {
 }
 
 TEST(AllegroHand, ContactLinksByName) {
+  GENGRASP_REQUIRE_SHARED(testdata::kAllegroUrdf);
   HandLoadOptions opts;
   opts.contact_links = {"link_3.0_tip", "link_15.0_tip"};
   const HandModel m = load_hand(test::allegro_path(), opts);
@@ -420,6 +424,7 @@ TEST(BadUrdf, CorruptedFilesNeverCrash) {
 
 // Every link but the wrist names the joint that leads to it, and that joint names it back.
 TEST(HandTree, ParentJointOfEveryLinkIsConsistent) {
+  GENGRASP_REQUIRE_SHARED(testdata::kAllegroUrdf);
   for (const std::string& path : {test::allegro_path(), test::bundled_hand_path()}) {
     const HandModel m = load_hand(path);
     EXPECT_EQ(m.link(0).parent_joint, -1) << path;

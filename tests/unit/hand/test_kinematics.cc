@@ -11,6 +11,7 @@
 #include "core/hand/hand_model.h"
 #include "core/hand/kinematics.h"
 #include "hand_test_util.h"
+#include "../common/shared_data.h"
 
 // Counts heap allocations while g_counting is set (replaces the global operator new for
 // this test program). GCC cannot see that these malloc/free pairs match.
@@ -107,6 +108,7 @@ TEST(Kinematics, ChainWithPrismaticMimicFixedContinuous) {
 }
 
 TEST(Kinematics, AllegroFingerByHand) {
+  GENGRASP_REQUIRE_SHARED(testdata::kAllegroUrdf);
   const HandModel m = load_hand(test::allegro_path());
   HandWorkspace ws = make_workspace(m);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(16);
@@ -165,6 +167,7 @@ TEST(Kinematics, BundledThumbOpposesTheIndexFinger) {
 }
 
 TEST(Kinematics, ForwardKinematicsAllocatesNothing) {
+  GENGRASP_REQUIRE_SHARED(testdata::kAllegroUrdf);
   const HandModel m = load_hand(test::allegro_path());
   HandWorkspace ws = make_workspace(m);
   const Eigen::VectorXd q = Eigen::VectorXd::Constant(16, 0.3);
@@ -195,6 +198,7 @@ TEST(Kinematics, WristPoseForLinkInvertsForwardKinematics) {
 // Placing a few links needs only their ancestors' joints, and gives exactly the
 // poses full forward kinematics gives them.
 TEST(Kinematics, PlacingSomeLinksMatchesFullKinematics) {
+  GENGRASP_REQUIRE_SHARED(testdata::kAllegroUrdf);
   const HandModel m = load_hand(test::allegro_path());
   HandWorkspace full = make_workspace(m), part = make_workspace(m);
   Rng rng(12);
@@ -230,6 +234,7 @@ TEST(Kinematics, JointTransformMatchesTheChain) {
 }
 
 TEST(JointSpace, DistancesWrapContinuousJointsOnly) {
+  GENGRASP_REQUIRE_SHARED(testdata::kAllegroUrdf);
   test::TempDir dir("js");
   const HandModel m = load_hand(dir.write("chain.urdf", test::robot(kChain)));
   EXPECT_EQ(m.dof_wraps(), (std::vector<bool>{false, false, true}));

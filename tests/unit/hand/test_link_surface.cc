@@ -8,6 +8,7 @@
 #include "core/hand/link_surface.h"
 #include "core/hand/primitive_distance.h"
 #include "hand_test_util.h"
+#include "../common/shared_data.h"
 
 using namespace gengrasp;
 
@@ -116,6 +117,7 @@ TEST(SurfaceSamples, AreaUniformOnABox) {
 }
 
 TEST(SurfaceSamples, MeshLinkOfTheAllegroHand) {
+  GENGRASP_REQUIRE_SHARED(testdata::kAllegroUrdf);
   const HandModel m = load_hand(test::allegro_path());
   const int tip = m.link_index("link_7.0_tip");
   const LinkSurface& s = m.surface(tip);

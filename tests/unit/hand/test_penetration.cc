@@ -8,6 +8,7 @@
 #include "core/hand/kinematics.h"
 #include "core/hand/penetration.h"
 #include "hand_test_util.h"
+#include "../common/shared_data.h"
 
 using namespace gengrasp;
 
@@ -163,6 +164,7 @@ TEST(Penetration, BundledHandMatchesBruteForce) {
 }
 
 TEST(Penetration, AllegroHandMatchesBruteForce) {
+  GENGRASP_REQUIRE_SHARED(testdata::kAllegroUrdf);
   compare_with_brute_force(load_hand(test::allegro_path()), 22);
 }
 

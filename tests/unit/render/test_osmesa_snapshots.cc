@@ -21,6 +21,7 @@
 #include "render/image/png_io.h"
 #include "render/osmesa/osmesa_renderer.h"
 #include "render/scene/primitives.h"
+#include "../common/shared_data.h"
 
 using namespace gengrasp;
 using namespace gengrasp::render;
@@ -109,7 +110,7 @@ TEST(Snapshot, HiddenLayers) {
 // The shared Allegro hand, fingers bent by forward kinematics: a node per link.
 TEST(Snapshot, AllegroHand) {
   const std::string urdf =
-      std::string(GENGRASP_SHARED_DIR) + "/assets/hands/allegro_right/allegro_hand_right.urdf";
+      testdata::shared_path(testdata::kAllegroUrdf);
   if (!fs::exists(urdf)) GTEST_SKIP() << "no " << urdf;
   const HandModel model = load_hand(urdf);
   Eigen::VectorXd q = reference_configuration(model);

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <string>
 
+#include "../common/shared_data.h"
 #include "hardware/sim/tri_mesh.h"
 
 namespace gengrasp::sim::test {
@@ -55,7 +56,7 @@ inline void write_stl(const std::string& path, const TriMesh& mesh) {
   out << "endsolid pieces\n";
 }
 
-inline std::string shared_dir() { return GENGRASP_SHARED_DIR; }
+inline std::string shared_dir() { return ::gengrasp::testdata::shared_data_dir(); }
 inline std::string source_dir() { return GENGRASP_SOURCE_DIR; }
 inline std::string ycb_mug_dir() { return shared_dir() + "/assets/objects/ycb/025_mug/google_16k"; }
 inline bool have_ycb_mug() { return std::filesystem::exists(ycb_mug_dir() + "/textured.obj"); }

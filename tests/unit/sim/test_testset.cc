@@ -8,6 +8,7 @@
 #include "core/common/error.h"
 #include "hardware/experiment/failure_class.h"
 #include "hardware/experiment/testset.h"
+#include "../common/shared_data.h"
 
 namespace gengrasp::sim {
 namespace {
@@ -43,7 +44,7 @@ TEST(TestSet, EveryBundledTestSetLoads) {
   if (!fs::is_directory(dir)) GTEST_SKIP() << "no assets/testsets";
   for (const auto& e : fs::directory_iterator(dir)) {
     if (e.path().extension() != ".json") continue;
-    if (e.path().stem() == "ycb" && !fs::is_directory(GENGRASP_SHARED_DIR)) continue;  // needs ../shared
+    if (e.path().stem() == "ycb" && !fs::is_directory(testdata::shared_data_dir())) continue;  // needs ../shared
     const TestSet t = load_testset(e.path().string());
     EXPECT_FALSE(t.cases.empty()) << e.path();
   }
