@@ -22,6 +22,7 @@
 #include "core/learning/demonstration.h"
 #include "core/learning/model_io.h"
 #include "hardware/camera/sim_capture.h"
+#include "hardware/experiment/testset.h"
 #include "hardware/sim/grasp.h"
 #include "hardware/sim/grasp_trial.h"
 #include "hardware/sim/object_model.h"
@@ -34,7 +35,7 @@ namespace {
 
 struct EvaluateArgs {
   std::string model, config, output, learn;
-  std::vector<std::string> scenes, sets;
+  std::vector<std::string> scenes, testsets, sets;
   int tries = 1;  // candidates tried per scene, best first; success at rank 1 is the headline
   int camera = 0;
   std::uint64_t seed = 1;
@@ -45,11 +46,17 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+// "dir/bottle.json" -> "bottle"; "sets/paper49.json#mug1_upright" -> "mug1_upright".
+std::string scene_label(const std::string& s) {
+  const auto hash = s.rfind('#');
+  return hash == std::string::npos ? fs::path(s).stem().string() : s.substr(hash + 1);
+}
+
 // Autonomous training (Sec. 7, Exp. 3): the lifting grasp and its single view as a demonstration.
 std::string save_self_demonstration(const std::string& dir, const std::string& scene_path, const std::string& object,
                                     const hardware::Capture& cap, const RankedGrasp& g, const HandModel& hand) {
   SelfDemonstrationSource src;
-  src.name = "self-" + fs::path(scene_path).stem().string();
+  src.name = "self-" + scene_label(scene_path);
   src.folder = fs::absolute(fs::path(dir) / src.name).lexically_normal().string();
   src.view_path = src.folder + "/view0.pcd";
   src.X_WC = cap.cloud.X_WC;
@@ -62,10 +69,22 @@ std::string save_self_demonstration(const std::string& dir, const std::string& s
   return src.folder;
 }
 
-nlohmann::json evaluate_scene(const std::string& scene_path, const GraspModel& model, const HandModel& hand,
-                              const PlanParams& params, const EvaluateArgs& a) {
+// What the planner knew when it ranked a candidate: the terms of Eq. 36 and the reach it checked,
+// recorded with the trial's outcome so that a ranking can be studied against success.
+nlohmann::json ranking_terms(const RankedGrasp& g) {
+  nlohmann::json t = {{"log_collision", g.log_collision},     {"log_hand_config", g.log_hand_config},
+                      {"log_query", g.log_query},             {"query_exponent", g.query_exponent},
+                      {"max_penetration", g.max_penetration}, {"link_terms", g.links.size()}};
+  if (!g.trajectory.empty()) {
+    const Eigen::Vector3d d = g.X_WH.translation() - g.trajectory.front().X_WH.translation();
+    if (d.norm() > 1e-9) t["approach_W"] = {d.normalized().x(), d.normalized().y(), d.normalized().z()};
+  }
+  return t;
+}
+
+nlohmann::json evaluate_scene(const std::string& scene_path, const sim::Scene& scene, const GraspModel& model,
+                              const HandModel& hand, const PlanParams& params, const EvaluateArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
-  const sim::Scene scene = sim::load_scene(scene_path);
   if (a.camera < 0 || a.camera >= static_cast<int>(scene.cameras.size()))
     throw InputError(scene_path, "has no camera " + std::to_string(a.camera));
   const sim::ObjectModel object = sim::build_object(scene.object);
@@ -87,6 +106,7 @@ nlohmann::json evaluate_scene(const std::string& scene_path, const GraspModel& m
     nlohmann::json t = sim::outcome_json(out);
     t["rank"] = k + 1;
     t["log_likelihood"] = g.log_likelihood;
+    t["terms"] = ranking_terms(g);
     if (g.grasp_view >= 0 && g.grasp_view < static_cast<int>(model.grasp_views.size())) {
       const GraspView& gv = model.grasp_views[static_cast<size_t>(g.grasp_view)];
       t["grasp_view"] = {{"grasp", gv.grasp}, {"view", gv.view}};
@@ -123,12 +143,18 @@ int run_evaluate(const EvaluateArgs& a) {
   int lifted = 0, robust = 0, lifted_any = 0;
   std::cout << std::left << std::setw(28) << "scene" << std::setw(18) << "object" << std::setw(8) << "lift"
             << std::setw(8) << "robust" << std::setw(12) << "rise [cm]" << "first lift (rank)\n";
-  for (const std::string& s : a.scenes) {
-    const nlohmann::json row = evaluate_scene(s, model, hand, params, a);
+  // Scenes named on the command line, then every case of every test set.
+  std::vector<std::pair<std::string, sim::Scene>> scenes;
+  for (const std::string& s : a.scenes) scenes.emplace_back(s, sim::load_scene(s));
+  for (const std::string& t : a.testsets)
+    for (const sim::TestCase& c : sim::load_testset(t).cases) scenes.emplace_back(t + "#" + c.name, c.scene);
+  if (scenes.empty()) throw InputError("evaluate", "needs a SCENE or a --testset");
+  for (const auto& [s, scene] : scenes) {
+    const nlohmann::json row = evaluate_scene(s, scene, model, hand, params, a);
     lifted += row["lift_success"].get<bool>();
     robust += row["robust_success"].get<bool>();
     lifted_any += !row["first_lift_rank"].is_null();
-    std::cout << std::left << std::setw(28) << fs::path(s).stem().string() << std::setw(18)
+    std::cout << std::left << std::setw(28) << scene_label(s) << std::setw(18)
               << row["object"].get<std::string>() << std::setw(8) << (row["lift_success"].get<bool>() ? "yes" : "no")
               << std::setw(8) << (row["robust_success"].get<bool>() ? "yes" : "no") << std::setw(12) << std::fixed
               << std::setprecision(1) << 100.0 * row.value("object_rise_m", 0.0)
@@ -137,7 +163,7 @@ int run_evaluate(const EvaluateArgs& a) {
               << std::defaultfloat;
     report["scenes"].push_back(row);
   }
-  const int n = static_cast<int>(a.scenes.size());
+  const int n = static_cast<int>(scenes.size());
   report["summary"] = {{"scenes", n}, {"lifted", lifted}, {"robust", robust}, {"lifted_within_tries", lifted_any}};
   std::cout << "best grasp lifted " << lifted << " of " << n << " (robust " << robust << "); some grasp of the best "
             << a.tries << " lifted " << lifted_any << " of " << n << "\n";
@@ -154,7 +180,9 @@ void register_evaluate_command(CLI::App& app) {
   auto a = std::make_shared<EvaluateArgs>();
   auto* cmd = app.add_subcommand("evaluate", "Plan on test scenes seen once and try the grasps in simulation: success rates");
   cmd->add_option("--model", a->model, "Grasp model (from `gengrasp train`)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("SCENE", a->scenes, "Test scenes (JSON, see assets/scenes/)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("SCENE", a->scenes, "Test scenes (JSON, see assets/scenes/)")->check(CLI::ExistingFile);
+  cmd->add_option("--testset", a->testsets, "Every case of a test set (assets/testsets/*.json); repeatable")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--tries", a->tries, "Candidates tried per scene, best first")->capture_default_str()->check(CLI::Range(1, 100));
   cmd->add_option("--camera", a->camera, "The scene's camera that sees the object")->capture_default_str();
   cmd->add_option("--config", a->config, "Planner parameters (JSON, as GRASPS.json's params)");

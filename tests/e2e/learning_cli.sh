@@ -55,7 +55,14 @@ else
   echo "note: no grasp lifted with the small test settings; autonomous retraining not exercised"
 fi
 
+# Every case of a test set, each tried grasp with the terms it was ranked by.
+run 0 "best grasp lifted" evaluate --model "$tmp/m.ggm" --testset "$src/tests/data/study/mini.json" "${small[@]}" \
+  -o "$tmp/eval_set.json"
+check "$tmp/eval_set.json" "j['summary']['scenes'] == 3 and all(s['scene'].split('#')[1] for s in j['scenes'])"
+check "$tmp/eval_set.json" "all('log_collision' in t['terms'] and t['terms']['link_terms'] > 0 for s in j['scenes'] for t in s['trials'])"
+
 # Bad input.
+run 2 "needs a SCENE or a --testset" evaluate --model "$tmp/m.ggm"
 run 2 "not a folder of demonstrations" train "$tmp/nowhere" -o "$tmp/x.ggm"
 printf 'GGMODEL' > "$tmp/short.ggm"
 run 2 "short.ggm" model info "$tmp/short.ggm"
