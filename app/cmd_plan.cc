@@ -6,6 +6,7 @@
 
 #include "app/commands.h"
 #include "app/param_args.h"
+#include "core/cloud/cloud_filters.h"
 #include "core/cloud/cloud_io.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -18,7 +19,7 @@ namespace gengrasp::app {
 namespace {
 
 struct PlanArgs {
-  std::string model, cloud, camera, hand, config, output;
+  std::string model, cloud, camera, hand, config, output, workspace;
   std::vector<std::string> sets;
   std::uint64_t seed = 1;
   int threads = 0;
@@ -32,6 +33,7 @@ int run_plan(const PlanArgs& a) {
   for (const auto& s : a.sets) apply_plan_json(assignment_to_json(s), params, "--set " + s);
   params.seed = a.seed;
   params.threads = a.threads;
+  if (!a.workspace.empty()) params.prep.workspace = parse_workspace(a.workspace, "--workspace");
   const bool talk = !a.json && !a.quiet;
 
   const GraspModel model = load_grasp_model(a.model);
@@ -96,6 +98,8 @@ void register_plan_command(CLI::App& app) {
   cmd->add_option("--cloud", a->cloud, "The test view (PCD, PLY or depth image)")->required();
   cmd->add_option("--camera", a->camera, "Camera pose x,y,z,qw,qx,qy,qz (default: the cloud's VIEWPOINT)");
   cmd->add_option("--hand", a->hand, "Hand URDF (default: the model's)");
+  cmd->add_option("--workspace", a->workspace,
+                  "Crop box x0,y0,z0,x1,y1,z1 in the cloud's frame [m] before the table and the object are found");
   cmd->add_option("--config", a->config, "JSON file of planning parameters");
   cmd->add_option("--set", a->sets, "Override one parameter, e.g. --set initial_grasps=20000 (repeatable)");
   cmd->add_option("--seed", a->seed, "Random seed")->capture_default_str();

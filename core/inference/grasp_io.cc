@@ -83,6 +83,24 @@ void apply_plan_json(const json& j_in, PlanParams& p, const std::string& source)
   apply_fields_json(plan_fields(p), j, source);
 }
 
+// The supporting plane the view's fit found, its normal turned towards the object (the
+// side the hand works on), so that the approval gate checks the motion against the real table
+// of a camera-frame scan and not against z = 0.
+json table_json(const PlanResult& result) {
+  if (!result.table || !result.table->found) return {{"found", false}};
+  Eigen::Vector4d plane = result.table->coefficients;
+  plane /= plane.head<3>().norm();
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (const Eigen::Vector3f& p : result.object.points)
+    if (is_finite_point(p)) centre += p.cast<double>(), ++n;
+  if (n > 0 && plane.head<3>().dot(centre / n) + plane[3] < 0) plane = -plane;
+  return {{"found", true},
+          {"plane", {plane[0], plane[1], plane[2], plane[3]}},
+          {"up", {plane[0], plane[1], plane[2]}},
+          {"inliers", result.table->inliers.size()}};
+}
+
 json grasps_to_json(const PlanResult& result, const GraspModel& model, const HandModel& hand,
                     const PlanParams& params, const PlanSources& src) {
   json cands = json::array();
@@ -128,7 +146,8 @@ json grasps_to_json(const PlanResult& result, const GraspModel& model, const Han
           {"variant", describe(model.variant)},
           {"model", {{"path", src.model_path}, {"hash", src.model_hash}, {"variant", describe(model.variant)}}},
           {"hand", {{"urdf", src.hand_urdf}, {"hash", src.hand_hash}, {"dof_names", hand.dof_names()}}},
-          {"cloud", {{"path", src.cloud_path}, {"hash", src.cloud_hash}, {"camera", pose_to_json(src.X_WC)}}}};
+          {"cloud", {{"path", src.cloud_path}, {"hash", src.cloud_hash}, {"camera", pose_to_json(src.X_WC)}}},
+          {"table", table_json(result)}};
 }
 
 }  // namespace gengrasp

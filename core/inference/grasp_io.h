@@ -20,7 +20,10 @@
 //   "stats": {"view_points", "object_points", "features", "query_densities", "empty_query_densities",
 //             "generated", "table_pruned", "proposals", "early_rejections", "link_terms"},
 //   "params": {...}, "seed": N,
-//   "model": {"path", "hash", "variant"}, "hand": {"urdf", "hash"}, "cloud": {"path", "hash", "camera": {...}}
+//   "model": {"path", "hash", "variant"}, "hand": {"urdf", "hash"}, "cloud": {"path", "hash", "camera": {...}},
+//   "table": {"found": true, "plane": [a, b, c, d], "up": [a, b, c], "inliers": N}   // the view's fitted
+//            support plane (a x + b y + c z + d = 0, (a, b, c) a unit normal towards the object),
+//            what the planner pruned against and the approval gate checks; {"found": false} without one
 // }
 #pragma once
 

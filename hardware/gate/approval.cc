@@ -76,9 +76,11 @@ json make_record(const ApprovalRequest& req) {
                           req.grasps_path + " says " + hand_hash + ")");
   const HandModel hand = load_gate_hand(urdf);
   const sim::Grasp grasp = sim::grasp_from_candidate(content, hand, where);
+  SafetyParams safety = req.safety;
+  if (const auto plane = table_plane_of(grasps, req.grasps_path)) safety.table_plane = plane;
   if (req.check_safety) {
     const TimedTrajectory motion = time_parametrise(hand, grasp, req.timing);
-    const SafetyReport s = check_safety(hand, HandCollision(hand), grasp, motion, req.safety);
+    const SafetyReport s = check_safety(hand, HandCollision(hand), grasp, motion, safety);
     if (!s.ok) throw GateRefusal(s.reason, where, s.message);
   }
   json record = {{"format", kApprovalFormat},
@@ -94,6 +96,10 @@ json make_record(const ApprovalRequest& req) {
                  {"operator", req.operator_name},
                  {"approved_at", utc_timestamp()},
                  {"program", std::string("gengrasp ") + GENGRASP_VERSION}};
+  if (safety.table_plane) {
+    const Eigen::Vector4d& t = *safety.table_plane;
+    record["table"] = {{"plane", {t[0], t[1], t[2], t[3]}}};
+  }
   record["record_hash"] = approval_record_hash(record);
   return record;
 }
@@ -119,6 +125,23 @@ json read_grasps_file(const std::string& path) {
   if (j.value("version", 0) != 1) throw InputError(path, "is a grasps file of a version other than 1");
   if (!j.contains("candidates") || !j["candidates"].is_array()) throw InputError(path, "has no 'candidates' list");
   return j;
+}
+
+std::optional<Eigen::Vector4d> table_plane_of(const json& j, const std::string& path) {
+  if (!j.contains("table") || !j["table"].is_object()) return std::nullopt;
+  const json& t = j["table"];
+  if (t.contains("found") && !(t["found"].is_boolean() && t["found"].get<bool>())) return std::nullopt;
+  if (!t.contains("plane") || !t["plane"].is_array() || t["plane"].size() != 4)
+    throw InputError(path, "'table.plane' must be 4 numbers a, b, c, d (a x + b y + c z + d = 0)");
+  Eigen::Vector4d plane;
+  for (int i = 0; i < 4; ++i) {
+    if (!t["plane"][i].is_number() || !std::isfinite(t["plane"][i].get<double>()))
+      throw InputError(path, "'table.plane' holds a value that is not a finite number");
+    plane[i] = t["plane"][i].get<double>();
+  }
+  const double norm = plane.head<3>().norm();
+  if (!(norm > 1e-9)) throw InputError(path, "'table.plane' has no normal (a = b = c = 0)");
+  return Eigen::Vector4d(plane / norm);
 }
 
 HandModel load_gate_hand(const std::string& urdf) {

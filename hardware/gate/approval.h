@@ -11,6 +11,8 @@
 //   "plan": {"model": ..., "hand": ..., "cloud": ...},  // as GRASPS.json names them
 //   "hand": {"urdf": ABS, "hash": H, "name": NAME},
 //   "timing": {...},                             // timed_trajectory.h: how the motion is timed
+//   "table": {"plane": [a, b, c, d]},            // only when GRASPS.json has a fitted table:
+//                                                //   the gate checks the motion against it
 //   "operator": WHO, "approved_at": ISO-8601 UTC, "program": "gengrasp VERSION",
 //   "record_hash": H                             // content_hash of all the other fields
 // }
@@ -20,7 +22,9 @@
 // secret), not a signature: it catches hand edits and damage, not forgery.
 #pragma once
 
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "core/hand/hand_model.h"
@@ -52,6 +56,10 @@ std::string approval_record_hash(const nlohmann::json& record);
 nlohmann::json read_grasps_file(const std::string& path);
 // Its candidates: sim::grasps_candidate and sim::grasp_content (hardware/sim/grasp.h).
 
+// The table plane (n.p + d = 0, unit n towards the object) of a GRASPS.json or an
+// approval record: its "table" when it holds a plane (GRASPS.json: when "found"),
+// otherwise none. Throws InputError naming `path` for a malformed plane.
+std::optional<Eigen::Vector4d> table_plane_of(const nlohmann::json& grasps_or_record, const std::string& path);
 // Loads the hand a record or GRASPS.json names (collision geometry only).
 HandModel load_gate_hand(const std::string& urdf);
 

@@ -129,7 +129,13 @@ GateTicket Gate::check_unlogged(const std::string& approval_path, const std::str
   t.motion_ = time_parametrise(*t.hand_, t.grasp_, t.timing_);
 
   // 5. Safe to move.
-  t.safety_ = check_safety(*t.hand_, HandCollision(*t.hand_), t.grasp_, t.motion_, params_.safety);
+  SafetyParams safety = params_.safety;
+  try {
+    if (const auto plane = table_plane_of(record, approval_path)) safety.table_plane = plane;
+  } catch (const InputError& e) {
+    throw GateRefusal("bad_record", approval_path, std::string(e.what()).substr(approval_path.size() + 2));
+  }
+  t.safety_ = check_safety(*t.hand_, HandCollision(*t.hand_), t.grasp_, t.motion_, safety);
   if (!t.safety_.ok) throw GateRefusal(t.safety_.reason, where, t.safety_.message);
 
   t.record_ = record;

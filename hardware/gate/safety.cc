@@ -1,5 +1,7 @@
 #include "hardware/gate/safety.h"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -86,6 +88,15 @@ bool check_table(const HandModel& hand, const HandCollision& collision, const si
   HandWorkspace ws = make_workspace(hand);
   const int S = std::max(1, p.path_samples);
   const double height = p.table_height + p.table_clearance;
+  // A fitted table: its frame P (z along the normal, origin on the plane) from the world.
+  Pose X_PW = Pose::Identity();
+  if (p.table_plane) {
+    const Eigen::Vector3d n = p.table_plane->head<3>().normalized();
+    Pose X_WP = Pose::Identity();
+    X_WP.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), n).toRotationMatrix();
+    X_WP.translation() = -(*p.table_plane)[3] / p.table_plane->head<3>().norm() * n;
+    X_PW = X_WP.inverse();
+  }
   for (const char* phase : {"reach", "close"}) {
     const bool reach = phase[0] == 'r';
     for (int k = 0; k <= S; ++k) {
@@ -96,14 +107,20 @@ bool check_table(const HandModel& hand, const HandCollision& collision, const si
       forward_kinematics(hand, X, q, ws);
       ++r.configurations_checked;
       std::vector<int> links;
-      if (!collision.table_collision(ws, height, &links)) continue;
+      const bool hit = p.table_plane ? collision.table_collision(ws, X_PW, p.table_clearance, &links)
+                                     : collision.table_collision(ws, height, &links);
+      if (!hit) continue;
       std::string names;
       for (int l : links) names += (names.empty() ? "'" : ", '") + hand.link(l).name + "'";
       r.ok = false;
       r.reason = "table_collision";
       const bool many = links.size() > 1;
       r.message = std::string("table: link") + (many ? "s " : " ") + names + (many ? " come" : " comes") +
-                  fmt(" within %.1f mm of the table top (z = %.3f m)", p.table_clearance * 1e3, p.table_height) +
+                  fmt(" within %.1f mm of the table top", p.table_clearance * 1e3) +
+                  (p.table_plane ? fmt(" (the view's plane %.3f x + %.3f y + %.3f z", (*p.table_plane)[0],
+                                       (*p.table_plane)[1], (*p.table_plane)[2]) +
+                                       fmt(" + %.3f = 0)", (*p.table_plane)[3])
+                                 : fmt(" (z = %.3f m)", p.table_height)) +
                   " during the " + phase + fmt(" at %.0f%% of the way", 100.0 * s);
       return false;
     }

@@ -11,7 +11,8 @@
 //   - the table: the hand's collision geometry at path_samples + 1
 //     configurations of the reach (wrist and fingers together, by arc length)
 //     and of the close, against the half-space z <= table_height +
-//     table_clearance of the world frame (simulation.md: the table top is z = 0).
+//     table_clearance of the world frame (simulation.md: the table top is z = 0),
+//     or beneath table_plane (the plane the view's fit found) when one is given.
 // Wrist speeds are reported, not limited: the timing bounds them by
 // construction (1.5 reach_speed at most).
 #pragma once
@@ -22,6 +23,9 @@
 
 #include "core/hand/collision.h"
 #include "core/hand/hand_model.h"
+#include <Eigen/Core>
+#include <optional>
+
 #include "hardware/gate/timed_trajectory.h"
 #include "hardware/sim/grasp.h"
 
@@ -32,6 +36,9 @@ struct SafetyParams {
   double velocity_scale = 1.0;          // fraction of each joint's velocity limit allowed
   double limit_tolerance = 1e-6;        // rad (m) beyond a joint limit still accepted (rounding in files)
   double table_height = 0.0;            // m: the table top is the plane z = table_height of the world
+  // The table the view showed (GRASPS.json "table", fitted to a camera-frame scan): the plane
+  // n.p + d = 0, n a unit normal towards the object; when set it replaces z = table_height.
+  std::optional<Eigen::Vector4d> table_plane;
   double table_clearance = 0.001;       // m: links closer to the table top than this refuse the path
   int path_samples = 24;                // intervals checked along the reach and along the close
 };

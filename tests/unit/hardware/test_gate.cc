@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <cmath>
 #include <functional>
 #include <type_traits>
 
@@ -335,4 +336,54 @@ TEST(Approval, MalformedGraspsFileIsAnInputErrorNamingIt) {
   }
   test::write_text(f.grasps, "{\"format\": \"gengrasp-grasps\", \"version\": \"1\"}");
   EXPECT_THROW(f.approve(), InputError);
+}
+
+// A view whose table is not the world's z = 0 (a camera-frame scan): GRASPS.json's fitted
+// plane is the table the approval and the gate check, and the record keeps it.
+TEST(Gate, TheViewsTableIsTheTableChecked) {
+  auto with_table = [](const std::string& path, const json& table) {
+    json g = json::parse(test::read_text(path));
+    g["table"] = table;
+    test::write_text(path, g.dump(2));
+  };
+  {
+    // The book grasp runs at z = 0.07 with its fingers below: a table at z = 0.06 refuses it.
+    GateFixture f;
+    with_table(f.grasps, {{"found", true}, {"plane", {0.0, 0.0, 1.0, -0.06}}});
+    try {
+      f.approve();
+      FAIL() << "approved a grasp through the view's table";
+    } catch (const GateRefusal& e) {
+      EXPECT_EQ(e.reason(), "table_collision");
+      EXPECT_NE(std::string(e.what()).find("the view's plane"), std::string::npos) << e.what();
+    }
+    // Approved without the checks (tests only), the gate still refuses it.
+    ApprovalRequest r = f.request();
+    r.check_safety = false;
+    const json record = approve_grasp(r, AuditLog(f.log));
+    ASSERT_TRUE(record.contains("table"));
+    EXPECT_EQ(record["table"]["plane"][3].get<double>(), -0.06);
+    EXPECT_EQ(f.refusal(), "table_collision");
+  }
+  {
+    // A table 5 cm below the world's z = 0, tilted 10 degrees: the grasp is well above it.
+    GateFixture f;
+    const double t = 10.0 * M_PI / 180.0;
+    with_table(f.grasps, {{"found", true}, {"plane", {std::sin(t), 0.0, std::cos(t), 0.05}}});
+    EXPECT_TRUE(f.approve().contains("table"));
+    EXPECT_NO_THROW(f.check());
+  }
+  {
+    // No table found: the world's z = 0, as before; a malformed plane is refused naming the file.
+    GateFixture f;
+    with_table(f.grasps, {{"found", false}});
+    EXPECT_FALSE(f.approve().contains("table"));
+    with_table(f.grasps, {{"found", true}, {"plane", {0.0, 0.0, 0.0, 1.0}}});
+    try {
+      f.approve();
+      FAIL();
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find("table.plane"), std::string::npos) << e.what();
+    }
+  }
 }
