@@ -189,8 +189,13 @@ void run_inspect(const InspectArgs& a) {
     throw InputError(name, "all " + std::to_string(st.points) + " points are NaN or infinite");
   const UnitsCheck units = check_units(scaled);
   if (units.verdict == UnitsVerdict::kNotMetres) throw InputError(name, units.message);
+  const double in_front = fraction_in_front_of_camera(scaled);
+  if (in_front == 0.0)
+    std::cerr << "gengrasp cloud: warning: " << name << ": the camera pose (VIEWPOINT) puts every point behind "
+              << "the camera (is the pose inverted or in another frame?)\n";
 
   nlohmann::json j;
+  j["in_front_of_camera"] = in_front;
   j["file"] = a.load.file;
   j["points"] = st.points;
   j["finite"] = st.finite;

@@ -8,6 +8,7 @@
 #include "app/param_args.h"
 #include "core/cloud/cloud_filters.h"
 #include "core/cloud/cloud_io.h"
+#include "core/cloud/cloud_stats.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/hand/hand_model.h"
@@ -50,6 +51,10 @@ int run_plan(const PlanArgs& a) {
     co.X_WC = X_WC;
   }
   const PointCloud view = load_cloud(a.cloud, co);
+  if (!view.empty() && fraction_in_front_of_camera(view) == 0.0)
+    std::cerr << "gengrasp plan: warning: " << a.cloud << ": the camera pose (VIEWPOINT or --camera) puts every "
+              << "point behind the camera; normals will face away from it (is the pose inverted or in another "
+              << "frame?)\n";
   if (talk)
     std::cout << "planning with " << a.model << " (" << describe(model.variant) << ", " << model.prototypes.size()
               << " prototypes, " << model.grasp_views.size() << " grasp-view pairs) on " << a.cloud << "\n";

@@ -64,4 +64,16 @@ UnitsCheck check_units(const PointCloud& cloud, const UnitsCheckParams& params) 
   return check;
 }
 
+double fraction_in_front_of_camera(const PointCloud& cloud) {
+  const Eigen::Vector3d c = cloud.X_WC.translation();
+  const Eigen::Vector3d axis = cloud.X_WC.linear().col(2);
+  std::size_t finite = 0, front = 0;
+  for (const Eigen::Vector3f& p : cloud.points) {
+    if (!is_finite_point(p)) continue;
+    ++finite;
+    front += (p.cast<double>() - c).dot(axis) > 0.0;
+  }
+  return finite ? static_cast<double>(front) / static_cast<double>(finite) : 0.0;
+}
+
 }  // namespace gengrasp

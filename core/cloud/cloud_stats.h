@@ -41,4 +41,10 @@ struct UnitsCheck {
 // on the command line --scale).
 UnitsCheck check_units(const PointCloud& cloud, const UnitsCheckParams& params = {});
 
+// The fraction of the finite points in front of the camera X_WC (positive depth
+// along its z axis, the optical axis of PCD's VIEWPOINT); 0 for no finite point.
+// A VIEWPOINT that puts every point behind the camera is almost always wrong
+// (another frame, or the inverse pose), and orients every normal the wrong way.
+double fraction_in_front_of_camera(const PointCloud& cloud);
+
 }  // namespace gengrasp

@@ -36,6 +36,10 @@ check "$tmp/report.json" "set(j['views_kept']) == {'pinch', 'power-tube'} and al
 run 0 "demonstrations: 2" model info "$tmp/m.ggm"
 
 run 0 "wrote $tmp/view.pcd" sim capture "$src/assets/scenes/ball.json" -o "$tmp/view.pcd"
+# A VIEWPOINT turned away from the points (the inverse pose, say) is warned about, naming the file.
+run 0 "wrote" cloud convert "$tmp/view.pcd" "$tmp/ascii.pcd" --encoding ascii
+sed 's/^VIEWPOINT \([^ ]*\) \([^ ]*\) \([^ ]*\) .*/VIEWPOINT \1 \2 \3 0.70710678 0 0.70710678 0/' "$tmp/ascii.pcd" > "$tmp/away.pcd"
+run 0 "away.pcd: the camera pose (VIEWPOINT) puts every point behind" cloud inspect "$tmp/away.pcd"
 run 0 "query densities" plan --model "$tmp/m.ggm" --cloud "$tmp/view.pcd" "${small[@]}" -o "$tmp/grasps.json"
 check "$tmp/grasps.json" "len(j['candidates']) > 0 and j['candidates'][0]['rank'] == 1 and [t['label'] for t in j['candidates'][0]['trajectory']] == ['pregrasp', 'grasp', 'squeeze']"
 # The plan's GRASPS.json goes straight into a simulated trial.

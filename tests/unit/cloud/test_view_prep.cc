@@ -232,3 +232,16 @@ TEST(ViewPrepScan, RealScanTableRemovedObjectsClustered) {
     }
   }
 }
+
+// A camera pose that puts the points behind the camera is detected (plan and cloud inspect warn).
+TEST(CloudStats, FractionInFrontOfTheCamera) {
+  PointCloud c;
+  c.points = {{0, 0, 1}, {0.1f, 0, 2}, {0, 0, -1}, {std::nanf(""), 0, 0}};
+  make_unorganised(c);
+  EXPECT_DOUBLE_EQ(fraction_in_front_of_camera(c), 2.0 / 3.0);  // NaN left out
+  c.X_WC.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();  // looking along -z
+  EXPECT_DOUBLE_EQ(fraction_in_front_of_camera(c), 1.0 / 3.0);
+  c.X_WC.translation() = Eigen::Vector3d(0, 0, -5);  // behind every point, looking away from them
+  EXPECT_DOUBLE_EQ(fraction_in_front_of_camera(c), 0.0);
+  EXPECT_DOUBLE_EQ(fraction_in_front_of_camera(PointCloud{}), 0.0);
+}
