@@ -73,11 +73,15 @@ struct ExpertParams {
   double pregrasp_distance = 0.10; // m back along the approach for the pre-grasp waypoint
   double table_clearance = 0.002;  // m: paths passing closer to the table are pruned
   // Squeeze configuration: h_c(gamma) past the grasp (Eq. 25; the paper's
-  // range is |gamma| <= beta = 1). -0.6 rather than -0.3: on the 11 evaluation
-  // scenes with three models (A4 on 5 and 10 demonstrations, A1) the best
-  // grasp lifted 10 rather than 9 times, one of the best three 22 rather than
-  // 19 (README); a firmer squeeze keeps power grasps from slipping on lift.
-  double squeeze_gamma = -0.6;
+  // range is |gamma| <= beta = 1): the fingers are driven this far past the
+  // grasp and stop where they meet the object, pressing with at most the
+  // hand's joint efforts. -1.0 rather than -0.6: with A4 on ten demonstrations
+  // the rank-1 grasp lifted 13 rather than 10 of the 16 validation objects and
+  // 35 rather than 26 of the 48 tuning objects, the top 10 candidates 62%
+  // rather than 46% (README); power grasps slipped on the lift when the thumb
+  // stopped short of the object.
+  // Deeper (-1.5, -2.5) drove more fingers into the table and lifted fewer.
+  double squeeze_gamma = -1.0;
 };
 
 struct PlanParams {
