@@ -10,6 +10,7 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/param_args.h"
 #include "core/cloud/cloud_io.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -106,10 +107,25 @@ void write_trial_record(const TrialArgs& a, const sim::TrialOutcome& o, const si
   write_file_atomic(a.record, j.dump() + "\n");  // compact: the mesh makes it long
 }
 
+// The hand a grasp file was planned for: --hand, else GRASPS.json's "hand.urdf" (gengrasp plan
+// records it), else the bundled hand.
+std::string trial_hand(const TrialArgs& a) {
+  if (!a.hand.empty()) return a.hand;
+  const nlohmann::json j = read_json_file(a.grasps);
+  if (j.is_object() && j.contains("hand") && j["hand"].is_object() && j["hand"].contains("urdf") &&
+      j["hand"]["urdf"].is_string()) {
+    const std::string urdf = j["hand"]["urdf"].get<std::string>();
+    if (!std::filesystem::exists(urdf))
+      throw InputError(a.grasps, "names hand " + urdf + ", which is not there (give --hand URDF)");
+    return urdf;
+  }
+  return assets_dir() + "/hands/five_finger/five_finger.urdf";
+}
+
 void run_trial_command(const TrialArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   const sim::Scene scene = sim::load_scene(a.scene);
-  const std::string urdf = a.hand.empty() ? assets_dir() + "/hands/five_finger/five_finger.urdf" : a.hand;
+  const std::string urdf = trial_hand(a);
   const HandModel hand = load_hand(urdf);
   // Everything is checked before anything is simulated.
   const sim::Grasp grasp = sim::load_grasp(a.grasps, hand, a.rank);
@@ -181,7 +197,7 @@ void register_sim_commands(CLI::App& app) {
   t->add_option("GRASPS", trial->grasps, "grasp file: one grasp or {\"grasps\": [...]} (hardware/sim/grasp.h)")
       ->required();
   t->add_option("--rank", trial->rank, "which grasp of the file, from 1")->capture_default_str();
-  t->add_option("--hand", trial->hand, "hand URDF (default: the bundled five_finger hand)");
+  t->add_option("--hand", trial->hand, "hand URDF (default: the one GRASPS.json names, else the bundled five_finger hand)");
   t->add_option("--seed", trial->seed, "trial seed (default: the scene's)")
       ->each([trial](const std::string&) { trial->seed_given = true; });
   t->add_option("--reach", trial->reach,

@@ -40,7 +40,7 @@ void print_physics_close(const sim::PhysicsCloseResult& c) {
 void register_teach_command(CLI::App& app) {
   struct Args {
     std::string spec, out;
-    bool no_trial = false, json = false, try_only = false, trace = false;
+    bool no_trial = false, json = false, try_only = false, trace = false, keep = false;
   };
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("teach", "Teach a demonstration in simulation: close to contact in physics, capture the views");
@@ -50,6 +50,7 @@ void register_teach_command(CLI::App& app) {
   cmd->add_flag("--no-trial", a->no_trial, "Do not try the taught grasp in simulation");
   cmd->add_flag("--json", a->json, "Print the result as JSON");
   cmd->add_flag("--trace", a->trace, "With --json: include the trial's motion trace and the taught joint values");
+  cmd->add_flag("--keep", a->keep, "Exit 0 even when the taught grasp does not lift in its trial (it is written either way)");
   cmd->callback([a, out] {
     if (!a->try_only && out->count() == 0) throw InputError("teach", "--output is required (or --try)");
     if (a->try_only && a->no_trial) throw InputError("teach", "--try and --no-trial exclude each other");
@@ -82,6 +83,13 @@ void register_teach_command(CLI::App& app) {
       else std::cout << "closed kinematically (\"close\": \"kinematic\")\n";
       if (a->try_only) std::cout << "(--try: nothing written)\n";
       else std::cout << "wrote " << r.demo.folder << "/demonstration.json\n";
+    }
+    // A demonstration whose own grasp does not lift teaches grasps that do not hold.
+    if (r.trial_run && !r.lift_success && !a->keep) {
+      std::cerr << "gengrasp teach: " << a->spec << ": the taught grasp did not lift its object in the trial"
+                << (a->try_only ? "" : " (written anyway; --keep accepts it with exit 0)") << "\n";
+      set_exit_code(1);
+      return;
     }
     set_exit_code(0);
   });

@@ -1,5 +1,8 @@
 #include "core/hand/resource_path.h"
 
+#include <algorithm>
+#include <cstdlib>
+
 #include <filesystem>
 
 namespace gengrasp {
@@ -32,7 +35,16 @@ ResolvedResource resolve_resource(const std::string& uri, const std::string& bas
     if (slash == std::string::npos || slash == 0) return out;  // malformed: nothing to try
     const std::string name = rest_of_uri.substr(0, slash);
     const fs::path rest = rest_of_uri.substr(slash + 1);
-    for (const std::string& dir : package_paths) {
+    std::vector<std::string> dirs = package_paths;
+    if (const char* env = std::getenv("ROS_PACKAGE_PATH")) {  // ROS's own list, after the given ones
+      std::string list(env);
+      for (size_t start = 0; start <= list.size();) {
+        const size_t colon = std::min(list.find(':', start), list.size());
+        if (colon > start) dirs.push_back(list.substr(start, colon - start));
+        start = colon + 1;
+      }
+    }
+    for (const std::string& dir : dirs) {
       try_path(fs::path(dir) / name / rest);
       if (folder_name(dir) == name) try_path(fs::path(dir) / rest);
     }

@@ -13,8 +13,8 @@ struct ResolvedResource {
 };
 
 // Resolves `uri` as written in the URDF at folder `base_dir`:
-// - "package://NAME/REST": for each folder D of `package_paths`, D/NAME/REST, and D/REST when
-//   D itself is named NAME; then, walking up from base_dir, each ancestor A named NAME gives
+// - "package://NAME/REST": for each folder D of `package_paths`, then of the environment's
+//   ROS_PACKAGE_PATH (colon-separated), D/NAME/REST, and D/REST when D itself is named NAME; then, walking up from base_dir, each ancestor A named NAME gives
 //   A/REST and each ancestor gives A/NAME/REST (the usual layouts of ROS packages);
 // - "file:///ABS" and absolute paths: as they are;
 // - anything else: relative to base_dir.

@@ -193,6 +193,10 @@ TeachResult teach(const std::string& spec_path, const std::string& out_dir, cons
   for (const auto& [name, v] : closed) {
     const int d = hand.dof_index(name);
     if (d < 0) throw InputError(spec_path, "closed: '" + name + "' is not an actuated joint of " + hand.name());
+    const double lo = hand.lower_limits()[d], hi = hand.upper_limits()[d];
+    if (!(v >= lo - 1e-6 && v <= hi + 1e-6))  // a target the hand cannot reach is a mistake in the spec
+      throw InputError(spec_path, "closed: '" + name + "' = " + std::to_string(v) + " is outside its joint limits [" +
+                                      std::to_string(lo) + ", " + std::to_string(hi) + "]");
     q_closed[d] = v;
   }
   TeachResult result;

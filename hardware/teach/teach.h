@@ -11,7 +11,7 @@
 //     "hand": "../hands/five_finger/five_finger.urdf",
 //     "wrist_in_object": {"p": [x, y, z], "q": [w, x, y, z]},  // X_OH, object frame
 //     "preshape": {"JOINT": rad, ...},    // h^t, the approach shape (unnamed: 0)
-//     "closed": {"JOINT": rad, ...},      // where closing heads (unnamed: their pre-shape)
+//     "closed": {"JOINT": rad, ...},      // where closing heads (unnamed: their pre-shape); within the joint limits
 //     "approach_axis": [-1, 0, 0],        // hand-frame direction the wrist backs off along
 //     "approach_distance": 0.10,          // m
 //     "views": 7, "view_distance": 0.7,   // cameras on a ring around the object

@@ -56,6 +56,9 @@ cat > "$tmp/pkg.urdf" <<'XML'
 XML
 "$exe" hand info "$tmp/pkg.urdf" --package-path /nonexistent --package-path "$tmp/share" --json |
   python3 -c 'import json,sys; d=json.load(sys.stdin); assert d["meshes"][0]["found"]' || fail "--package-path"
+# ROS_PACKAGE_PATH is searched too (after --package-path).
+ROS_PACKAGE_PATH="/nonexistent:$tmp/share" "$exe" hand info "$tmp/pkg.urdf" --json |
+  python3 -c 'import json,sys; d=json.load(sys.stdin); assert d["meshes"][0]["found"]' || fail "ROS_PACKAGE_PATH"
 
 # Bad command-line values: exit code 2 and a message naming the option.
 set +e

@@ -45,6 +45,10 @@ check "$tmp/grasps.json" "len(j['candidates']) > 0 and j['candidates'][0]['rank'
 # The plan's GRASPS.json goes straight into a simulated trial.
 run 0 '"lift_success"' sim trial "$src/assets/scenes/ball.json" "$tmp/grasps.json" --rank 1 --no-pushes --json
 run 2 "has no candidate of rank 99" sim trial "$src/assets/scenes/ball.json" "$tmp/grasps.json" --rank 99
+# sim trial takes the hand GRASPS.json names.
+python3 -c "import json,sys; j=json.load(open(sys.argv[1])); j['hand']['urdf']='/nowhere/other_hand.urdf'; json.dump(j, open(sys.argv[2],'w'))" \
+  "$tmp/grasps.json" "$tmp/other_hand.json"
+run 2 "names hand /nowhere/other_hand.urdf" sim trial "$src/assets/scenes/ball.json" "$tmp/other_hand.json"
 
 # Evaluate the bundled ball and can scenes, trying three grasps each; lifting grasps become demonstrations.
 run 0 "best grasp lifted" evaluate --model "$tmp/m.ggm" "$src/assets/scenes/ball.json" "$src/assets/scenes/can_lying.json" \
