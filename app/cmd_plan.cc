@@ -1,7 +1,9 @@
 // `gengrasp plan`: ranked grasps for a novel object seen once (Kopicki 2019, Sec. 6).
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
@@ -20,13 +22,32 @@ namespace gengrasp::app {
 namespace {
 
 struct PlanArgs {
-  std::string model, cloud, camera, hand, config, output, workspace;
+  std::string model, cloud, camera, hand, config, output, workspace, table, up;
   std::vector<std::string> sets;
   std::uint64_t seed = 1;
   int threads = 0;
   bool json = false;
   bool quiet = false;
 };
+
+// "x,y,z,..." with exactly n finite numbers; InputError naming the option otherwise.
+Eigen::VectorXd parse_numbers(const std::string& text, int n, const std::string& option) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    try {
+      std::size_t used = 0;
+      const double x = std::stod(item, &used);
+      if (item.find_first_not_of(" \t", used) != std::string::npos || !std::isfinite(x)) throw std::invalid_argument("");
+      v.push_back(x);
+    } catch (const std::exception&) {
+      throw InputError(option, "'" + item + "' is not a finite number (in '" + text + "')");
+    }
+  }
+  if (static_cast<int>(v.size()) != n)
+    throw InputError(option, "needs " + std::to_string(n) + " comma-separated numbers, got '" + text + "'");
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), n);
+}
 
 int run_plan(const PlanArgs& a) {
   PlanParams params;
@@ -35,6 +56,16 @@ int run_plan(const PlanArgs& a) {
   params.seed = a.seed;
   params.threads = a.threads;
   if (!a.workspace.empty()) params.prep.workspace = parse_workspace(a.workspace, "--workspace");
+  if (!a.table.empty()) {
+    const Eigen::VectorXd t = parse_numbers(a.table, 4, "--table");
+    if (t.head<3>().norm() < 1e-9) throw InputError("--table", "a, b, c (the plane's normal) must not all be 0");
+    params.prep.table = Eigen::Vector4d(t);
+  }
+  if (!a.up.empty()) {
+    const Eigen::VectorXd u = parse_numbers(a.up, 3, "--up");
+    if (u.norm() < 1e-9) throw InputError("--up", "must not be the zero vector");
+    params.prep.up = Eigen::Vector3d(u);
+  }
   const bool talk = !a.json && !a.quiet;
 
   const GraspModel model = load_grasp_model(a.model);
@@ -105,6 +136,11 @@ void register_plan_command(CLI::App& app) {
   cmd->add_option("--hand", a->hand, "Hand URDF (default: the model's)");
   cmd->add_option("--workspace", a->workspace,
                   "Crop box x0,y0,z0,x1,y1,z1 in the cloud's frame [m] before the table and the object are found");
+  cmd->add_option("--table", a->table,
+                  "The table a,b,c,d (a x + b y + c z + d = 0 in the cloud's frame) instead of the plane fit");
+  cmd->add_option("--up", a->up,
+                  "Up x,y,z in the cloud's frame: orients the table, and a fitted plane tilted over 30 deg from it is "
+                  "not the table");
   cmd->add_option("--config", a->config, "JSON file of planning parameters");
   cmd->add_option("--set", a->sets, "Override one parameter, e.g. --set initial_grasps=20000 (repeatable)");
   cmd->add_option("--seed", a->seed, "Random seed")->capture_default_str();

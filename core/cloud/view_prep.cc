@@ -1,7 +1,10 @@
 #include "core/cloud/view_prep.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
 
 #include "core/common/error.h"
 #include "core/common/random.h"
@@ -16,19 +19,43 @@ std::string box_text(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return text;
 }
 
-// Step 4: removes the plane with the most inliers (and what lies beyond it).
+// Step 4: removes the plane with the most inliers, or the table given (and what lies beyond it).
 PointCloud remove_support_plane(const PointCloud& cloud, const ViewPrepParams& params,
                                 PreparedView& view) {
-  Rng rng(params.seed);
-  PlaneFit fit = fit_plane_ransac(cloud.points, params.plane, rng);
-  if (!fit.found || fit.inliers.size() < params.plane_min_inliers) {
-    view.stats.warnings.push_back("no supporting plane of at least " +
-                                  std::to_string(params.plane_min_inliers) +
-                                  " points found; nothing removed");
-    return cloud;
+  PlaneFit fit;
+  if (params.table && !(params.table->allFinite() && params.table->head<3>().norm() > 1e-9))
+    throw std::invalid_argument("prepare_view: the given table has no normal");
+  if (params.up && !(params.up->allFinite() && params.up->norm() > 1e-9))
+    throw std::invalid_argument("prepare_view: the given up direction is zero");
+  if (params.table) {
+    fit.found = true;
+    fit.coefficients = *params.table / params.table->head<3>().norm();
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+      if (std::abs(fit.signed_distance(cloud.points[i].cast<double>())) <= params.plane.threshold)
+        fit.inliers.push_back(static_cast<int>(i));
+  } else {
+    Rng rng(params.seed);
+    fit = fit_plane_ransac(cloud.points, params.plane, rng);
+    if (!fit.found || fit.inliers.size() < params.plane_min_inliers) {
+      view.stats.warnings.push_back("no supporting plane of at least " +
+                                    std::to_string(params.plane_min_inliers) +
+                                    " points found; nothing removed");
+      return cloud;
+    }
   }
-  // Orient the normal towards the camera.
-  if (fit.signed_distance(cloud.viewpoint()) < 0) fit.coefficients = -fit.coefficients;
+  // Orient the normal along up when it is known, else towards the camera.
+  if (params.up) {
+    const Eigen::Vector3d up = params.up->normalized();
+    if (fit.coefficients.head<3>().dot(up) < 0) fit.coefficients = -fit.coefficients;
+    const double tilt = std::acos(std::clamp(fit.coefficients.head<3>().dot(up), -1.0, 1.0)) * 180.0 / M_PI;
+    if (!params.table && tilt > params.max_up_angle_deg) {
+      view.stats.warnings.push_back("the largest plane is tilted " + std::to_string(static_cast<int>(tilt)) +
+                                    " degrees from --up: not the table; nothing removed");
+      return cloud;
+    }
+  } else if (fit.signed_distance(cloud.viewpoint()) < 0) {
+    fit.coefficients = -fit.coefficients;
+  }
   view.stats.plane_inliers = fit.inliers.size();
   std::vector<int> keep;
   for (std::size_t i = 0; i < cloud.size(); ++i) {

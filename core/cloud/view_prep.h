@@ -7,8 +7,9 @@
 //   3. crop to the workspace box (optional; how a user says where the table is
 //      in a real scene with far walls and floors);
 //   4. remove the supporting plane: RANSAC plane with the most inliers
-//      (plane_fit.h); its inliers go, and so (keep_above_plane) does everything
-//      on the side of the plane away from the camera;
+//      (plane_fit.h), or the table the user gave; its inliers go, and so
+//      (keep_above_plane) does everything on the side of the plane away from
+//      the camera (or below it, when up is given);
 //   5. Euclidean clustering; keep the largest cluster or the one nearest to a
 //      given point;
 //   6. statistical outlier removal on the object's cluster;
@@ -40,6 +41,13 @@ struct ViewPrepParams {
   std::optional<WorkspaceBox> workspace;    // crop box in W (after scaling); none: no crop
   bool remove_plane = true;                 // step 4
   PlaneFitParams plane;                     // RANSAC threshold 1 cm, up to 1000 hypotheses
+  // The table where the user knows it (plan --table): the plane a x + b y + c z + d = 0 in W,
+  // taken instead of the fit (its inliers: the points within plane.threshold).
+  std::optional<Eigen::Vector4d> table;
+  // Which way is up in W (plan --up): the plane's normal is turned along it (else towards the
+  // camera), and a fitted plane tilted more than max_up_angle_deg from it is not the table.
+  std::optional<Eigen::Vector3d> up;
+  double max_up_angle_deg = 30.0;
   std::size_t plane_min_inliers = 1000;     // a smaller best plane is not a table: keep all
   bool keep_above_plane = true;             // also drop points beyond the plane from the camera
   bool cluster = true;                      // step 5; false keeps everything left
@@ -69,7 +77,7 @@ struct PreparedView {
   std::vector<PointCloud> clusters;   // every cluster found (step 5), largest first
   int object_cluster = -1;            // index of the chosen one in clusters (-1: no clustering)
   PointCloud scene;                   // the points left after step 4 (scaled, cropped)
-  std::optional<PlaneFit> plane;      // the removed plane, normal towards the camera
+  std::optional<PlaneFit> plane;      // the removed plane, normal towards the camera (or along params.up)
   ViewPrepStats stats;
 };
 

@@ -86,7 +86,7 @@ void apply_plan_json(const json& j_in, PlanParams& p, const std::string& source)
 // The supporting plane the view's fit found, its normal turned towards the object (the
 // side the hand works on), so that the approval gate checks the motion against the real table
 // of a camera-frame scan and not against z = 0.
-json table_json(const PlanResult& result) {
+json table_json(const PlanResult& result, const PlanParams& params) {
   if (!result.table || !result.table->found) return {{"found", false}};
   Eigen::Vector4d plane = result.table->coefficients;
   plane /= plane.head<3>().norm();
@@ -98,7 +98,8 @@ json table_json(const PlanResult& result) {
   return {{"found", true},
           {"plane", {plane[0], plane[1], plane[2], plane[3]}},
           {"up", {plane[0], plane[1], plane[2]}},
-          {"inliers", result.table->inliers.size()}};
+          {"inliers", result.table->inliers.size()},
+          {"source", params.prep.table ? "given" : "view"}};
 }
 
 json grasps_to_json(const PlanResult& result, const GraspModel& model, const HandModel& hand,
@@ -147,7 +148,7 @@ json grasps_to_json(const PlanResult& result, const GraspModel& model, const Han
           {"model", {{"path", src.model_path}, {"hash", src.model_hash}, {"variant", describe(model.variant)}}},
           {"hand", {{"urdf", src.hand_urdf}, {"hash", src.hand_hash}, {"dof_names", hand.dof_names()}}},
           {"cloud", {{"path", src.cloud_path}, {"hash", src.cloud_hash}, {"camera", pose_to_json(src.X_WC)}}},
-          {"table", table_json(result)}};
+          {"table", table_json(result, params)}};
 }
 
 }  // namespace gengrasp

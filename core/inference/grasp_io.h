@@ -21,7 +21,8 @@
 //             "generated", "table_pruned", "proposals", "early_rejections", "link_terms"},
 //   "params": {...}, "seed": N,
 //   "model": {"path", "hash", "variant"}, "hand": {"urdf", "hash"}, "cloud": {"path", "hash", "camera": {...}},
-//   "table": {"found": true, "plane": [a, b, c, d], "up": [a, b, c], "inliers": N}   // the view's fitted
+//   "table": {"found": true, "plane": [a, b, c, d], "up": [a, b, c], "inliers": N,
+//             "source": "view" | "given"}                // the view's fitted (or plan --table's)
 //            support plane (a x + b y + c z + d = 0, (a, b, c) a unit normal towards the object),
 //            what the planner pruned against and the approval gate checks; {"found": false} without one
 // }

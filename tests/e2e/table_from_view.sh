@@ -74,4 +74,22 @@ PY
 run 2 "the view's plane" approve "$tmp/moved.json" --rank 1 --view "$scan" -o "$tmp/refused.json" --operator ci
 [ -f "$tmp/refused.json" ] && fail "a refused grasp got an approval record"
 
+# The table given by the user (here: the fitted one) is the table recorded; --up orients the fit.
+plane=$(python3 -c "import json,sys; print(','.join(str(x) for x in json.load(open(sys.argv[1]))['table']['plane']))" "$tmp/grasps.json")
+up=$(python3 -c "import json,sys; print(','.join(str(x) for x in json.load(open(sys.argv[1]))['table']['up']))" "$tmp/grasps.json")
+run 0 "candidates" plan --model "$tmp/m.ggm" --cloud "$scan" --workspace=-0.6,-0.5,0.4,0.6,0.3,1.2 --table="$plane" \
+  "${small[@]}" -o "$tmp/given.json"
+python3 - "$tmp/grasps.json" "$tmp/given.json" <<'PY' || fail "plan --table"
+import json, sys
+fit, given = (json.load(open(p))["table"] for p in sys.argv[1:3])
+assert given["source"] == "given" and fit["source"] == "view", (fit, given)
+assert max(abs(a - b) for a, b in zip(fit["plane"], given["plane"])) < 1e-9, (fit, given)
+PY
+run 0 "candidates" plan --model "$tmp/m.ggm" --cloud "$scan" --workspace=-0.6,-0.5,0.4,0.6,0.3,1.2 --up="$up" \
+  "${small[@]}" -o "$tmp/up.json"
+python3 -c "import json,sys; t=json.load(open(sys.argv[1]))['table']; assert t['found'] and sum(a*b for a,b in zip(t['up'], [$up])) > 0.99, t" \
+  "$tmp/up.json" || fail "plan --up"
+run 2 "--table: needs 4 comma-separated numbers" plan --model "$tmp/m.ggm" --cloud "$scan" --table=1,2 -o "$tmp/x.json"
+run 2 "--up: must not be the zero vector" plan --model "$tmp/m.ggm" --cloud "$scan" --up=0,0,0 -o "$tmp/x.json"
+
 [ "$fails" -eq 0 ] && echo "table_from_view: all passed" || { echo "table_from_view: $fails failure(s)"; exit 1; }

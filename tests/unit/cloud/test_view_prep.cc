@@ -245,3 +245,29 @@ TEST(CloudStats, FractionInFrontOfTheCamera) {
   EXPECT_DOUBLE_EQ(fraction_in_front_of_camera(c), 0.0);
   EXPECT_DOUBLE_EQ(fraction_in_front_of_camera(PointCloud{}), 0.0);
 }
+
+// The table given by the user replaces the fit; a known up orients it and rejects a tilted plane.
+TEST(ViewPrep, GivenTableAndUp) {
+  Rng rng(5);
+  const PointCloud scene = tabletop(rng);
+  ViewPrepParams p;
+  p.workspace = parse_workspace("-0.6,-0.6,-0.1,0.6,0.6,0.5", "--workspace");
+  // Given upside down (normal -z) but with up +z: the normal is turned up, the object kept.
+  p.table = Eigen::Vector4d(0, 0, -2, 0);
+  p.up = Eigen::Vector3d(0, 0, 1);
+  const PreparedView v = prepare_view(scene, p);
+  ASSERT_TRUE(v.plane.has_value());
+  EXPECT_TRUE(v.plane->coefficients.isApprox(Eigen::Vector4d(0, 0, 1, 0)));
+  EXPECT_NEAR(compute_stats(v.object).max.z(), 0.15, 0.005);
+  EXPECT_GT(v.stats.plane_inliers, 30000u);
+  // Fitted, with up along x: the table is tilted 90 degrees from it, so it is not taken.
+  p.table.reset();
+  p.up = Eigen::Vector3d(1, 0, 0);
+  const PreparedView w = prepare_view(scene, p);
+  EXPECT_FALSE(w.plane.has_value());
+  ASSERT_FALSE(w.stats.warnings.empty());
+  EXPECT_NE(w.stats.warnings.back().find("not the table"), std::string::npos) << w.stats.warnings.back();
+  // A table without a normal is refused.
+  p.table = Eigen::Vector4d(0, 0, 0, 1);
+  EXPECT_THROW(prepare_view(scene, p), std::invalid_argument);
+}
