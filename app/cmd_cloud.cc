@@ -191,7 +191,7 @@ void run_inspect(const InspectArgs& a) {
   if (units.verdict == UnitsVerdict::kNotMetres) throw InputError(name, units.message);
   const double in_front = fraction_in_front_of_camera(scaled);
   if (in_front == 0.0)
-    std::cerr << "gengrasp cloud: warning: " << name << ": the camera pose (VIEWPOINT) puts every point behind "
+    std::cerr << "gengrasp: warning: " << name << ": the camera pose (VIEWPOINT) puts every point behind "
               << "the camera (is the pose inverted or in another frame?)\n";
 
   nlohmann::json j;

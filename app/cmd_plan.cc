@@ -33,6 +33,8 @@ struct PlanArgs {
 // "x,y,z,..." with exactly n finite numbers; InputError naming the option otherwise.
 Eigen::VectorXd parse_numbers(const std::string& text, int n, const std::string& option) {
   std::vector<double> v;
+  if (!text.empty() && text.back() == ',')
+    throw InputError(option, "'" + text + "' ends with a comma: " + std::to_string(n) + " numbers expected");
   std::stringstream in(text);
   for (std::string item; std::getline(in, item, ',');) {
     try {
@@ -83,7 +85,7 @@ int run_plan(const PlanArgs& a) {
   }
   const PointCloud view = load_cloud(a.cloud, co);
   if (!view.empty() && fraction_in_front_of_camera(view) == 0.0)
-    std::cerr << "gengrasp plan: warning: " << a.cloud << ": the camera pose (VIEWPOINT or --camera) puts every "
+    std::cerr << "gengrasp: warning: " << a.cloud << ": the camera pose (VIEWPOINT or --camera) puts every "
               << "point behind the camera; normals will face away from it (is the pose inverted or in another "
               << "frame?)\n";
   if (talk)
@@ -92,6 +94,9 @@ int run_plan(const PlanArgs& a) {
   const PlanResult r = plan_grasps(model, hand, view, params, [&](const std::string& s) {
     if (talk) std::cout << "  " << s << "\n";
   });
+  for (const std::string& w : r.warnings) std::cerr << "gengrasp: warning: " << a.cloud << ": " << w << "\n";
+  if (!r.table) std::cerr << "gengrasp: warning: " << a.cloud << ": no table found; the gate will check the motion "
+                          << "against z = 0 of the cloud's frame (give --table where the table is known)\n";
   PlanSources src;
   src.model_path = std::filesystem::absolute(a.model).string();
   src.model_hash = file_hash(a.model);
@@ -137,7 +142,7 @@ void register_plan_command(CLI::App& app) {
   cmd->add_option("--workspace", a->workspace,
                   "Crop box x0,y0,z0,x1,y1,z1 in the cloud's frame [m] before the table and the object are found");
   cmd->add_option("--table", a->table,
-                  "The table a,b,c,d (a x + b y + c z + d = 0 in the cloud's frame) instead of the plane fit");
+                  "The table a,b,c,d (a x + b y + c z + d = 0 in the cloud's frame, metres) instead of the plane fit");
   cmd->add_option("--up", a->up,
                   "Up x,y,z in the cloud's frame: orients the table, and a fitted plane tilted over 30 deg from it is "
                   "not the table");

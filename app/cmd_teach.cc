@@ -50,7 +50,7 @@ void register_teach_command(CLI::App& app) {
   cmd->add_flag("--no-trial", a->no_trial, "Do not try the taught grasp in simulation");
   cmd->add_flag("--json", a->json, "Print the result as JSON");
   cmd->add_flag("--trace", a->trace, "With --json: include the trial's motion trace and the taught joint values");
-  cmd->add_flag("--keep", a->keep, "Exit 0 even when the taught grasp does not lift in its trial (it is written either way)");
+  cmd->add_flag("--keep", a->keep, "Exit 0 even when the taught grasp does not lift in its trial (with -o it is written either way)");
   cmd->callback([a, out] {
     if (!a->try_only && out->count() == 0) throw InputError("teach", "--output is required (or --try)");
     if (a->try_only && a->no_trial) throw InputError("teach", "--try and --no-trial exclude each other");

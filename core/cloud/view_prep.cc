@@ -48,6 +48,8 @@ PointCloud remove_support_plane(const PointCloud& cloud, const ViewPrepParams& p
     const Eigen::Vector3d up = params.up->normalized();
     if (fit.coefficients.head<3>().dot(up) < 0) fit.coefficients = -fit.coefficients;
     const double tilt = std::acos(std::clamp(fit.coefficients.head<3>().dot(up), -1.0, 1.0)) * 180.0 / M_PI;
+    if (fit.signed_distance(cloud.viewpoint()) < 0)
+      view.stats.warnings.push_back("the camera is below the table by --up: is up the other way?");
     if (!params.table && tilt > params.max_up_angle_deg) {
       view.stats.warnings.push_back("the largest plane is tilted " + std::to_string(static_cast<int>(tilt)) +
                                     " degrees from --up: not the table; nothing removed");
@@ -109,7 +111,15 @@ PreparedView prepare_view(const PointCloud& input, const ViewPrepParams& params)
   }
   st.in_workspace = cloud.size();
 
-  if (params.remove_plane) cloud = remove_support_plane(cloud, params, view);
+  if (params.remove_plane) {
+    cloud = remove_support_plane(cloud, params, view);
+  } else if (params.table) {  // nothing removed, but the given table is still the table
+    PlaneFit given;
+    given.found = true;
+    given.coefficients = *params.table / params.table->head<3>().norm();
+    if (params.up && given.coefficients.head<3>().dot(*params.up) < 0) given.coefficients = -given.coefficients;
+    view.plane = std::move(given);
+  }
   st.above_plane = cloud.size();
   if (cloud.empty()) throw InputError(name, "no point is left after removing the supporting plane");
   view.scene = cloud;

@@ -49,7 +49,7 @@ struct ViewPrepParams {
   std::optional<Eigen::Vector3d> up;
   double max_up_angle_deg = 30.0;
   std::size_t plane_min_inliers = 1000;     // a smaller best plane is not a table: keep all
-  bool keep_above_plane = true;             // also drop points beyond the plane from the camera
+  bool keep_above_plane = true;             // also drop points beyond the plane from the camera (below it, with up)
   bool cluster = true;                      // step 5; false keeps everything left
   ClusterParams clusters;                   // tolerance 1 cm, min 100 points
   ClusterChoice choice = ClusterChoice::kLargest;

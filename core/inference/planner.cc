@@ -117,7 +117,7 @@ class Optimiser {
     for (const auto& h : model_.hand_configs) approach_delta_.push_back(h.approach() - h.grasp());
     for (const auto& gv : model_.grasp_views) gv_joints_.push_back(joints_placing(hand_, gv.links));
     if (in.table) {
-      // Frame P with the table plane as z = 0 and +z towards the camera side.
+      // Frame P with the table plane as z = 0 and +z on the side the view keeps (towards the camera, or along --up).
       const Eigen::Vector3d n = in.table->coefficients.head<3>();
       const Eigen::Vector3d o = -in.table->coefficients[3] * n;
       Eigen::Matrix3d R;
@@ -597,6 +597,7 @@ PlanResult plan_grasps(const GraspModel& model, const HandModel& hand, const Poi
   const PreparedView pv = prepare_view(view, prep);
   result.object = pv.object;
   result.table = pv.plane;
+  result.warnings = pv.stats.warnings;
   FeatureParams fp = params.features;
   fp.descriptor = model.variant.descriptor;
   fp.threads = params.threads;

@@ -77,6 +77,7 @@ struct PlanResult {
   std::vector<QueryDensity> query_densities;  // kept for drawing
   PointCloud object;                          // the prepared test object's points
   std::optional<PlaneFit> table;              // the supporting plane, when found
+  std::vector<std::string> warnings;          // from view preparation (no table found, ...)
 };
 
 using PlanProgress = std::function<void(const std::string&)>;

@@ -11,8 +11,8 @@
 //   "plan": {"model": ..., "hand": ..., "cloud": ...},  // as GRASPS.json names them
 //   "hand": {"urdf": ABS, "hash": H, "name": NAME},
 //   "timing": {...},                             // timed_trajectory.h: how the motion is timed
-//   "table": {"plane": [a, b, c, d]},            // only when GRASPS.json has a fitted table:
-//                                                //   the gate checks the motion against it
+//   "table": {"plane": [a, b, c, d]},            // only when GRASPS.json has a table (fitted or
+//                                                //   given): the gate checks the motion against it
 //   "operator": WHO, "approved_at": ISO-8601 UTC, "program": "gengrasp VERSION",
 //   "record_hash": H                             // content_hash of all the other fields
 // }

@@ -96,7 +96,8 @@ GateTicket Gate::check_unlogged(const std::string& approval_path, const std::str
     throw GateRefusal("unapproved", approval_path,
                       grasps_path + " changed since the approval (hash " + grasps_hash + ", approved " +
                           record["grasps"]["hash"].get<std::string>() + "): its grasps are not approved");
-  const json content = sim::grasp_content(sim::grasps_candidate(read_grasps_file(grasps_path), rank, grasps_path));
+  const json grasps = read_grasps_file(grasps_path);
+  const json content = sim::grasp_content(sim::grasps_candidate(grasps, rank, grasps_path));
   const std::string grasp_hash = content_hash(content.dump());
   if (grasp_hash != record["grasp_hash"].get<std::string>() || content != record["grasp"])
     throw GateRefusal("unapproved", approval_path,
@@ -129,12 +130,21 @@ GateTicket Gate::check_unlogged(const std::string& approval_path, const std::str
   t.motion_ = time_parametrise(*t.hand_, t.grasp_, t.timing_);
 
   // 5. Safe to move.
+  // The table: the one the (hash-checked) GRASPS.json records, which the record must name too, so
+  // that a record without it (an older program's, or edited) cannot fall back to z = 0.
   SafetyParams safety = params_.safety;
+  std::optional<Eigen::Vector4d> planned, approved;
   try {
-    if (const auto plane = table_plane_of(record, approval_path)) safety.table_plane = plane;
+    planned = table_plane_of(grasps, grasps_path);
+    approved = table_plane_of(record, approval_path);
   } catch (const InputError& e) {
-    throw GateRefusal("bad_record", approval_path, std::string(e.what()).substr(approval_path.size() + 2));
+    throw GateRefusal("bad_record", approval_path, e.what());
   }
+  if (planned.has_value() != approved.has_value() ||
+      (planned && (*planned - *approved).cwiseAbs().maxCoeff() > 1e-9))
+    throw GateRefusal("unapproved", approval_path,
+                      "the table it was approved against is not the table " + grasps_path + " records");
+  safety.table_plane = planned;
   t.safety_ = check_safety(*t.hand_, HandCollision(*t.hand_), t.grasp_, t.motion_, safety);
   if (!t.safety_.ok) throw GateRefusal(t.safety_.reason, where, t.safety_.message);
 

@@ -117,9 +117,9 @@ bool check_table(const HandModel& hand, const HandCollision& collision, const si
       const bool many = links.size() > 1;
       r.message = std::string("table: link") + (many ? "s " : " ") + names + (many ? " come" : " comes") +
                   fmt(" within %.1f mm of the table top", p.table_clearance * 1e3) +
-                  (p.table_plane ? fmt(" (the view's plane %.3f x + %.3f y + %.3f z", (*p.table_plane)[0],
+                  (p.table_plane ? fmt(" (the table plane %.3f x %+.3f y %+.3f z", (*p.table_plane)[0],
                                        (*p.table_plane)[1], (*p.table_plane)[2]) +
-                                       fmt(" + %.3f = 0)", (*p.table_plane)[3])
+                                       fmt(" %+.3f = 0)", (*p.table_plane)[3])
                                  : fmt(" (z = %.3f m)", p.table_height)) +
                   " during the " + phase + fmt(" at %.0f%% of the way", 100.0 * s);
       return false;

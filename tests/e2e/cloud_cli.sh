@@ -5,8 +5,8 @@ set -u
 exe=$1; shared=${GENGRASP_SHARED_DIR:-$3}  # the environment overrides the configured folder
 scan="$shared/assets/scans/milk_cartoon_all_small_clorox.pcd"
 ws="-0.6,-0.5,0.4,0.6,0.3,1.2"
-# Every check reads the real scan (third-party data): skipped (ctest's code 77) without it.
-if [ ! -f "$scan" ]; then echo "skip: needs $scan (third-party data, not here)"; exit 77; fi
+# The checks of the real scan (third-party data) run only where it is; the rest always.
+have_scan=0; [ -f "$scan" ] && have_scan=1
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 fails=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
@@ -30,6 +30,7 @@ if not ok:
 PY
 }
 
+if [ "$have_scan" -eq 1 ]; then
 # The real scan: organised, NaNs, extent in metres.
 expect 0 '"points"' -- cloud inspect "$scan" --json
 check 'j["points"] == 307200 and 200000 < j["finite"] < 307200 and j["nan"] == j["points"] - j["finite"]'
@@ -57,11 +58,14 @@ expect 2 '--scale' -- cloud inspect "$tmp/mm.pcd"
 expect 2 'millimetres' -- cloud inspect "$tmp/mm.pcd" --segment
 expect 0 '"object"' -- cloud inspect "$tmp/mm.pcd" --scale 0.001 --segment --workspace "$ws" --json
 check 'j["object"]["points"] > 1000'
+fi
 
 # Bad inputs: a clear message and exit code 2, never a crash.
 expect 2 'no such file' -- cloud inspect "$tmp/missing.pcd"
-head -c 1000000 "$scan" > "$tmp/truncated.pcd"
-expect 2 'truncated' -- cloud inspect "$tmp/truncated.pcd"
+if [ "$have_scan" -eq 1 ]; then
+  head -c 1000000 "$scan" > "$tmp/truncated.pcd"
+  expect 2 'truncated' -- cloud inspect "$tmp/truncated.pcd"
+fi
 printf 'VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 0\nHEIGHT 1\nPOINTS 0\nDATA ascii\n' > "$tmp/empty.pcd"
 expect 2 'no points' -- cloud inspect "$tmp/empty.pcd"
 { printf 'VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\nHEIGHT 1\nPOINTS 3\nDATA ascii\n'
@@ -72,8 +76,10 @@ expect 2 'NaN' -- cloud inspect "$tmp/nan.pcd"
 expect 0 '"points": 5' -- cloud inspect "$tmp/few.pcd" --json
 expect 2 'no cluster of at least' -- cloud inspect "$tmp/few.pcd" --segment --no-plane
 expect 2 'neighbours' -- cloud inspect "$tmp/few.pcd" --segment --no-plane --min-cluster 1
-expect 2 '--workspace' -- cloud inspect "$scan" --segment --workspace 1,2,3
-expect 2 'workspace box' -- cloud inspect "$scan" --segment --workspace 5,5,5,6,6,6
+if [ "$have_scan" -eq 1 ]; then
+  expect 2 '--workspace' -- cloud inspect "$scan" --segment --workspace 1,2,3
+  expect 2 'workspace box' -- cloud inspect "$scan" --segment --workspace 5,5,5,6,6,6
+fi
 echo "not a cloud" > "$tmp/x.xyz"
 expect 2 'unknown point cloud format' -- cloud inspect "$tmp/x.xyz"
 
@@ -96,4 +102,5 @@ expect 0 '"points": 48' -- cloud inspect "$tmp/depth.png" --json
 check '1.79 < j["min"][2] < 1.81 and abs(j["X_WC"][2] - 1) < 1e-9'
 
 if [ "$fails" -ne 0 ]; then echo "$fails check(s) failed"; exit 1; fi
+if [ "$have_scan" -eq 0 ]; then echo "skip: the checks of the real scan need $scan (third-party data, not here)"; exit 77; fi
 echo "cloud CLI: all checks passed"

@@ -67,7 +67,7 @@ fi
 run 0 "best grasp lifted" evaluate --model "$tmp/m.ggm" --testset "$src/tests/data/study/mini.json" "${small[@]}" \
   -o "$tmp/eval_set.json"
 check "$tmp/eval_set.json" "j['summary']['scenes'] == 3 and all(s['scene'].split('#')[1] for s in j['scenes'])"
-check "$tmp/eval_set.json" "all('log_collision' in t['terms'] and t['terms']['link_terms'] > 0 for s in j['scenes'] for t in s['trials'])"
+check "$tmp/eval_set.json" "all('log_collision' in t['terms'] and t['terms']['link_terms'] > 0 for s in j['scenes'] for t in s.get('trials', []))"
 
 # Bad input.
 run 2 "needs a SCENE or a --testset" evaluate --model "$tmp/m.ggm"

@@ -61,7 +61,7 @@ done
 python3 -c "import json,sys; assert len(json.load(open(sys.argv[1]))['table']['plane']) == 4" "$tmp/approval1.json" ||
   fail "approval record without the table"
 
-# Moved 12 cm into the table (along -up), the best grasp is refused naming the view's plane.
+# Moved 12 cm into the table (along -up), the best grasp is refused naming the table plane.
 python3 - "$tmp/grasps.json" "$tmp/moved.json" <<'PY'
 import json, sys
 j = json.load(open(sys.argv[1]))
@@ -71,7 +71,7 @@ for point in [c] + c["trajectory"]:
     point["wrist"]["p"] = [p - 0.12 * u for p, u in zip(point["wrist"]["p"], up)]
 json.dump(j, open(sys.argv[2], "w"))
 PY
-run 2 "the view's plane" approve "$tmp/moved.json" --rank 1 --view "$scan" -o "$tmp/refused.json" --operator ci
+run 2 "the table plane" approve "$tmp/moved.json" --rank 1 --view "$scan" -o "$tmp/refused.json" --operator ci
 [ -f "$tmp/refused.json" ] && fail "a refused grasp got an approval record"
 
 # The table given by the user (here: the fitted one) is the table recorded; --up orients the fit.

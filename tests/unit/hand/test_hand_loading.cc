@@ -424,8 +424,8 @@ TEST(BadUrdf, CorruptedFilesNeverCrash) {
 
 // Every link but the wrist names the joint that leads to it, and that joint names it back.
 TEST(HandTree, ParentJointOfEveryLinkIsConsistent) {
-  GENGRASP_REQUIRE_SHARED(testdata::kAllegroUrdf);
-  for (const std::string& path : {test::allegro_path(), test::bundled_hand_path()}) {
+  for (const std::string& path : {test::bundled_hand_path(), test::allegro_path()}) {
+    if (path == test::allegro_path()) GENGRASP_REQUIRE_SHARED(testdata::kAllegroUrdf);  // the bundled hand first
     const HandModel m = load_hand(path);
     EXPECT_EQ(m.link(0).parent_joint, -1) << path;
     for (int l = 1; l < m.num_links(); ++l) {

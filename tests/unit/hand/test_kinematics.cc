@@ -234,7 +234,6 @@ TEST(Kinematics, JointTransformMatchesTheChain) {
 }
 
 TEST(JointSpace, DistancesWrapContinuousJointsOnly) {
-  GENGRASP_REQUIRE_SHARED(testdata::kAllegroUrdf);
   test::TempDir dir("js");
   const HandModel m = load_hand(dir.write("chain.urdf", test::robot(kChain)));
   EXPECT_EQ(m.dof_wraps(), (std::vector<bool>{false, false, true}));
@@ -253,6 +252,7 @@ TEST(JointSpace, DistancesWrapContinuousJointsOnly) {
   EXPECT_TRUE(within_limits(m, c));
   EXPECT_FALSE(within_limits(m, Eigen::Vector3d(2.1, 0, 0)));
   EXPECT_TRUE(within_limits(m, Eigen::Vector3d(2.1, 0, 0), 0.2));
+  GENGRASP_REQUIRE_SHARED(testdata::kAllegroUrdf);  // the rest needs the Allegro hand
   const HandModel allegro = load_hand(test::allegro_path());
   const Eigen::VectorXd ref = reference_configuration(allegro);
   EXPECT_NEAR(ref[12], 0.263, 1e-12);  // the thumb's rotation cannot be 0

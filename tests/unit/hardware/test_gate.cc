@@ -355,7 +355,7 @@ TEST(Gate, TheViewsTableIsTheTableChecked) {
       FAIL() << "approved a grasp through the view's table";
     } catch (const GateRefusal& e) {
       EXPECT_EQ(e.reason(), "table_collision");
-      EXPECT_NE(std::string(e.what()).find("the view's plane"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("the table plane"), std::string::npos) << e.what();
     }
     // Approved without the checks (tests only), the gate still refuses it.
     ApprovalRequest r = f.request();
@@ -372,6 +372,12 @@ TEST(Gate, TheViewsTableIsTheTableChecked) {
     with_table(f.grasps, {{"found", true}, {"plane", {std::sin(t), 0.0, std::cos(t), 0.05}}});
     EXPECT_TRUE(f.approve().contains("table"));
     EXPECT_NO_THROW(f.check());
+    // A record without the table (an older program's, or edited and its hash made again) is refused.
+    json rec = json::parse(test::read_text(f.approval));
+    rec.erase("table");
+    rec["record_hash"] = approval_record_hash(rec);
+    test::write_text(f.approval, rec.dump(2));
+    EXPECT_EQ(f.refusal(), "unapproved");
   }
   {
     // No table found: the world's z = 0, as before; a malformed plane is refused naming the file.
