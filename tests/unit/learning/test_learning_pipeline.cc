@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 
@@ -88,9 +89,16 @@ class ModelFile : public ::testing::Test {
   void SetUp() override {
     world_ = make_learning_world(2);
     model_ = learn_grasp_model_from_views(world_.hand, world_.demos, world_.views, gripper_params("A4"));
-    path_ = (std::filesystem::temp_directory_path() / "gg_test.model").string();
+    // Its own file per test and process: ctest -j runs these tests in parallel.
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = (std::filesystem::temp_directory_path() /
+             ("gg_test_" + std::to_string(::getpid()) + "_" + info->name() + ".model")).string();
     save_grasp_model(path_, model_);
     bytes_ = read_file(path_);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    std::filesystem::remove(path_, ec);
   }
   std::string error_for(const std::string& bytes) {
     write_file_atomic(path_, bytes);

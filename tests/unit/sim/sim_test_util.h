@@ -1,6 +1,9 @@
 // Helpers shared by the simulation tests.
 #pragma once
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -10,9 +13,13 @@
 
 namespace gengrasp::sim::test {
 
-// A fresh empty folder under the system's temporary folder.
+// A fresh empty folder under the system's temporary folder, its own for each test and process
+// (ctest -j runs the tests of one program in parallel: a folder shared by two tests races).
 inline std::string temp_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("gengrasp_sim_" + name);
+  std::string unique = name + "_" + std::to_string(::getpid());
+  if (const auto* info = ::testing::UnitTest::GetInstance()->current_test_info())
+    unique += std::string("_") + info->test_suite_name() + "_" + info->name();
+  const auto dir = std::filesystem::temp_directory_path() / ("gengrasp_sim_" + unique);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
