@@ -19,17 +19,24 @@ std::string box_text(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return text;
 }
 
+// The table the user gave, as a plane with a unit normal (no inliers yet).
+PlaneFit given_table(const ViewPrepParams& params) {
+  if (!(params.table->allFinite() && params.table->head<3>().norm() > 1e-9))
+    throw std::invalid_argument("prepare_view: the given table has no normal");
+  PlaneFit fit;
+  fit.found = true;
+  fit.coefficients = *params.table / params.table->head<3>().norm();
+  return fit;
+}
+
 // Step 4: removes the plane with the most inliers, or the table given (and what lies beyond it).
 PointCloud remove_support_plane(const PointCloud& cloud, const ViewPrepParams& params,
                                 PreparedView& view) {
   PlaneFit fit;
-  if (params.table && !(params.table->allFinite() && params.table->head<3>().norm() > 1e-9))
-    throw std::invalid_argument("prepare_view: the given table has no normal");
   if (params.up && !(params.up->allFinite() && params.up->norm() > 1e-9))
     throw std::invalid_argument("prepare_view: the given up direction is zero");
   if (params.table) {
-    fit.found = true;
-    fit.coefficients = *params.table / params.table->head<3>().norm();
+    fit = given_table(params);
     for (std::size_t i = 0; i < cloud.size(); ++i)
       if (std::abs(fit.signed_distance(cloud.points[i].cast<double>())) <= params.plane.threshold)
         fit.inliers.push_back(static_cast<int>(i));
@@ -114,9 +121,7 @@ PreparedView prepare_view(const PointCloud& input, const ViewPrepParams& params)
   if (params.remove_plane) {
     cloud = remove_support_plane(cloud, params, view);
   } else if (params.table) {  // nothing removed, but the given table is still the table
-    PlaneFit given;
-    given.found = true;
-    given.coefficients = *params.table / params.table->head<3>().norm();
+    PlaneFit given = given_table(params);
     if (params.up && given.coefficients.head<3>().dot(*params.up) < 0) given.coefficients = -given.coefficients;
     view.plane = std::move(given);
   }

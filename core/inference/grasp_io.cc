@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/cloud/cloud_stats.h"
 #include "core/common/error.h"
 #include "core/common/param_fields.h"
 
@@ -90,11 +91,8 @@ json table_json(const PlanResult& result, const PlanParams& params) {
   if (!result.table || !result.table->found) return {{"found", false}};
   Eigen::Vector4d plane = result.table->coefficients;
   plane /= plane.head<3>().norm();
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  int n = 0;
-  for (const Eigen::Vector3f& p : result.object.points)
-    if (is_finite_point(p)) centre += p.cast<double>(), ++n;
-  if (n > 0 && plane.head<3>().dot(centre / n) + plane[3] < 0) plane = -plane;
+  const CloudStats object = compute_stats(result.object);
+  if (object.finite > 0 && plane.head<3>().dot(object.centroid) + plane[3] < 0) plane = -plane;
   return {{"found", true},
           {"plane", {plane[0], plane[1], plane[2], plane[3]}},
           {"up", {plane[0], plane[1], plane[2]}},
