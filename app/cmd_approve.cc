@@ -25,6 +25,8 @@ struct ApproveArgs {
   std::string operator_name;  // default: $USER
   std::string audit_log;      // default: audit.jsonl beside the approval
   std::vector<std::string> timing;  // KEY=VALUE edits of hardware::TrajectoryTiming
+  std::string key;             // approval key (default: hardware/gate/approval_key.h)
+  bool force = false;
   bool json = false;
 };
 
@@ -35,6 +37,8 @@ void run_approve(const ApproveArgs& a) {
   req.view_path = a.view;
   req.out_path = a.out;
   req.operator_name = a.operator_name;
+  req.key_path = a.key;
+  req.overwrite = a.force;
   if (!a.timing.empty()) {
     nlohmann::json t = hardware::timing_to_json(req.timing);
     for (const std::string& s : a.timing) {
@@ -83,6 +87,10 @@ void register_approve_command(CLI::App& app) {
                 "KEY=VALUE: how the motion is timed (pregrasp_time, reach_speed, min_reach_time, close_time, "
                 "close_hold, sample_period, joint_speed_fraction, default_velocity_limit, reach_style=open|blended, "
                 "shape_time); repeatable");
+  c->add_option("--key", a->key,
+                "approval key that authenticates the record (made on first use, mode 0600; default "
+                "$GENGRASP_APPROVAL_KEY, else ~/.config/gengrasp/approval.key)");
+  c->add_flag("--force", a->force, "replace an approval record already at --out");
   c->add_flag("--json", a->json, "print the record as JSON");
   c->callback([a] { run_approve(*a); });
 }

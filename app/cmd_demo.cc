@@ -186,6 +186,7 @@ int run_demo(const DemoArgs& a) {
     req.view_path = view_path;
     req.out_path = approval_path;
     req.operator_name = "gengrasp-demo";
+    req.overwrite = true;  // each run of the demo approves its own new plan
     hardware::approve_grasp(req, audit);
     hardware::SimDriver driver(scene, object, settled);
     const nlohmann::json out = driver.execute(hardware::Gate(audit).check(approval_path, view_path, driver.name()));

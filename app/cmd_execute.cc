@@ -31,6 +31,7 @@ struct ExecuteArgs {
   std::uint64_t seed = 0;
   bool seed_given = false;
   bool no_pushes = false;
+  std::string key;  // approval key (default: hardware/gate/approval_key.h)
   bool json = false;
 };
 
@@ -71,7 +72,9 @@ void print_bridge(const nlohmann::json& s) {
 void run_execute(const ExecuteArgs& a) {
   if (a.sim_scene.empty() == a.bridge.empty())
     throw InputError("execute", "give exactly one of --sim SCENE and --bridge HOST:PORT");
-  const hardware::Gate gate(hardware::AuditLog(a.audit_log.empty() ? default_audit_log(a.approval) : a.audit_log));
+  hardware::GateParams gp;
+  gp.key_path = a.key;
+  const hardware::Gate gate(hardware::AuditLog(a.audit_log.empty() ? default_audit_log(a.approval) : a.audit_log), gp);
   const std::string driver_name = a.sim_scene.empty() ? "bridge" : "sim";
   std::unique_ptr<hardware::HandDriver> driver;
   try {
@@ -107,6 +110,7 @@ void register_execute_command(CLI::App& app) {
   auto* bridge = c->add_option("--bridge", a->bridge, "controller address HOST:PORT (or PORT: 127.0.0.1)");
   sim->excludes(bridge);
   c->add_option("--audit-log", a->audit_log, "audit log (JSON lines; default: audit.jsonl beside the approval)");
+  c->add_option("--key", a->key, "approval key the record must verify with (default: as `approve`)");
   c->add_option("--token", a->token, std::string("bridge token (default: $") + hardware::kBridgeTokenEnv + ")");
   c->add_flag("--allow-remote", a->allow_remote, "let --bridge connect to an address that is not loopback");
   c->add_option("--connect-timeout", a->timeouts.connect_timeout_s, "s to connect to the controller")

@@ -25,6 +25,7 @@
 #include "app/audit_path.h"
 #include "app/commands.h"
 #include "app/scene_kinds.h"
+#include "core/common/json_input.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "hardware/gate/approval.h"
@@ -62,7 +63,7 @@ std::vector<std::string> split_keys(const std::string& text) {
 // The GRASPS.json's "cloud.path" (relative to the file), the view it was planned on.
 std::string planned_view(const std::string& grasps) {
   try {
-    const nlohmann::json j = nlohmann::json::parse(read_file(grasps));
+    const nlohmann::json j = read_json_file(grasps);
     fs::path p(j.at("cloud").at("path").get<std::string>());
     if (p.is_relative()) p = fs::path(grasps).parent_path() / p;
     return p.lexically_normal().string();
@@ -77,9 +78,9 @@ void report_approval(const SceneArgs& args, const ViewOptions& o, std::optional<
     std::cout << "no candidate approved\n";
     return;
   }
-  std::cout << "approved rank " << *rank << " of " << args.grasps << "\n";
   if (o.view.empty() || o.approval.empty()) {
-    std::cout << "to write the approval record:\n  gengrasp approve " << args.grasps << " --rank " << *rank
+    std::cout << "rank " << *rank << " of " << args.grasps << " chosen (not yet approved)\n"
+              << "to write the approval record:\n  gengrasp approve " << args.grasps << " --rank " << *rank
               << " --view " << (o.view.empty() ? planned_view(args.grasps) : o.view) << " -o "
               << (o.approval.empty() ? "APPROVAL.json" : o.approval) << "\n";
     return;
@@ -94,6 +95,8 @@ void report_approval(const SceneArgs& args, const ViewOptions& o, std::optional<
     if (const char* user = std::getenv("USER")) req.operator_name = user;
   const hardware::AuditLog log(o.audit_log.empty() ? default_audit_log(o.approval) : o.audit_log);
   const nlohmann::json record = hardware::approve_grasp(req, log);
+  // Said only once the gate's checks passed and the record is written.
+  std::cout << "approved rank " << *rank << " of " << args.grasps << "\n";
   std::cout << "  -> " << o.approval << " (record hash " << record.value("record_hash", std::string("?"))
             << ", audit log " << log.path() << ")\n";
 }

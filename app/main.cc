@@ -1,5 +1,6 @@
 // gengrasp: learn dexterous grasps from demonstration and transfer them to
 // novel objects seen from a single depth view.
+#include <nlohmann/json.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -55,6 +56,10 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const gengrasp::InputError& e) {
     std::cerr << "gengrasp: error: " << e.what() << "\n";
+    return 2;
+  } catch (const nlohmann::json::exception& e) {
+    // A reader that did not name its file still must not report input as a program failure.
+    std::cerr << "gengrasp: error: malformed input: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "gengrasp: error: " << e.what() << "\n";

@@ -4,19 +4,13 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "core/common/json_input.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 
 namespace gengrasp::app {
 
-// A JSON file; InputError naming it when malformed.
-inline nlohmann::json read_json_file(const std::string& path) {
-  try {
-    return nlohmann::json::parse(read_file(path));
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(path, std::string("malformed JSON: ") + e.what());
-  }
-}
+using gengrasp::read_json_file;  // bounded, names the file (core/common/json_input.h)
 
 // "a.b=VALUE" as the nested object {"a": {"b": VALUE}}; VALUE is JSON, or a
 // string when it does not parse as JSON.
@@ -25,8 +19,8 @@ inline nlohmann::json assignment_to_json(const std::string& s) {
   if (eq == std::string::npos) throw InputError("--set", "expected NAME=VALUE, got '" + s + "'");
   nlohmann::json v;
   try {
-    v = nlohmann::json::parse(s.substr(eq + 1));
-  } catch (const nlohmann::json::parse_error&) {
+    v = parse_json_input(s.substr(eq + 1), "--set");
+  } catch (const InputError&) {
     v = s.substr(eq + 1);
   }
   std::string path = s.substr(0, eq);

@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
   libpcl-dev libeigen3-dev libfcl-dev liburdfdom-dev libassimp-dev libopencv-dev
-  libosmesa6-dev libmujoco-dev nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev
+  libosmesa6-dev libmujoco-dev libssl-dev nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev
   xvfb xauth xdotool
 )
 missing=()

@@ -4,5 +4,6 @@ file(GLOB_RECURSE GENGRASP_HARDWARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SO
 add_library(gengrasp_hardware STATIC ${GENGRASP_HARDWARE_SOURCES})
 add_library(gengrasp::hardware ALIAS gengrasp_hardware)
 find_package(mujoco REQUIRED)
-target_link_libraries(gengrasp_hardware PUBLIC gengrasp::core PRIVATE mujoco::mujoco assimp::assimp)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+target_link_libraries(gengrasp_hardware PUBLIC gengrasp::core PRIVATE mujoco::mujoco assimp::assimp OpenSSL::Crypto)
 gengrasp_target_defaults(gengrasp_hardware)

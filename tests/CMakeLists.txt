@@ -11,6 +11,9 @@ if(GENGRASP_SANITIZE)
   set(GENGRASP_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
   set(GENGRASP_WINDOW_TEST_ENV "ASAN_OPTIONS=detect_leaks=0")
 endif()
+# Tests approve with a key of their own, not the user's (~/.config/gengrasp/approval.key).
+list(APPEND GENGRASP_TEST_ENV "GENGRASP_APPROVAL_KEY=${CMAKE_BINARY_DIR}/test-approval.key")
+list(APPEND GENGRASP_WINDOW_TEST_ENV "GENGRASP_APPROVAL_KEY=${CMAKE_BINARY_DIR}/test-approval.key")
 
 set(GENGRASP_TEST_DEFS
   GENGRASP_SOURCE_DIR="${GENGRASP_SOURCE_ROOT}"

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "app/experiment/study_report.h"
+#include "core/common/json_input.h"
 #include "core/cloud/cloud_io.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -201,7 +202,7 @@ class Study {
     const fs::path file = dir / (stem + ".ggm"), info = dir / (stem + ".json");
     TrainedModel t;
     if (fs::exists(file) && fs::exists(info)) {
-      json s = json::parse(read_file(info.string()));
+      json s = read_json_file(info.string());
       if (s.value("key", "") == key) {
         t.model = std::make_unique<GraspModel>(load_grasp_model(file.string()));
         t.summary = s;
@@ -258,6 +259,9 @@ class Study {
               {"push_force_per_kg", o_.trial.push_force_per_kg}, {"pushes", o_.trial.pushes},
               {"reach_style", sim::reach_style_name(o_.trial.reach_style)},
               {"testset", file_hash(sets_[static_cast<size_t>(j.set)].path)}};
+    // What a 10-grasp trial saves for AT (kept out of the key when off, so older runs resume).
+    if (j.regime == "10" && o_.self_closed_posture) k["self_closed_posture"] = true;
+    if (j.regime == "10" && !o_.self_requires_robust) k["self_from_lift"] = true;
     return content_hash(k.dump());
   }
 
@@ -268,7 +272,7 @@ class Study {
     const fs::path result = dir / "result.json";
     if (fs::exists(result)) {
       try {
-        json r = json::parse(read_file(result.string()));
+        json r = read_json_file(result.string());
         if (r.value("key", "") == key) return r;
       } catch (const std::exception&) {
         // damaged or partial: run it again
@@ -328,7 +332,8 @@ class Study {
     r["failure"] = why.empty() ? json(nullptr) : json(why);
     const bool keep = o_.records == TrialRecords::kAll || (o_.records == TrialRecords::kFailures && !out.robust_success);
     if (keep) write_records(dir, out, tc, w, r, !out.lift_success || !out.robust_success);
-    if (j.regime == "10" && out.lift_success) r["self_demonstration"] = save_self(j, w, g);
+    const bool teaches = o_.self_requires_robust ? out.robust_success : out.lift_success;
+    if (j.regime == "10" && teaches) r["self_demonstration"] = save_self(j, w, g, out);
     return r;
   }
 
@@ -370,8 +375,8 @@ class Study {
     r["picture"] = "failure.png";
   }
 
-  // A lifting 10-grasp trial as a demonstration for autonomous training.
-  std::string save_self(const Job& j, const CaseWorld& w, const RankedGrasp& g) const {
+  // A robust (or, with --at-from lift, lifting) 10-grasp trial as a demonstration for autonomous training.
+  std::string save_self(const Job& j, const CaseWorld& w, const RankedGrasp& g, const sim::TrialOutcome& out) const {
     const sim::TestCase& tc = test_case(j);
     SelfDemonstrationSource src;
     src.name = "self-" + sets_[static_cast<size_t>(j.set)].name + "__" + tc.name;
@@ -382,7 +387,11 @@ class Study {
     src.X_WC = w.view.X_WC;
     src.object_name = tc.scene.object.name;
     fs::copy_file(w.view_path, src.view_path, fs::copy_options::overwrite_existing);
-    save_demonstration(demonstration_from_grasp(g, *hand_, src));
+    RankedGrasp taught = g;
+    // The posture the fingers stopped in on the object, as a taught demonstration records it
+    // (hardware/teach closes to contact), instead of the planned one short of the surface.
+    if (o_.self_closed_posture && out.q_closed.size() == g.q.size()) taught.q = out.q_closed;
+    save_demonstration(demonstration_from_grasp(taught, *hand_, src));
     return fs::relative(folder, fs::absolute(o_.out)).string();
   }
 

@@ -4,7 +4,7 @@
 //
 // A trial is (regime, variant, test set, case). Regimes: "5" (the paper's first five
 // demonstrations), "10" (all ten) and "AT" (autonomous training, Exp. 3: the ten plus the
-// lifting rank-1 grasps of the 10-grasp run on the other objects, leave-one-object-out).
+// robust (by default; --at-from lift: lifting) rank-1 grasps of the 10-grasp run on the other objects, leave-one-object-out).
 // Trials are numbered in the order regime, variant, test set, case; shard I of N runs the
 // trials whose number is I mod N. Every trial is a pure function of the seed, the test case,
 // the demonstrations and the parameters, so shards and thread counts change nothing.
@@ -15,7 +15,7 @@
 //   DIR/trials/REGIME/VARIANT/TESTSET/CASE/result.json   outcome, failure class, rank-1 grasp,
 //                                                   timings (format gengrasp-study-trial)
 //       .../TRIAL.json, failure.png                 the trial at its moments and its picture
-//   DIR/self/VARIANT/TESTSET__CASE/                 lifting 10-grasp trials as demonstrations
+//   DIR/self/VARIANT/TESTSET__CASE/                 robust 10-grasp trials as demonstrations
 //   DIR/report.json, DIR/report.md, DIR/plots/*.png (study_report.h)
 #pragma once
 
@@ -48,6 +48,12 @@ struct StudyOptions {
   TrialRecords records = TrialRecords::kFailures;
   bool pictures = true;                                     // failure.png for every failed trial
   bool progress = false;                                    // a line per trial on stderr
+  // AT's self-taught demonstrations record the fingers where they stopped in the simulation
+  // (the measured closed posture) rather than the planned grasp posture.
+  bool self_closed_posture = false;
+  // AT learns from the 10-grasp trials that held through the pushes (robust), not from every
+  // one that lifted: chosen on the validation and tuning splits (README, The study).
+  bool self_requires_robust = true;
   PlanParams plan;                                          // the paper's parameters by default
   LearnParams learn;
   sim::TrialParams trial;

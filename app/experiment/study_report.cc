@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/common/json_input.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/experiment/statistics.h"
@@ -74,7 +75,7 @@ std::vector<json> read_results(const fs::path& dir) {
   std::sort(files.begin(), files.end());
   for (const fs::path& f : files) {
     try {
-      json r = json::parse(read_file(f.string()));
+      json r = read_json_file(f.string());
       if (r.value("format", "") != "gengrasp-study-trial") throw InputError(f.string(), "is not a study trial result");
       r["_dir"] = fs::relative(f.parent_path(), dir).string();
       out.push_back(std::move(r));
@@ -192,7 +193,7 @@ ModelSummaries model_summaries(const fs::path& dir) {
   if (fs::is_directory(models))
     for (const auto& e : fs::directory_iterator(models))
       if (e.path().extension() == ".json") {
-        const json s = json::parse(read_file(e.path().string()));
+        const json s = interpret_json(e.path().string(), [&] { return read_json_file(e.path().string()); });
         by[condition_name(s.value("variant", ""), s.value("regime", ""))].push_back(s);
       }
   return by;
@@ -399,7 +400,7 @@ json merge_study(const std::vector<std::string>& shard_dirs, const std::string& 
         const fs::path to = fs::path(out) / part / fs::relative(e.path(), from);
         if (fs::exists(to)) {
           if (e.path().filename() == "result.json" &&
-              json::parse(read_file(to.string())).value("key", "") != json::parse(read_file(e.path().string())).value("key", ""))
+              read_json_file(to.string()).value("key", "") != read_json_file(e.path().string()).value("key", ""))
             throw InputError(e.path().string(), "differs from " + to.string() + " (shards run with other settings)");
           continue;
         }

@@ -1,3 +1,4 @@
+#include "core/common/json_input.h"
 #include "core/cloud/cloud_io.h"
 
 #include <algorithm>
@@ -22,12 +23,7 @@ std::string lower_extension(const std::string& path) {
 }
 
 nlohmann::json read_json(const std::string& path) {
-  const std::string text = read_file(path);
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path, std::string("not valid JSON: ") + e.what());
-  }
+  return read_json_file(path);
 }
 
 std::vector<double> numbers(const nlohmann::json& j, const std::string& path, const char* key) {

@@ -1,3 +1,4 @@
+#include "core/common/json_input.h"
 #include "core/cloud/depth_image.h"
 
 #include <png.h>
@@ -75,6 +76,22 @@ bool decode_png16(PngState* st) {
   png_get_IHDR(png, info, &w, &h, &st->bit_depth, &st->color_type, &interlace, nullptr, nullptr);
   st->width = w;
   st->height = h;
+  // Bounded before allocating (issue 19: a 69-byte PNG claiming 30000 x 30000 took 1.8 GB).
+  // Deflate expands at most about 1032:1, so rows of 2 bytes per pixel cannot come from fewer
+  // compressed bytes than this.
+  const std::size_t pixels = std::size_t(w) * h;
+  if (w > kMaxDepthImageSide || h > kMaxDepthImageSide || pixels > kMaxDepthImagePixels) {
+    st->error = "the image claims " + std::to_string(w) + " x " + std::to_string(h) + " pixels (at most " +
+                std::to_string(kMaxDepthImageSide) + " a side and " + std::to_string(kMaxDepthImagePixels) + " in all)";
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  if (st->bit_depth == 16 && (2 * pixels + h) / 1032 > st->source.bytes->size()) {
+    st->error = "the image claims " + std::to_string(w) + " x " + std::to_string(h) + " pixels, more than its " +
+                std::to_string(st->source.bytes->size()) + " bytes can hold (truncated?)";
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
   if (st->bit_depth != 16 || st->color_type != PNG_COLOR_TYPE_GRAY) {
     png_destroy_read_struct(&png, &info, nullptr);
     return true;  // the caller reports the wrong kind of PNG
@@ -350,13 +367,7 @@ CameraIntrinsics parse_intrinsics(const std::string& text, const std::string& wh
 }
 
 CameraIntrinsics read_intrinsics_json(const std::string& path) {
-  const std::string text = read_file(path);
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path, std::string("not valid JSON: ") + e.what());
-  }
+  const nlohmann::json j = read_json_file(path);
   CameraIntrinsics K;
   double* slots[4] = {&K.fx, &K.fy, &K.cx, &K.cy};
   const char* keys[4] = {"fx", "fy", "cx", "cy"};

@@ -25,6 +25,10 @@
 
 namespace gengrasp {
 
+// The largest depth image read (a 4K depth camera has 8.3 million pixels).
+constexpr std::uint32_t kMaxDepthImageSide = 16384;
+constexpr std::size_t kMaxDepthImagePixels = std::size_t{32} << 20;
+
 struct CameraIntrinsics {
   double fx = 0, fy = 0;  // focal lengths, pixels
   double cx = 0, cy = 0;  // principal point, pixels

@@ -1,3 +1,4 @@
+#include "core/common/json_input.h"
 #include "core/common/param_fields.h"
 
 #include <cmath>
@@ -98,8 +99,8 @@ void apply_field_assignment(const std::vector<ParamField>& fields, const std::st
     v = text;
   } else {
     try {
-      v = json::parse(text);
-    } catch (const json::parse_error&) {
+      v = parse_json_input(text, "--set");
+    } catch (const InputError&) {
       throw InputError("--set", "\"" + path + "\": '" + text + "' is not a value");
     }
   }

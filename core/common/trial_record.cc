@@ -1,3 +1,4 @@
+#include "core/common/json_input.h"
 #include "core/common/trial_record.h"
 
 #include <cmath>
@@ -107,13 +108,9 @@ json trial_record_to_json(const TrialRecord& r) {
           {"snapshots", snapshots}};
 }
 
-TrialRecord parse_trial_record(const std::string& text, const std::string& where, const std::string& base_dir) {
+static TrialRecord parse_trial_record_walk(const std::string& text, const std::string& where, const std::string& base_dir) {
   json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::exception& e) {
-    throw InputError(where, std::string("is not JSON: ") + e.what());
-  }
+  j = parse_json_input(text, where);
   if (!j.is_object() || j.value("format", std::string()) != kFormat)
     throw InputError(where, std::string("is not a trial record (\"format\" is not \"") + kFormat + "\")");
   if (j.value("version", 0) != kVersion)
@@ -146,6 +143,10 @@ TrialRecord parse_trial_record(const std::string& text, const std::string& where
   for (std::size_t i = 0; i < snaps.size(); ++i)
     r.snapshots.push_back(parse_snapshot(snaps[i], where + ": snapshots[" + std::to_string(i) + "]"));
   return r;
+}
+
+TrialRecord parse_trial_record(const std::string& text, const std::string& where, const std::string& base_dir) {
+  return interpret_json(where, [&] { return parse_trial_record_walk(text, where, base_dir); });
 }
 
 TrialRecord load_trial_record(const std::string& path) {

@@ -1,3 +1,4 @@
+#include "core/common/json_input.h"
 #include "core/learning/demonstration.h"
 
 #include <algorithm>
@@ -61,16 +62,11 @@ Waypoint parse_waypoint(const Context& c, const json& j, const std::string& wher
 
 }  // namespace
 
-Demonstration load_demonstration(const std::string& path_in) {
-  std::string path = path_in;
-  if (fs::is_directory(path)) path = (fs::path(path) / kFileName).string();
+namespace {
+
+Demonstration load_demonstration_file(const std::string& path) {
   const Context c{path};
-  json j;
-  try {
-    j = json::parse(read_file(path));
-  } catch (const json::parse_error& e) {
-    throw InputError(path, std::string("malformed JSON: ") + e.what());
-  }
+  const json j = read_json_file(path);
   if (!j.is_object() || j.value("format", "") != "gengrasp-demonstration")
     c.fail("format", "not a gengrasp demonstration (expected \"format\": \"gengrasp-demonstration\")");
   const json& version = require(c, j, "version", "top level");
@@ -112,6 +108,8 @@ Demonstration load_demonstration(const std::string& path_in) {
   return d;
 }
 
+}  // namespace
+
 void save_demonstration(const Demonstration& d) {
   json j;
   j["format"] = "gengrasp-demonstration";
@@ -132,6 +130,13 @@ void save_demonstration(const Demonstration& d) {
   }
   fs::create_directories(d.folder);
   write_file_atomic((fs::path(d.folder) / kFileName).string(), j.dump(2) + "\n");
+}
+
+
+Demonstration load_demonstration(const std::string& path_in) {
+  std::string path = path_in;
+  if (fs::is_directory(path)) path = (fs::path(path) / kFileName).string();
+  return interpret_json(path, [&] { return load_demonstration_file(path); });
 }
 
 std::vector<Demonstration> load_demonstrations(const std::string& dir) {

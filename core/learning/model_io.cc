@@ -1,3 +1,4 @@
+#include "core/common/json_input.h"
 #include "core/learning/model_io.h"
 
 #include <cmath>
@@ -167,7 +168,7 @@ void save_grasp_model(const std::string& path, const GraspModel& model) {
   write_file_atomic(path, w.bytes());
 }
 
-GraspModel load_grasp_model(const std::string& path) {
+static GraspModel load_grasp_model_unchecked(const std::string& path) {
   const std::string bytes = read_file(path);
   if (bytes.size() < 28 || bytes.compare(0, 8, std::string(kMagic, 8)) != 0)
     throw InputError(path, "not a gengrasp model file (bad magic)");
@@ -189,7 +190,7 @@ GraspModel load_grasp_model(const std::string& path) {
   GraspModel m;
   nlohmann::json meta;
   try {
-    meta = nlohmann::json::parse(r.str());
+    meta = parse_json_input(r.str(), path);
     m.program_version = meta.at("program_version").get<std::string>();
     const auto& vf = meta.at("variant_flags");
     m.variant.name = meta.at("variant").get<std::string>();
@@ -266,6 +267,18 @@ GraspModel load_grasp_model(const std::string& path) {
   }
   if (!r.at_end()) throw InputError(path, "corrupt: unread bytes at the end of the payload");
   return m;
+}
+
+GraspModel load_grasp_model(const std::string& path) {
+  // A model whose numbers pass the checksum but not the densities' own checks (a weight of -1,
+  // a zero quaternion) is a damaged file, not a program error.
+  try {
+    return load_grasp_model_unchecked(path);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(path, std::string("invalid model content: ") + e.what());
+  } catch (const std::logic_error& e) {
+    throw InputError(path, std::string("invalid model content: ") + e.what());
+  }
 }
 
 }  // namespace gengrasp

@@ -1,3 +1,4 @@
+#include "core/common/json_input.h"
 #include "hardware/bridge/bridge_client.h"
 
 #include <chrono>
@@ -30,8 +31,8 @@ struct Reply {
 Reply parse_reply(const std::string& line, const std::string& id) {
   Reply r;
   try {
-    r.message = json::parse(line);
-  } catch (const json::parse_error&) {
+    r.message = parse_json_input(line, "controller");
+  } catch (const InputError&) {
     r.problem = "answered something that is not JSON: '" + line.substr(0, 60) + (line.size() > 60 ? "...'" : "'");
     return r;
   }

@@ -1,3 +1,4 @@
+#include "core/common/json_input.h"
 #include "hardware/bridge/fake_controller.h"
 
 #include <netinet/in.h>
@@ -80,8 +81,8 @@ void FakeController::handle(int fd) {
   if (!read(&line)) return;
   json request;
   try {
-    request = json::parse(line);
-  } catch (const json::parse_error&) {
+    request = parse_json_input(line, "client");
+  } catch (const InputError&) {
     request = json::object();
   }
   const std::string id = request.is_object() && request.contains("id") && request["id"].is_string()

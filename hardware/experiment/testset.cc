@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "core/common/json_input.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 
@@ -30,19 +31,14 @@ std::string string_of(const json& j, const std::string& key, const std::string& 
 
 }  // namespace
 
-TestSet load_testset(const std::string& path) {
+static TestSet load_testset_walk(const std::string& path) {
   std::string text;
   try {
     text = read_file(path);
   } catch (const std::exception& e) {
     throw InputError(path, std::string("cannot be read: ") + e.what());
   }
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(path, std::string("not valid JSON: ") + e.what());
-  }
+  const json j = parse_json_input(text, path);
   if (!j.is_object()) throw InputError(path, "must be a JSON object");
   for (const auto& [key, value] : j.items())
     if (!std::set<std::string>{"format", "version", "name", "description", "camera", "seed", "table", "cases"}.count(key))
@@ -91,6 +87,10 @@ TestSet load_testset(const std::string& path) {
     t.cases.push_back(std::move(tc));
   }
   return t;
+}
+
+TestSet load_testset(const std::string& path) {
+  return interpret_json(path, [&] { return load_testset_walk(path); });
 }
 
 }  // namespace gengrasp::sim

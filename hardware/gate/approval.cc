@@ -3,10 +3,12 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/common/json_input.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/hand/collision.h"
 #include "core/inference/grasp_io.h"
+#include "hardware/gate/approval_key.h"
 #include "hardware/gate/gate_error.h"
 
 namespace gengrasp::hardware {
@@ -51,7 +53,7 @@ void check_record_fields(const json& r, const std::string& path) {
   }
 }
 
-json make_record(const ApprovalRequest& req) {
+json make_record(const ApprovalRequest& req, const ApprovalKey& key) {
   if (req.operator_name.empty())
     throw GateRefusal("bad_input", req.out_path, "no operator named (give --operator or set $USER)");
   const json grasps = read_grasps_file(req.grasps_path);
@@ -101,6 +103,7 @@ json make_record(const ApprovalRequest& req) {
     record["table"] = {{"plane", {t[0], t[1], t[2], t[3]}}};
   }
   record["record_hash"] = approval_record_hash(record);
+  record["record_mac"] = approval_record_mac(record, key);
   return record;
 }
 
@@ -109,17 +112,19 @@ json make_record(const ApprovalRequest& req) {
 std::string approval_record_hash(const json& record) {
   json r = record;
   r.erase("record_hash");
+  r.erase("record_mac");
   return content_hash(r.dump());
+}
+
+std::string approval_record_mac(const json& record, const ApprovalKey& key) {
+  json r = record;
+  r.erase("record_mac");
+  return hmac_sha256_hex(key, r.dump());
 }
 
 json read_grasps_file(const std::string& path) {
   if (!fs::is_regular_file(path)) throw InputError(path, "grasps file not found");
-  json j;
-  try {
-    j = json::parse(read_file(path));
-  } catch (const json::parse_error& e) {
-    throw InputError(path, std::string("not valid JSON: ") + e.what());
-  }
+  const json j = read_json_file(path);
   if (!j.is_object() || j.value("format", std::string()) != "gengrasp-grasps")
     throw InputError(path, "is not a GRASPS.json (format 'gengrasp-grasps')");
   if (j.value("version", 0) != 1) throw InputError(path, "is a grasps file of a version other than 1");
@@ -154,9 +159,18 @@ json approve_grasp(const ApprovalRequest& req, const AuditLog& log) {
   const json fields = {{"stage", "approve"},    {"grasps", req.grasps_path}, {"rank", req.rank},
                        {"view", req.view_path}, {"approval", req.out_path},  {"operator", req.operator_name}};
   json record;
+  json line = fields;
   try {
-    record = make_record(req);
-    write_file_atomic(req.out_path, record.dump(2) + "\n");
+    if (fs::exists(req.out_path) && !req.overwrite)
+      throw GateRefusal("exists", req.out_path, "an approval is already there (give --force to replace it)");
+    const ApprovalKey key = load_approval_key(req.key_path, /*create=*/true);
+    record = make_record(req, key);
+    for (const char* k : {"record_hash", "grasp_hash", "approved_at"}) line[k] = record[k];
+    line["view_hash"] = record["view"]["hash"];
+    line["grasps_hash"] = record["grasps"]["hash"];
+    // The audit line goes first: a kill between the two leaves a logged approval that is not
+    // there, never an approval the log does not hold.
+    write_file_atomic(req.out_path, record.dump(2) + "\n", [&] { log.append("approval", line); });
   } catch (const GateRefusal& e) {
     log_refusal(log, fields, e.reason(), e.what());
     throw;
@@ -168,29 +182,16 @@ json approve_grasp(const ApprovalRequest& req, const AuditLog& log) {
     log_refusal(log, fields, "bad_input", what);
     throw InputError(what);
   }
-  json line = fields;
-  for (const char* key : {"record_hash", "grasp_hash", "approved_at"}) line[key] = record[key];
-  line["view_hash"] = record["view"]["hash"];
-  line["grasps_hash"] = record["grasps"]["hash"];
-  try {
-    log.append("approval", line);
-  } catch (...) {
-    // An approval the log does not hold must not exist.
-    std::error_code ec;
-    fs::remove(req.out_path, ec);
-    throw;
-  }
   return record;
 }
 
-json read_approval(const std::string& path) {
+json read_approval(const std::string& path, const std::string& key_path) {
   if (!fs::is_regular_file(path)) throw GateRefusal("bad_record", path, "approval file not found");
-  const std::string text = read_file(path);
   json r;
   try {
-    r = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw GateRefusal("bad_record", path, std::string("not a complete JSON document (truncated?): ") + e.what());
+    r = read_json_file(path);
+  } catch (const InputError& e) {
+    throw GateRefusal("bad_record", path, std::string("not a complete, bounded JSON document (truncated?): ") + e.what());
   }
   if (!r.is_object() || r.value("format", std::string()) != kApprovalFormat)
     throw GateRefusal("unknown_version", path,
@@ -199,6 +200,18 @@ json read_approval(const std::string& path) {
     throw GateRefusal("unknown_version", path,
                       "is approval record version " + (r.contains("version") ? r["version"].dump() : "?") +
                           "; this gengrasp reads version " + std::to_string(kApprovalVersion));
+  if (!r.contains("record_mac") || !r["record_mac"].is_string())
+    throw GateRefusal("tampered", path, "the record has no record_mac (not made by approve on this machine)");
+  ApprovalKey key;
+  try {
+    key = load_approval_key(key_path, /*create=*/false);
+  } catch (const InputError& e) {
+    throw GateRefusal("no_key", path, std::string("cannot authenticate the record: ") + e.what());
+  }
+  if (!macs_equal(approval_record_mac(r, key), r["record_mac"].get<std::string>()))
+    throw GateRefusal("tampered", path,
+                      "the record's record_mac does not verify with this machine's approval key (" + key.path +
+                          "): edited, forged, or approved on another machine");
   if (!r.contains("record_hash") || !r["record_hash"].is_string())
     throw GateRefusal("tampered", path, "the record has no record_hash");
   const std::string computed = approval_record_hash(r);

@@ -2,7 +2,7 @@
 // may move the hand, for one view. Format (JSON, see hardware/gate/README.md):
 //
 // {
-//   "format": "gengrasp-approval", "version": 1,
+//   "format": "gengrasp-approval", "version": 2,
 //   "grasps": {"path": ABS, "hash": H},          // the GRASPS.json, its FNV-1a content hash
 //   "rank": N,                                   // the candidate approved
 //   "grasp": {"wrist": ..., "joints": ..., "trajectory": [...]},  // that candidate's motion
@@ -14,12 +14,14 @@
 //   "table": {"plane": [a, b, c, d]},            // only when GRASPS.json has a table (fitted or
 //                                                //   given): the gate checks the motion against it
 //   "operator": WHO, "approved_at": ISO-8601 UTC, "program": "gengrasp VERSION",
-//   "record_hash": H                             // content_hash of all the other fields
+//   "record_hash": H,                            // content_hash of all the fields but these two
+//   "record_mac": M                              // HMAC-SHA-256 of all the fields but this one
 // }
 //
-// record_hash is over the record without it, dumped compactly with sorted keys:
-// any edit of any field is detected. It is an integrity check (FNV-1a, no
-// secret), not a signature: it catches hand edits and damage, not forgery.
+// Both are over the record dumped compactly with sorted keys. record_hash (FNV-1a, no
+// secret) names the record in the audit log and on the bridge; record_mac, keyed with the
+// operator machine's approval key (approval_key.h), is what makes a record authentic: a
+// record edited and re-hashed by hand is refused.
 #pragma once
 
 #include <Eigen/Core>
@@ -28,6 +30,7 @@
 #include <string>
 
 #include "core/hand/hand_model.h"
+#include "hardware/gate/approval_key.h"
 #include "hardware/gate/audit_log.h"
 #include "hardware/gate/safety.h"
 #include "hardware/gate/timed_trajectory.h"
@@ -36,7 +39,7 @@
 namespace gengrasp::hardware {
 
 inline constexpr const char* kApprovalFormat = "gengrasp-approval";
-inline constexpr int kApprovalVersion = 1;
+inline constexpr int kApprovalVersion = 2;  // 2: record_mac (version 1 records are refused)
 
 struct ApprovalRequest {
   std::string grasps_path;    // GRASPS.json (core/inference/grasp_io.h)
@@ -47,10 +50,15 @@ struct ApprovalRequest {
   TrajectoryTiming timing;    // recorded in the approval; the drivers move by it
   SafetyParams safety;        // checked at approval already (the gate checks again)
   bool check_safety = true;   // off only in tests that need an unsafe approval to refuse at the gate
+  std::string key_path;       // the approval key (approval_key.h; empty: the default place)
+  bool overwrite = false;     // replace an approval already at out_path (--force)
 };
 
-// Hash of a record's fields other than "record_hash".
+// Hash of a record's fields other than "record_hash" and "record_mac": the record's name in
+// audit lines and on the bridge (not a secret, not an authentication).
 std::string approval_record_hash(const nlohmann::json& record);
+// HMAC-SHA-256 under `key` of the record's fields other than "record_mac" (approval_key.h).
+std::string approval_record_mac(const nlohmann::json& record, const ApprovalKey& key);
 
 // Reads and checks a GRASPS.json; throws InputError naming the file.
 nlohmann::json read_grasps_file(const std::string& path);
@@ -70,8 +78,9 @@ HandModel load_gate_hand(const std::string& urdf);
 nlohmann::json approve_grasp(const ApprovalRequest& request, const AuditLog& log);
 
 // Reads an approval record and checks that it is complete, of a known format
-// and version, and intact (record_hash). Throws GateRefusal naming the file
-// (bad_record, unknown_version, tampered); it does not log (the gate does).
-nlohmann::json read_approval(const std::string& path);
+// and version, authentic (record_mac verifies with the key at `key_path`, which is never
+// created here) and intact (record_hash). Throws GateRefusal naming the file (bad_record,
+// unknown_version, no_key, tampered); it does not log (the gate does).
+nlohmann::json read_approval(const std::string& path, const std::string& key_path = "");
 
 }  // namespace gengrasp::hardware

@@ -84,7 +84,7 @@ void Gate::log_refusal(const std::string& approval_path, const std::string& driv
 
 GateTicket Gate::check_unlogged(const std::string& approval_path, const std::string& view_path) const {
   // 1. The record: complete, known, intact.
-  const json record = read_approval(approval_path);
+  const json record = read_approval(approval_path, params_.key_path);
   const int rank = record["rank"].get<int>();
 
   // 2. The grasp to move is the grasp approved.

@@ -3,7 +3,8 @@
 //
 // Gate::check reads an approval record and, before anything moves, checks in turn:
 //   1. the record is complete, of a known format and version, and intact
-//      (record_hash: no field edited by hand)                  -> bad_record, unknown_version, tampered
+//      (record_mac: made by approve with this machine's key, no field edited since)
+//                                                               -> bad_record, unknown_version, no_key, tampered
 //   2. the GRASPS.json it names is still there with the same content hash,
 //      and its candidate of the approved rank is the approved grasp
 //      (grasp_hash)                                             -> unapproved
@@ -68,6 +69,7 @@ class GateTicket {
 
 struct GateParams {
   SafetyParams safety;
+  std::string key_path;  // the approval key that authenticates records (approval_key.h; empty: default)
 };
 
 class Gate {

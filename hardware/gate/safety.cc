@@ -135,9 +135,30 @@ double joint_velocity_limit(const HandModel& hand, int joint, const SafetyParams
   return j.velocity > 0 ? j.velocity : params.default_velocity_limit;
 }
 
+namespace {
+
+bool check_workspace(const TimedTrajectory& motion, const SafetyParams& p, SafetyReport& r) {
+  for (const TimedPoint& pt : motion.points) {
+    const Eigen::Vector3d w = pt.X_W_wrist.translation();
+    if ((w.array() >= p.workspace_min.array()).all() && (w.array() <= p.workspace_max.array()).all()) continue;
+    r.ok = false;
+    r.reason = "workspace";
+    r.message = fmt("the wrist reaches (%.3f, %.3f, %.3f) m", w.x(), w.y(), w.z()) + " at t = " +
+                fmt("%.2f s (", pt.t) + pt.phase +
+                fmt("), outside the workspace [%.2f, %.2f] x", p.workspace_min.x(), p.workspace_max.x()) +
+                fmt(" [%.2f, %.2f] x", p.workspace_min.y(), p.workspace_max.y()) +
+                fmt(" [%.2f, %.2f] m", p.workspace_min.z(), p.workspace_max.z());
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 SafetyReport check_safety(const HandModel& hand, const HandCollision& collision, const sim::Grasp& grasp,
                           const TimedTrajectory& motion, const SafetyParams& params) {
   SafetyReport r;
+  if (!check_workspace(motion, params, r)) return r;
   if (!check_joint_limits(hand, grasp, params, r)) return r;
   if (!check_velocities(hand, motion, params, r)) return r;
   check_table(hand, collision, grasp, params, r);

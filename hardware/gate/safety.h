@@ -13,6 +13,7 @@
 //     and of the close, against the half-space z <= table_height +
 //     table_clearance of the world frame (simulation.md: the table top is z = 0),
 //     or beneath table_plane (the plane the view's fit found) when one is given.
+//   - the workspace: every wrist point of the timed motion inside [workspace_min, workspace_max].
 // Wrist speeds are reported, not limited: the timing bounds them by
 // construction (1.5 reach_speed at most).
 #pragma once
@@ -41,11 +42,15 @@ struct SafetyParams {
   std::optional<Eigen::Vector4d> table_plane;
   double table_clearance = 0.001;       // m: links closer to the table top than this refuse the path
   int path_samples = 24;                // intervals checked along the reach and along the close
+  // The box the wrist must stay in, in the grasps' frame (the world of a simulated scene, the
+  // camera of a camera-frame scan): every commanded wrist point of the timed motion.
+  Eigen::Vector3d workspace_min{-1.5, -1.5, -1.5};  // m
+  Eigen::Vector3d workspace_max{1.5, 1.5, 2.5};     // m (a camera looks along +z)
 };
 
 struct SafetyReport {
   bool ok = true;
-  std::string reason;                // when not ok: "joint_limit", "velocity_limit" or "table_collision"
+  std::string reason;                // when not ok: "joint_limit", "velocity_limit", "workspace" or "table_collision"
   std::string message;               // when not ok: what, where and by how much
   double peak_velocity_ratio = 0.0;  // largest joint speed / its limit over the motion
   std::string peak_joint;            // the joint reaching it

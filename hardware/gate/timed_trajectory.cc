@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.h"
@@ -42,27 +43,33 @@ nlohmann::json timing_to_json(const TrajectoryTiming& t) {
 TrajectoryTiming timing_from_json(const nlohmann::json& j, const std::string& where) {
   if (!j.is_object()) throw InputError(where, "'timing' must be an object");
   TrajectoryTiming t;
-  auto get = [&](const char* key, double& v, bool zero_ok) {
+  // Each value within the physical range of what it is (issue 19): a pregrasp_time of 1e9 s or a
+  // sample_period of 1e-8 s would run, or allocate, without end.
+  auto get = [&](const char* key, double& v, double lo, double hi, bool lo_ok) {
     if (!j.contains(key) || !j[key].is_number()) throw InputError(where, std::string("timing.") + key + " is missing");
     v = j[key].get<double>();
-    if (!std::isfinite(v) || v < 0 || (!zero_ok && v == 0))
-      throw InputError(where, std::string("timing.") + key + " must be a positive number");
+    if (!std::isfinite(v) || v < lo || (!lo_ok && v == lo) || v > hi) {
+      char range[96];
+      std::snprintf(range, sizeof range, " must be in %s%g, %g]", lo_ok ? "[" : "(", lo, hi);
+      throw InputError(where, std::string("timing.") + key + range);
+    }
   };
-  get("pregrasp_time", t.pregrasp_time, true);
-  get("reach_speed", t.reach_speed, false);
-  get("min_reach_time", t.min_reach_time, false);
-  get("close_time", t.close_time, false);
-  get("close_hold", t.close_hold, true);
-  get("sample_period", t.sample_period, false);
+  get("pregrasp_time", t.pregrasp_time, 0.0, kMaxPhaseTime, true);
+  get("reach_speed", t.reach_speed, kMinReachSpeed, kMaxReachSpeed, true);
+  get("min_reach_time", t.min_reach_time, 0.0, kMaxPhaseTime, false);
+  get("close_time", t.close_time, 0.0, kMaxPhaseTime, false);
+  get("close_hold", t.close_hold, 0.0, kMaxPhaseTime, true);
+  get("sample_period", t.sample_period, kMinSamplePeriod, 1.0, true);
   // Records approved before these keys existed keep the defaults.
-  if (j.contains("joint_speed_fraction")) get("joint_speed_fraction", t.joint_speed_fraction, false);
-  if (j.contains("default_velocity_limit")) get("default_velocity_limit", t.default_velocity_limit, false);
+  if (j.contains("joint_speed_fraction")) get("joint_speed_fraction", t.joint_speed_fraction, 0.0, 100.0, false);  // over 1: the gate refuses the speeds
+  if (j.contains("default_velocity_limit"))
+    get("default_velocity_limit", t.default_velocity_limit, 0.0, kMaxVelocityLimit, false);
   // Records approved before the open reach existed were approved for the blended one.
   t.reach_style = sim::ReachStyle::kBlendedReach;
   if (j.contains("reach_style")) {
     if (!j["reach_style"].is_string()) throw InputError(where, "timing.reach_style must be \"open\" or \"blended\"");
     t.reach_style = sim::parse_reach_style(j["reach_style"].get<std::string>(), where);
-    get("shape_time", t.shape_time, false);
+    get("shape_time", t.shape_time, 0.0, kMaxPhaseTime, false);
   }
   return t;
 }
@@ -94,6 +101,13 @@ TimedTrajectory time_parametrise(const HandModel& hand, const sim::Grasp& grasp,
   add("close", T.close, grasp.grasp, grasp.squeeze, false);
   add("grip", timing.close_hold, grasp.squeeze, grasp.squeeze, false);
   out.duration = t;
+  // A wrist path of kilometres or a joint crossing turns at its velocity limit: refused before
+  // the points are sampled (the gate checks the workspace separately).
+  if (!std::isfinite(t) || t > kMaxMotionDuration) {
+    char why[128];
+    std::snprintf(why, sizeof why, "the motion would take %.3g s (at most %g s)", t, kMaxMotionDuration);
+    throw InputError(grasp.where, why);
+  }
 
   TimedPoint start;
   start.phase = "pregrasp";

@@ -45,8 +45,17 @@ struct TrajectoryTiming {
   double sample_period = 0.02;  // s between the points sent to a controller (50 Hz)
 };
 
+// The ranges a timing read from outside must lie in (and the longest motion time_parametrise
+// builds): a motion of minutes at most, sampled at 1 kHz at most.
+constexpr double kMaxPhaseTime = 60.0;       // s, each of pregrasp_time, min_reach_time, shape, close, hold
+constexpr double kMinReachSpeed = 0.01;      // m/s
+constexpr double kMaxReachSpeed = 2.0;       // m/s
+constexpr double kMinSamplePeriod = 0.001;   // s
+constexpr double kMaxVelocityLimit = 20.0;   // rad/s (m/s)
+constexpr double kMaxMotionDuration = 300.0; // s, the whole motion
+
 // The timing as JSON (the approval record's "timing") and back; from_json
-// throws InputError naming `where` for a missing, non-finite or non-positive value.
+// throws InputError naming `where` for a missing value or one outside the ranges above.
 nlohmann::json timing_to_json(const TrajectoryTiming& t);
 TrajectoryTiming timing_from_json(const nlohmann::json& j, const std::string& where);
 

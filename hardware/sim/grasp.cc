@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "core/common/json_input.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/inference/planner.h"
@@ -15,11 +16,7 @@ using nlohmann::json;
 
 json read_json(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw InputError(path, "grasp file not found");
-  try {
-    return json::parse(read_file(path));
-  } catch (const json::parse_error& e) {
-    throw InputError(path, std::string("not valid JSON: ") + e.what());
-  }
+  return read_json_file(path);
 }
 
 Eigen::VectorXd joint_values(const json& j, const std::string& key, const std::string& where,
@@ -48,6 +45,9 @@ Eigen::VectorXd joint_values(const json& j, const std::string& key, const std::s
   }
   for (int i = 0; i < n; ++i) {
     if (!std::isfinite(q[i])) throw InputError(where, "'" + key + "' holds a non-finite value");
+    if (hand.dof_wraps()[i] && std::abs(q[i]) > kMaxWrappingJointValue)
+      throw InputError(where, "'" + key + "': joint '" + hand.dof_names()[i] + "' = " + std::to_string(q[i]) +
+                                  " is more than two turns");
     if (!hand.dof_wraps()[i] && (q[i] < hand.lower_limits()[i] - 1e-6 || q[i] > hand.upper_limits()[i] + 1e-6))
       throw InputError(where, "'" + key + "': joint '" + hand.dof_names()[i] + "' = " + std::to_string(q[i]) +
                                   " is outside its limits [" + std::to_string(hand.lower_limits()[i]) + ", " +
@@ -71,6 +71,9 @@ Pose read_pose(const json& j, const std::string& where, const std::string& what)
     return out;
   };
   const Eigen::VectorXd p = vec("p", 3);
+  if (p.cwiseAbs().maxCoeff() > kMaxGraspCoordinate)
+    throw InputError(where, what + ".p lies " + std::to_string(p.cwiseAbs().maxCoeff()) + " m out (at most " +
+                                std::to_string(kMaxGraspCoordinate) + " m from the origin in each axis)");
   Eigen::Vector4d q(1, 0, 0, 0);
   if (j.contains("q")) q = vec("q", 4);
   if (q.norm() < 1e-9) throw InputError(where, what + ".q is a zero quaternion");
@@ -91,6 +94,12 @@ Eigen::VectorXd candidate_joints(const json& j, const HandModel& hand, const std
     if (!value.is_number() || !std::isfinite(value.get<double>()))
       throw InputError(where, what + "." + name + " must be a finite number");
     q[d] = value.get<double>();
+    const double lo = hand.lower_limits()[d], hi = hand.upper_limits()[d];
+    const bool out_of_range = hand.dof_wraps()[d] ? std::abs(q[d]) > kMaxWrappingJointValue
+                                                  : q[d] < lo - kJointLimitSlack || q[d] > hi + kJointLimitSlack;
+    if (out_of_range)
+      throw InputError(where, what + "." + name + " = " + std::to_string(q[d]) + " is far outside the joint's limits [" +
+                                  std::to_string(lo) + ", " + std::to_string(hi) + "]");
     seen[static_cast<size_t>(d)] = true;
   }
   for (int d = 0; d < hand.num_dof(); ++d)
@@ -210,13 +219,8 @@ Grasp load_grasp(const std::string& path, const HandModel& hand, int rank) {
 }
 
 Grasp parse_grasp(const std::string& text, const std::string& where, const HandModel& hand) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(where, std::string("not valid JSON: ") + e.what());
-  }
-  return grasp_from_json(j, where, hand);
+  const json j = parse_json_input(text, where);
+  return interpret_json(where, [&] { return grasp_from_json(j, where, hand); });
 }
 
 Eigen::VectorXd extrapolate_squeeze(const HandModel& hand, const Eigen::VectorXd& pregrasp,

@@ -30,6 +30,11 @@
 
 namespace gengrasp::sim {
 
+// What a grasp read from a file may hold (issue 19: a joint at 2^31 rad ran a trial for ever).
+constexpr double kMaxGraspCoordinate = 100.0;          // m, each wrist coordinate (the gate's workspace is tighter)
+constexpr double kMaxWrappingJointValue = 4 * 3.14159265358979;  // rad: two turns of a continuous joint
+constexpr double kJointLimitSlack = 0.5;               // rad past a limit (a squeeze may be extrapolated past it)
+
 struct Grasp {
   std::string where;              // file (and rank) it came from, for messages
   std::vector<Pose> wrist_path;   // X_W_wrist waypoints, pre-grasp first, grasp last

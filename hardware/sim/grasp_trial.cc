@@ -49,6 +49,10 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
   long step_count = 0;
   bool watch_table = true;  // hand-table contacts count until the lift starts
   auto run_for = [&](const char* phase, double seconds, const std::function<void(double)>& each) {
+    // Bounded in simulated time: a motion of hours (a joint turned 2^31 rad) is refused, not run.
+    if (!std::isfinite(seconds) || seconds < 0 || seconds > params.max_phase_time)
+      throw InputError(grasp.where, std::string("the trial's ") + phase + " would take " + std::to_string(seconds) +
+                                        " s of simulated time (at most " + std::to_string(params.max_phase_time) + " s)");
     const int steps = static_cast<int>(std::lround(seconds / w.dt()));
     for (int i = 1; i <= steps; ++i) {
       each(static_cast<double>(i) / steps);
@@ -94,6 +98,7 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
   snapshot("closed");
   out.closed_contact_links = static_cast<int>(w.contacts().object_links.size());
   out.X_W_wrist_reached = w.wrist_pose();
+  out.q_closed = clamp_to_limits(hand, w.measured_q());
   out.wrist_error_m = (out.X_W_wrist_reached.translation() - X_grasp.translation()).norm();
   const Pose X_PO_closed = object_in_palm(w);
 

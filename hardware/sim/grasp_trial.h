@@ -56,6 +56,7 @@ struct TrialParams {
   double pose_jitter = 0.0;         // m (and rad / 10): seeded perturbation of the object's pose
   double trace_period = 0.1;        // s between recorded samples of the motion (0: none)
   bool record_snapshots = false;    // keep every link's pose at the named moments (TrialOutcome::snapshots)
+  double max_phase_time = 120.0;    // s of simulated time per phase at most (InputError beyond)
   PhysicsOptions physics;
   HandMjcfOptions hand;
 };
@@ -84,6 +85,7 @@ struct TrialOutcome {
   double reach_rotation_deg = 0.0;       //   end of the reach (the hand should not push it)
   int closed_contact_links = 0;          // hand links touching the object once the grip is built
   Pose X_W_wrist_reached = Pose::Identity();  // wrist pose reached at the end of closing
+  Eigen::VectorXd q_closed;              // joint values measured then (within the limits): where the fingers stopped
   double wrist_error_m = 0.0;            // its distance from the commanded grasp pose
   double simulated_time_s = 0.0;
   std::vector<std::string> warnings;     // notes on the model (balanced inertias) and MuJoCo warnings

@@ -114,6 +114,10 @@ PhysicsCloseResult close_in_physics(const Scene& scene, const ObjectModel& objec
   w.place(X_WS, c.open, settled.X_WO);
   r.initial_penetration_m = w.contacts().deepest;
   const auto run = [&](double seconds, const std::function<void(double)>& each) {
+    constexpr double kMaxPhaseTime = 120.0;  // s of simulated time: a phase of hours is refused, not run
+    if (!std::isfinite(seconds) || seconds < 0 || seconds > kMaxPhaseTime)
+      throw InputError(where, "closing would take " + std::to_string(seconds) + " s of simulated time (at most " +
+                                  std::to_string(kMaxPhaseTime) + " s)");
     const long steps = std::lround(seconds / w.dt());
     for (long i = 1; i <= steps; ++i) {
       each(static_cast<double>(i) / static_cast<double>(steps));

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "core/common/json_input.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "hardware/sim/procedural_object.h"
@@ -85,12 +86,7 @@ ObjectSpec parse_object(const json& j, const std::string& where, const std::stri
     // An object file: its own relative paths start at its own folder.
     const std::string file = resolve_path(j.get<std::string>(), base_dir);
     if (!fs::is_regular_file(file)) throw InputError(where, "object file not found: " + file);
-    json k;
-    try {
-      k = json::parse(read_file(file));
-    } catch (const json::parse_error& e) {
-      throw InputError(file, std::string("not valid JSON: ") + e.what());
-    }
+    const json k = read_json_file(file);
     return parse_object_json(k, file, fs::path(file).parent_path().string());
   }
   return parse_object_json(j, where, base_dir);
@@ -192,13 +188,8 @@ CameraSpec parse_camera(const json& j, const std::string& where, const std::stri
 
 }  // namespace
 
-Scene parse_scene(const std::string& text, const std::string& where, const std::string& base_dir) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(where, std::string("not valid JSON: ") + e.what());
-  }
+static Scene parse_scene_walk(const std::string& text, const std::string& where, const std::string& base_dir) {
+  const json j = parse_json_input(text, where);
   const Reader r(j, where, "");
   r.allow_only({"object", "pose", "camera", "cameras", "table", "seed"});
   Scene s;
@@ -242,6 +233,10 @@ Scene parse_scene(const std::string& text, const std::string& where, const std::
     s.seed = v.get<std::uint64_t>();
   }
   return s;
+}
+
+Scene parse_scene(const std::string& text, const std::string& where, const std::string& base_dir) {
+  return interpret_json(where, [&] { return parse_scene_walk(text, where, base_dir); });
 }
 
 Scene load_scene(const std::string& path) {

@@ -19,6 +19,10 @@ void check_placement(const Scene& scene, const ObjectModel& object, const Settle
   if (z < -params.penetration_tolerance)
     throw InputError(scene.path, "object pose puts it " + std::to_string(-z * 1000) +
                                      " mm inside the table (its lowest point must be at z >= 0)");
+  // Dropped from higher than this it would fall for seconds and bounce off the table.
+  if (!std::isfinite(z) || z > params.max_drop_height)
+    throw InputError(scene.path, "object pose puts its lowest point " + std::to_string(z) +
+                                     " m above the table (at most " + std::to_string(params.max_drop_height) + " m)");
   const Eigen::Vector3d c = scene.X_WO * object.com;
   const Eigen::Vector2d d = (c.head<2>() - scene.table.center).cwiseAbs();
   if ((d.array() > 0.5 * scene.table.size.array()).any())
@@ -36,7 +40,10 @@ SettledObject settle_object(const Scene& scene, const ObjectModel& object, const
   mj_forward(world.m, world.d);
   SettledObject out;
   double slow_since = -1.0;
-  while (world.d->time < params.max_time) {
+  // Counted in steps, not simulated time: MuJoCo resets the time to 0 when the simulation
+  // becomes unstable, and a loop on time alone would never end.
+  const long max_steps = static_cast<long>(std::ceil(params.max_time / world.m->opt.timestep)) + 1;
+  for (long step = 0; step < max_steps && world.d->time < params.max_time; ++step) {
     mj_step(world.m, world.d);
     const bool slow = world.linear_speed(joint) < params.linear_speed &&
                       world.angular_speed(joint) < params.angular_speed;

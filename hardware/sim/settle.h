@@ -12,6 +12,7 @@ namespace gengrasp::sim {
 
 struct SettleParams {
   double max_time = 4.0;       // s of simulated time at most
+  double max_drop_height = 1.0;  // m: the object's lowest point at most this far above the table
   double rest_time = 0.3;      // s the object must stay slow to count as resting
   double linear_speed = 0.003; // m/s below which the object is slow
   double angular_speed = 0.05; // rad/s below which the object is slow

@@ -5,6 +5,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "core/common/json_input.h"
 #include "core/cloud/cloud_io.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -62,13 +63,9 @@ std::vector<Eigen::Vector3d> sample_mesh(const sim::TriMesh& mesh, const Pose& X
 
 
 json read_spec(const std::string& spec_path) {
-  try {
-    json spec = json::parse(read_file(spec_path));
-    if (!spec.is_object()) throw InputError(spec_path, "a teaching spec must be a JSON object");
-    return spec;
-  } catch (const json::parse_error& e) {
-    throw InputError(spec_path, std::string("malformed JSON: ") + e.what());
-  }
+  json spec = read_json_file(spec_path);
+  if (!spec.is_object()) throw InputError(spec_path, "a teaching spec must be a JSON object");
+  return spec;
 }
 
 // The spec's `key`, a path relative to the spec's folder, made absolute.
@@ -154,7 +151,7 @@ sim::TrialOutcome replay_demonstration(const std::string& spec_path, const std::
   return sim::run_trial(scene, object, settled, hand, g, scene.seed);
 }
 
-TeachResult teach(const std::string& spec_path, const std::string& out_dir, const TeachOptions& options) {
+static TeachResult teach_walk(const std::string& spec_path, const std::string& out_dir, const TeachOptions& options) {
   const json spec = read_spec(spec_path);
   const auto path_of = [&](const char* key) { return spec_path_of(spec, spec_path, key); };
   const sim::Scene scene_in = sim::load_scene(path_of("scene"));
@@ -253,6 +250,10 @@ TeachResult teach(const std::string& spec_path, const std::string& out_dir, cons
     result.object_rise_m = out.object_rise_m;
   }
   return result;
+}
+
+TeachResult teach(const std::string& spec_path, const std::string& out_dir, const TeachOptions& options) {
+  return interpret_json(spec_path, [&] { return teach_walk(spec_path, out_dir, options); });
 }
 
 }  // namespace gengrasp::hardware

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "core/common/json_input.h"
 #include "core/cloud/cloud_io.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -64,15 +65,10 @@ std::vector<Candidate> parse_candidates(const json& j, const HandModel& hand, co
   return out;
 }
 
-CandidateInputs load_candidate_inputs(const std::string& grasps_json) {
+static CandidateInputs load_candidate_inputs_walk(const std::string& grasps_json) {
   CandidateInputs in;
   in.path = grasps_json;
-  json j;
-  try {
-    j = json::parse(read_file(grasps_json));
-  } catch (const json::exception& e) {
-    throw InputError(grasps_json, std::string("is not JSON: ") + e.what());
-  }
+  const json j = read_json_file(grasps_json);
   if (!j.is_object() || j.value("format", std::string()) != "gengrasp-grasps")
     throw InputError(grasps_json, "is not a GRASPS.json (\"format\" is not \"gengrasp-grasps\")");
   in.hand = load_hand(path_field(j, "hand", "urdf", grasps_json));
@@ -82,6 +78,10 @@ CandidateInputs load_candidate_inputs(const std::string& grasps_json) {
   in.cloud = load_cloud(path_field(j, "cloud", "path", grasps_json), co);
   in.candidates = parse_candidates(j, in.hand, grasps_json);
   return in;
+}
+
+CandidateInputs load_candidate_inputs(const std::string& grasps_json) {
+  return interpret_json(grasps_json, [&] { return load_candidate_inputs_walk(grasps_json); });
 }
 
 Picture make_candidates_picture(const CandidateInputs& in, const CandidateStyle& style) {

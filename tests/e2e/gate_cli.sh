@@ -81,12 +81,16 @@ PY
 
 # --- approve, then execute in simulation.
 run 0 "approved rank 1" approve "$tmp/grasps.json" --rank 1 --view "$tmp/view.pcd" -o "$tmp/ok.json" --operator alice
-python3 -c "import json,sys; j=json.load(open(sys.argv[1])); sys.exit(0 if j['operator']=='alice' and j['version']==1 else 1)" \
+python3 -c "import json,sys; j=json.load(open(sys.argv[1])); sys.exit(0 if j['operator']=='alice' and j['version']==2 and len(j['record_mac'])==64 else 1)" \
   "$tmp/ok.json" || fail "the approval does not record its operator and version"
 [ "$(events approval)" = 1 ] || fail "no approval line in the audit log beside the approval"
 run 0 "lift_success" execute --approval "$tmp/ok.json" --sim "$tmp/book.json" --view "$tmp/view.pcd" --no-pushes --json
 check "j['lift_success'] and not j['hand_table_contact'] and j['driver'] == 'sim'"
 [ "$(events execution_started)" = 1 ] && [ "$(events execution)" = 1 ] || fail "the execution is not in the audit log"
+# An approval is not replaced without --force (and a refusal never says "approved").
+run 2 "already there (give --force" approve "$tmp/grasps.json" --rank 2 --view "$tmp/view.pcd" -o "$tmp/ok.json" --operator alice
+grep -q "^approved" "$tmp/out" && fail "a refused approval printed 'approved'"
+grep -q '"rank": 1' "$tmp/ok.json" || fail "the approval was replaced without --force"
 USER=bob run 0 "by bob" approve "$tmp/grasps.json" --view "$tmp/view.pcd" -o "$tmp/bob.json" --audit-log "$tmp/bob.jsonl"
 [ -s "$tmp/bob.jsonl" ] || fail "--audit-log was not written"
 
@@ -95,9 +99,9 @@ run 2 "stale_view" execute --approval "$tmp/ok.json" --sim "$tmp/book.json" --vi
 sed 's/"operator": "alice"/"operator": "mallory"/' "$tmp/ok.json" >"$tmp/edited.json"
 run 2 "refused (tampered)" execute --approval "$tmp/edited.json" --sim "$tmp/book.json" --view "$tmp/view.pcd"
 head -c 300 "$tmp/ok.json" >"$tmp/truncated.json"
-run 2 "truncated.json: refused (bad_record): not a complete JSON document" \
+run 2 "truncated.json: refused (bad_record): not a complete, bounded JSON document" \
   execute --approval "$tmp/truncated.json" --sim "$tmp/book.json" --view "$tmp/view.pcd"
-sed 's/"version": 1/"version": 7/' "$tmp/ok.json" >"$tmp/v7.json"
+sed 's/"version": 2/"version": 7/' "$tmp/ok.json" >"$tmp/v7.json"
 run 2 "version 7" execute --approval "$tmp/v7.json" --sim "$tmp/book.json" --view "$tmp/view.pcd"
 run 2 "velocity limit: joint" approve "$tmp/grasps.json" --rank 2 --view "$tmp/view.pcd" -o "$tmp/fast.json" --operator alice \
   --timing close_time=0.1 --timing joint_speed_fraction=10
@@ -110,7 +114,7 @@ run 2 "table" approve "$tmp/grasps.json" --rank 3 --view "$tmp/view.pcd" -o "$tm
 run 2 "stale_view" approve "$tmp/grasps.json" --view "$tmp/later.pcd" -o "$tmp/x.json" --operator alice
 run 2 "approval file not found" execute --approval "$tmp/none.json" --sim "$tmp/book.json" --view "$tmp/view.pcd"
 [ -e "$tmp/fast.json" ] || [ -e "$tmp/low.json" ] || [ -e "$tmp/x.json" ] && fail "a refused approval was written"
-[ "$(events refusal)" = 8 ] || fail "expected 8 refusal lines, found $(events refusal)"
+[ "$(events refusal)" = 9 ] || fail "expected 9 refusal lines, found $(events refusal)"
 [ "$(events execution)" = 1 ] || fail "a refused execution was executed"
 run 2 "exactly one of --sim" execute --approval "$tmp/ok.json" --view "$tmp/view.pcd"
 

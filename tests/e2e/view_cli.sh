@@ -155,7 +155,8 @@ PY
 # Keys in a file (no window needed to press them): n, n, a approves rank 3.
 "$exe" view candidates "$tmp/GRASPS.json" --exit-after 10 --keys n,n,a >"$tmp/out" 2>&1 ||
   fail "view candidates --keys: $(cat "$tmp/out")"
-grep -q "approved rank 3 of" "$tmp/out" || fail "--keys n,n,a did not approve rank 3: $(cat "$tmp/out")"
+grep -q "rank 3 of .* chosen (not yet approved)" "$tmp/out" || fail "--keys n,n,a did not choose rank 3: $(cat "$tmp/out")"
+! grep -q "^approved" "$tmp/out" || fail "said approved with no record written: $(cat "$tmp/out")"
 grep -q "gengrasp approve $tmp/GRASPS.json --rank 3 --view $tmp/view.pcd -o APPROVAL.json" "$tmp/out" ||
   fail "no approve command printed: $(cat "$tmp/out")"
 

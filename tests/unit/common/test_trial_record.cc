@@ -60,7 +60,7 @@ TEST(TrialRecord, RoundTripsThroughJson) {
 
 TEST(TrialRecord, MalformedFilesNameTheFieldAndTheFile) {
   const nlohmann::json good = trial_record_to_json(small_record());
-  EXPECT_NE(message_of("{").find("T.json: is not JSON"), std::string::npos);
+  EXPECT_NE(message_of("{").find("T.json: not valid JSON"), std::string::npos);
   nlohmann::json j = good;
   j["format"] = "gengrasp-grasps";
   EXPECT_NE(message_of(j.dump()).find("is not a trial record"), std::string::npos);

@@ -3,11 +3,14 @@
 #include <nlohmann/json.hpp>
 #include <cmath>
 #include <functional>
+#include <filesystem>
+#include <sys/stat.h>
 #include <type_traits>
 
 #include "gate_test_util.h"
 #include "hardware/driver/hand_driver.h"
 #include "hardware/gate/approval.h"
+#include "hardware/gate/approval_key.h"
 #include "hardware/gate/gate.h"
 
 using namespace gengrasp;
@@ -31,6 +34,7 @@ struct GateFixture {
   std::string grasps = dir / "grasps.json";
   std::string approval = dir / "approval.json";
   std::string log = dir / "audit.jsonl";
+  std::string key = dir / "approval.key";  // this test's own approval key
   GateFixture() {
     test::write_view(view, "A");
     const HandModel& hand = test::five_finger();
@@ -43,10 +47,22 @@ struct GateFixture {
     r.view_path = view;
     r.out_path = approval;
     r.operator_name = "alice";
+    r.key_path = key;
+    r.overwrite = true;
     return r;
   }
   json approve(int rank = 1) const { return approve_grasp(request(rank), AuditLog(log)); }
-  GateTicket check() const { return Gate(AuditLog(log)).check(approval, view, "sim"); }
+  GateParams params() const {
+    GateParams p;
+    p.key_path = key;
+    return p;
+  }
+  GateTicket check() const { return Gate(AuditLog(log), params()).check(approval, view, "sim"); }
+  // Signs an edited record as approve would: what a holder of the key could do.
+  void resign(json& record) const {
+    record["record_hash"] = approval_record_hash(record);
+    record["record_mac"] = approval_record_mac(record, load_approval_key(key, false));
+  }
   // The reason the gate gives when it refuses (fails the test when it does not).
   std::string refusal() const {
     try {
@@ -73,7 +89,7 @@ TEST(Approval, RecordBindsGraspViewOperatorAndTime) {
   GateFixture f;
   const json r = f.approve();
   EXPECT_EQ(r["format"], "gengrasp-approval");
-  EXPECT_EQ(r["version"], 1);
+  EXPECT_EQ(r["version"], 2);
   EXPECT_EQ(r["rank"], 1);
   EXPECT_EQ(r["operator"], "alice");
   EXPECT_EQ(r["approved_at"].get<std::string>().size(), 24u);
@@ -82,6 +98,8 @@ TEST(Approval, RecordBindsGraspViewOperatorAndTime) {
   EXPECT_EQ(r["grasp_hash"], content_hash(r["grasp"].dump()));
   EXPECT_EQ(r["hand"]["name"], "five_finger");
   EXPECT_EQ(r["record_hash"], approval_record_hash(r));
+  EXPECT_EQ(r["record_mac"], approval_record_mac(r, load_approval_key(f.key, false)));
+  EXPECT_EQ(r["record_mac"].get<std::string>().size(), 64u);
   EXPECT_EQ(json::parse(test::read_text(f.approval)), r);
   const auto lines = test::read_jsonl(f.log);
   ASSERT_EQ(lines.size(), 1u);
@@ -192,15 +210,15 @@ TEST(Gate, TruncatedOrOtherVersionApprovalIsRefusedNamingTheFile) {
     EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
   }
   json v2 = json::parse(text);
-  v2["version"] = 2;
-  v2["record_hash"] = approval_record_hash(v2);
+  v2["version"] = 3;
+  f.resign(v2);
   test::write_text(f.approval, v2.dump(2));
   try {
     f.check();
     FAIL();
   } catch (const GateRefusal& e) {
     EXPECT_EQ(e.reason(), "unknown_version");
-    EXPECT_NE(std::string(e.what()).find("version 2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("version 3"), std::string::npos) << e.what();
   }
   test::write_text(f.approval, "");
   EXPECT_EQ(f.refusal(), "bad_record");
@@ -212,7 +230,7 @@ TEST(Gate, ApprovalForAnotherViewIsStale) {
   f.approve();
   test::write_view(f.dir / "later.pcd", "B");
   try {
-    Gate(AuditLog(f.log)).check(f.approval, f.dir / "later.pcd", "sim");
+    Gate(AuditLog(f.log), f.params()).check(f.approval, f.dir / "later.pcd", "sim");
     FAIL();
   } catch (const GateRefusal& e) {
     EXPECT_EQ(e.reason(), "stale_view");
@@ -307,7 +325,7 @@ TEST(Gate, RefusalStandsWhenTheLogCannotBeWritten) {
   f.approve();
   test::write_view(f.view, "changed");
   try {
-    Gate(AuditLog(f.dir / "no/such/folder/audit.jsonl")).check(f.approval, f.view, "sim");
+    Gate(AuditLog(f.dir / "no/such/folder/audit.jsonl"), f.params()).check(f.approval, f.view, "sim");
     FAIL() << "the gate let a stale approval through";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("refused (stale_view)"), std::string::npos) << e.what();
@@ -375,7 +393,7 @@ TEST(Gate, TheViewsTableIsTheTableChecked) {
     // A record without the table (an older program's, or edited and its hash made again) is refused.
     json rec = json::parse(test::read_text(f.approval));
     rec.erase("table");
-    rec["record_hash"] = approval_record_hash(rec);
+    f.resign(rec);  // even with the key, a record must name the table GRASPS.json records
     test::write_text(f.approval, rec.dump(2));
     EXPECT_EQ(f.refusal(), "unapproved");
   }
@@ -390,6 +408,143 @@ TEST(Gate, TheViewsTableIsTheTableChecked) {
       FAIL();
     } catch (const std::exception& e) {
       EXPECT_NE(std::string(e.what()).find("table.plane"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// Issue 19: the forgeries a mutation campaign got through when the record's only check was an
+// FNV-1a hash anyone can recompute.
+TEST(Approval, ARecordEditedAndRehashedByHandIsRefused) {
+  GateFixture f;
+  f.approve(1);
+  const json good = json::parse(test::read_text(f.approval));
+  const std::vector<std::function<void(json&)>> forgeries = {
+      [](json& r) { r["rank"] = 2; },                                  // a grasp never approved
+      [](json& r) { r["view"]["hash"] = "0123456789abcdef"; },         // a swapped view
+      [](json& r) { r["timing"]["reach_speed"] = 0.5; },               // another timing
+      [](json& r) { r.erase("plan"); },                                // a block deleted
+      [](json& r) { r["operator"] = "mallory"; }};
+  for (const auto& forge : forgeries) {
+    json r = good;
+    forge(r);
+    r["record_hash"] = approval_record_hash(r);  // what an editor without the key can do
+    test::write_text(f.approval, r.dump(2));
+    EXPECT_EQ(f.refusal(), "tampered") << r.dump();
+    // ... or with a MAC under another key.
+    ApprovalKey other;
+    other.bytes.fill(7);
+    r["record_mac"] = approval_record_mac(r, other);
+    test::write_text(f.approval, r.dump(2));
+    EXPECT_EQ(f.refusal(), "tampered");
+  }
+  json no_mac = good;
+  no_mac.erase("record_mac");
+  test::write_text(f.approval, no_mac.dump(2));
+  EXPECT_EQ(f.refusal(), "tampered");
+  test::write_text(f.approval, good.dump(2));
+  EXPECT_NO_THROW(f.check());
+}
+
+TEST(ApprovalKey, MadeOnFirstUseOwnerOnlyAndNeverByTheGate) {
+  GateFixture f;
+  // The gate does not make a key: a machine that approved nothing executes nothing.
+  GateFixture g;
+  g.approve();
+  std::filesystem::remove(g.key);
+  EXPECT_EQ(g.refusal(), "no_key");
+  EXPECT_FALSE(std::filesystem::exists(g.key));
+
+  const json r = f.approve();
+  struct stat st {};
+  ASSERT_EQ(::stat(f.key.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0600u);
+  EXPECT_EQ(test::read_text(f.key).size(), 65u);  // 64 hex digits and a newline
+  const ApprovalKey k1 = load_approval_key(f.key, true), k2 = load_approval_key(f.key, false);
+  EXPECT_EQ(k1.bytes, k2.bytes);  // made once, then reused
+  EXPECT_EQ(hmac_sha256_hex(k1, "x").size(), 64u);
+  EXPECT_NE(hmac_sha256_hex(k1, "x"), hmac_sha256_hex(k1, "y"));
+
+  ::chmod(f.key.c_str(), 0644);
+  EXPECT_EQ(f.refusal(), "no_key");  // others can read it: not a secret any more
+  try {
+    load_approval_key(f.key, false);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("chmod 600"), std::string::npos) << e.what();
+  }
+  ::chmod(f.key.c_str(), 0600);
+  test::write_text(f.key, "not hex\n");
+  ::chmod(f.key.c_str(), 0600);
+  EXPECT_THROW(load_approval_key(f.key, false), InputError);
+}
+
+TEST(ApprovalKey, HmacMatchesTheStandardTestVector) {
+  ApprovalKey k;
+  k.bytes.fill(0x0b);
+  // HMAC-SHA-256(0x0b * 32, "Hi There"), computed independently (Python's hmac module).
+  EXPECT_EQ(hmac_sha256_hex(k, "Hi There"), "198a607eb44bfbc69903a0f1cf2bbdc5ba0aa3f3d9ae3c1c7a3b1696a0b68cf7");
+}
+
+TEST(Approval, AnExistingApprovalIsKeptWithoutForce) {
+  GateFixture f;
+  f.approve(1);
+  const std::string before = test::read_text(f.approval);
+  ApprovalRequest r = f.request(2);
+  r.overwrite = false;
+  try {
+    approve_grasp(r, AuditLog(f.log));
+    FAIL();
+  } catch (const GateRefusal& e) {
+    EXPECT_EQ(e.reason(), "exists");
+  }
+  EXPECT_EQ(test::read_text(f.approval), before);
+  r.overwrite = true;
+  EXPECT_EQ(approve_grasp(r, AuditLog(f.log))["rank"], 2);
+}
+
+TEST(Approval, TheAuditLineIsWrittenBeforeTheRecordIsVisible) {
+  GateFixture f;
+  // A log that cannot be written: no approval may appear.
+  ApprovalRequest r = f.request();
+  EXPECT_THROW(approve_grasp(r, AuditLog(f.dir / "no/such/folder/audit.jsonl")), InputError);
+  EXPECT_FALSE(std::filesystem::exists(f.approval));
+  // An orphan of a killed save (a process that no longer runs) is cleaned at the next save.
+  const std::string orphan = f.approval + ".tmp.999999999";
+  test::write_text(orphan, "half");
+  f.approve();
+  EXPECT_FALSE(std::filesystem::exists(orphan));
+  EXPECT_TRUE(std::filesystem::exists(f.approval));
+}
+
+TEST(Gate, TheWristStaysInTheWorkspace) {
+  GateFixture f;
+  edit_grasps(f.grasps, [](json& c) {
+    for (auto& p : c["trajectory"]) p["wrist"]["p"][0] = p["wrist"]["p"][0].get<double>() + 10.0;
+    c["wrist"]["p"][0] = c["wrist"]["p"][0].get<double>() + 10.0;
+  });
+  ApprovalRequest r = f.request();
+  try {
+    approve_grasp(r, AuditLog(f.log));
+    FAIL();
+  } catch (const GateRefusal& e) {
+    EXPECT_EQ(e.reason(), "workspace");
+    EXPECT_NE(std::string(e.what()).find("outside the workspace"), std::string::npos) << e.what();
+  }
+  r.check_safety = false;  // approved unsafe (a test only): the gate refuses it again
+  approve_grasp(r, AuditLog(f.log));
+  EXPECT_EQ(f.refusal(), "workspace");
+}
+
+TEST(Approval, TimingsOutOfTheirRangeAreRefused) {
+  for (const auto& [key, value] : std::vector<std::pair<std::string, double>>{
+           {"pregrasp_time", 1e9}, {"sample_period", 1e-8}, {"reach_speed", 1e-9}, {"close_time", -1.0}}) {
+    json t = timing_to_json(TrajectoryTiming{});
+    t[key] = value;
+    try {
+      timing_from_json(t, "--timing");
+      FAIL() << key;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("timing." + key + " must be in"), std::string::npos) << e.what();
     }
   }
 }

@@ -99,6 +99,6 @@ TEST_F(DemoFixture, BadFieldsNameTheFileAndField) {
   EXPECT_NE(load_error().find("missing \"trajectory\""), std::string::npos);
 
   write_file_atomic(json_path(), "{not json");
-  EXPECT_NE(load_error().find("malformed JSON"), std::string::npos);
+  EXPECT_NE(load_error().find("not valid JSON"), std::string::npos);
   EXPECT_THROW(load_demonstrations((root / "hands").string()), InputError);
 }

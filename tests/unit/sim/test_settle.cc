@@ -80,3 +80,19 @@ TEST(Settle, YcbMugWithVhacdPieces) {
   EXPECT_TRUE(r.at_rest);
   EXPECT_NEAR(r.lowest_z, 0.0, 0.003);
 }
+
+TEST(Settle, AnObjectFarAboveTheTableIsRefusedNotSimulatedForEver) {
+  // Issue 19: at z = 9e15 MuJoCo went unstable, reset its clock to 0, and settling never ended.
+  const auto t0 = std::chrono::steady_clock::now();
+  for (const char* z : {"9e15", "2.5"}) {
+    const Scene s = procedural_scene(R"({"procedural": "box"})", std::string(R"({"p": [0, 0, )") + z + "]}");
+    const ObjectModel m = build_object(s.object);
+    try {
+      settle_object(s, m);
+      ADD_FAILURE() << "settled an object dropped from z = " << z;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("above the table"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 10.0);
+}

@@ -128,7 +128,7 @@ TEST(Teach, BadSpecsAreNamed) {
     EXPECT_NE(error.find("close: expected \"physics\" or \"kinematic\""), std::string::npos) << error;
   }
   sim::test::write_text(dir + "/broken.json", "{ not json");
-  EXPECT_NE(teach_error(dir + "/broken.json").find("malformed JSON"), std::string::npos);
+  EXPECT_NE(teach_error(dir + "/broken.json").find("not valid JSON"), std::string::npos);
 }
 
 // Teaching closes in physics by default and reports what it found; "close": "kinematic" keeps the

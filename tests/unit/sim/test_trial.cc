@@ -201,3 +201,20 @@ TEST(Trial, RecordsTheHandAndObjectAtItsMomentsForTrialJson) {
   ASSERT_NE(find_snapshot(back, "closed"), nullptr);
   EXPECT_EQ(find_snapshot(back, "pushed"), nullptr);
 }
+
+TEST(Trial, AMotionOfHoursIsRefusedNotRun) {
+  // Issue 19: a joint at 2^31 rad, or a wrist path of kilometres, ran a trial until killed.
+  const HandModel& hand = five_finger();
+  EXPECT_THROW(parse_grasp(R"({"wrist_path": [{"p": [1e6, 0, 0]}], "grasp": {}})", "g", hand), InputError);
+  Fixture& f = fixture();
+  Grasp g = parse_grasp(box_grasp_json(0), "g.json", hand);
+  Pose far = g.wrist_path.front();
+  far.translation().x() += 50.0;  // within the reader's bounds, but 50 m / 0.15 m/s of reach
+  g.wrist_path.insert(g.wrist_path.begin(), far);
+  try {
+    run_trial(f.scene, f.object, f.settled, hand, g, 1);
+    FAIL() << "ran a reach of minutes";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("s of simulated time"), std::string::npos) << e.what();
+  }
+}
