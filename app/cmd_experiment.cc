@@ -32,8 +32,8 @@ struct ExperimentArgs {
   std::vector<std::string> sets;
   std::uint64_t seed = 1;
   int threads = 0;
-  bool no_pictures = false, progress = false, quiet = false, at_closed_posture = false;
-  std::string at_from = "robust";
+  bool no_pictures = false, progress = false, quiet = false;
+  std::string at_from = "robust", at_posture = "closed";
 };
 
 std::vector<std::string> split_list(const std::string& s) {
@@ -81,7 +81,9 @@ int run_experiment(const ExperimentArgs& a) {
   else throw InputError("--records", "must be none, failures or all, not '" + a.records + "'");
   o.pictures = !a.no_pictures;
   o.progress = !a.quiet && (a.progress || isatty(STDERR_FILENO));
-  o.self_closed_posture = a.at_closed_posture;
+  if (a.at_posture != "closed" && a.at_posture != "planned")
+    throw InputError("--at-posture", "must be closed or planned");
+  o.self_closed_posture = a.at_posture == "closed";
   if (a.at_from != "robust" && a.at_from != "lift") throw InputError("--at-from", "must be robust or lift");
   o.self_requires_robust = a.at_from == "robust";
   if (!a.config.empty()) apply_plan_json(read_json_file(a.config), o.plan, a.config);
@@ -136,8 +138,10 @@ void register_experiment_command(CLI::App& app) {
   cmd->add_option("--at-from", a->at_from,
                   "Which 10-grasp trials AT learns from: robust (held through the pushes) or lift (the paper's)")
       ->capture_default_str();
-  cmd->add_flag("--at-closed-posture", a->at_closed_posture,
-                "Self-taught demonstrations record the fingers' measured closed posture, not the planned one");
+  cmd->add_option("--at-posture", a->at_posture,
+                  "The posture AT's self-taught demonstrations record: closed (where the fingers stopped in the "
+                  "trial, as teaching records) or planned (the planned grasp)")
+      ->capture_default_str();
   cmd->add_flag("--quiet", a->quiet, "No progress and no summary");
 
   auto dirs = std::make_shared<std::vector<std::string>>();

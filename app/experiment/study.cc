@@ -260,7 +260,7 @@ class Study {
               {"reach_style", sim::reach_style_name(o_.trial.reach_style)},
               {"testset", file_hash(sets_[static_cast<size_t>(j.set)].path)}};
     // What a 10-grasp trial saves for AT (kept out of the key when off, so older runs resume).
-    if (j.regime == "10" && o_.self_closed_posture) k["self_closed_posture"] = true;
+    if (j.regime == "10" && o_.self_closed_posture) k["self_closed_posture"] = true;  // since 2026-12-20
     if (j.regime == "10" && !o_.self_requires_robust) k["self_from_lift"] = true;
     return content_hash(k.dump());
   }

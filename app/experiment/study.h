@@ -49,8 +49,8 @@ struct StudyOptions {
   bool pictures = true;                                     // failure.png for every failed trial
   bool progress = false;                                    // a line per trial on stderr
   // AT's self-taught demonstrations record the fingers where they stopped in the simulation
-  // (the measured closed posture) rather than the planned grasp posture.
-  bool self_closed_posture = false;
+  // (the measured closed posture, as teaching does) rather than the planned grasp posture.
+  bool self_closed_posture = true;
   // AT learns from the 10-grasp trials that held through the pushes (robust), not from every
   // one that lifted: chosen on the validation and tuning splits (README, The study).
   bool self_requires_robust = true;

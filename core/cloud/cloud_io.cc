@@ -1,4 +1,3 @@
-#include "core/common/json_input.h"
 #include "core/cloud/cloud_io.h"
 
 #include <algorithm>
@@ -8,6 +7,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "core/common/json_input.h"
 #include "core/cloud/ply_io.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"

@@ -1,4 +1,3 @@
-#include "core/common/json_input.h"
 #include "core/cloud/depth_image.h"
 
 #include <png.h>
@@ -11,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/common/json_input.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 

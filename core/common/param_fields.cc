@@ -1,9 +1,9 @@
-#include "core/common/json_input.h"
 #include "core/common/param_fields.h"
 
 #include <cmath>
 #include <functional>
 
+#include "core/common/json_input.h"
 #include "core/common/error.h"
 
 namespace gengrasp {

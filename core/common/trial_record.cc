@@ -1,10 +1,10 @@
-#include "core/common/json_input.h"
 #include "core/common/trial_record.h"
 
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "core/common/json_input.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/pose_json.h"

@@ -1,4 +1,3 @@
-#include "core/common/json_input.h"
 #include "core/learning/demonstration.h"
 
 #include <algorithm>
@@ -6,6 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "core/common/json_input.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/pose_json.h"

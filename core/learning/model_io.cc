@@ -1,8 +1,8 @@
-#include "core/common/json_input.h"
 #include "core/learning/model_io.h"
 
 #include <cmath>
 
+#include "core/common/json_input.h"
 #include "core/common/atomic_file.h"
 #include "core/common/binary_io.h"
 #include "core/common/error.h"

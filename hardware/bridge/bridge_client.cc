@@ -1,9 +1,9 @@
-#include "core/common/json_input.h"
 #include "hardware/bridge/bridge_client.h"
 
 #include <chrono>
 #include <cstdlib>
 
+#include "core/common/json_input.h"
 #include "hardware/bridge/line_socket.h"
 #include "hardware/bridge/protocol.h"
 
@@ -28,16 +28,41 @@ struct Reply {
   std::string problem;  // "" when well formed
 };
 
-Reply parse_reply(const std::string& line, const std::string& id) {
+// `text` with every occurrence of the token replaced by ***: a controller that echoes the token
+// (in a reason, a message, or a malformed line) must not get it printed or logged.
+std::string redact(std::string text, const std::string& token) {
+  if (token.empty()) return text;
+  for (std::size_t at = text.find(token); at != std::string::npos; at = text.find(token, at + 3))
+    text.replace(at, token.size(), "***");
+  return text;
+}
+
+void redact_strings(json& j, const std::string& token) {
+  if (j.is_string()) {
+    j = redact(j.get<std::string>(), token);
+  } else if (j.is_object() || j.is_array()) {
+    for (auto& v : j) redact_strings(v, token);  // depth bounded by parse_json_input
+  }
+}
+
+// The first 60 characters of a line, for messages, the token removed first (it could straddle
+// the cut).
+std::string excerpt(const std::string& line, const std::string& token) {
+  const std::string clean = redact(line, token);
+  return "'" + clean.substr(0, 60) + (clean.size() > 60 ? "...'" : "'");
+}
+
+Reply parse_reply(const std::string& line, const std::string& id, const std::string& token) {
   Reply r;
   try {
     r.message = parse_json_input(line, "controller");
   } catch (const InputError&) {
-    r.problem = "answered something that is not JSON: '" + line.substr(0, 60) + (line.size() > 60 ? "...'" : "'");
+    r.problem = "answered something that is not JSON: " + excerpt(line, token);
     return r;
   }
+  redact_strings(r.message, token);
   const std::string why = check_reply(r.message, id);
-  if (!why.empty()) r.problem = "answered outside the protocol (" + why + "): '" + line.substr(0, 60) + "'";
+  if (!why.empty()) r.problem = "answered outside the protocol (" + redact(why, token) + "): " + excerpt(line, token);
   return r;
 }
 
@@ -95,7 +120,7 @@ json BridgeClient::exchange(const json& request, double duration_s) const {
     default:
       throw give_up("the controller sent an over-long or unreadable reply" + not_moved, false);
   }
-  const Reply ack = parse_reply(line, id);
+  const Reply ack = parse_reply(line, id, params_.token);
   if (!ack.problem.empty()) throw give_up("the controller " + ack.problem + not_moved, false);
   const std::string type = ack.message["type"].get<std::string>();
   if (type == "reject")
@@ -120,7 +145,7 @@ json BridgeClient::exchange(const json& request, double duration_s) const {
     default:
       throw give_up("the controller sent an over-long or unreadable status" + may_have, true);
   }
-  const Reply status = parse_reply(line, id);
+  const Reply status = parse_reply(line, id, params_.token);
   if (!status.problem.empty()) throw give_up("the controller " + status.problem + may_have, true);
   if (status.message["type"] != "status")
     throw give_up(

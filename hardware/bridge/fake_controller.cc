@@ -1,4 +1,3 @@
-#include "core/common/json_input.h"
 #include "hardware/bridge/fake_controller.h"
 
 #include <netinet/in.h>
@@ -10,6 +9,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "core/common/json_input.h"
 #include "hardware/bridge/line_socket.h"
 #include "hardware/bridge/protocol.h"
 
@@ -72,7 +72,11 @@ void FakeController::handle(int fd) {
     }
     return false;
   };
-  auto send = [&](const json& j) { s.send_all(j.dump() + "\n", 1.0, &error); };
+  auto send = [&](json j) {
+    j["protocol"] = params_.behaviour == FakeBehaviour::kOtherProtocol ? "ros-bridge" : kBridgeProtocol;
+    j["version"] = params_.behaviour == FakeBehaviour::kOtherVersion ? kBridgeVersion + 1 : kBridgeVersion;
+    s.send_all(j.dump() + "\n", 1.0, &error);
+  };
   auto wait_for_close = [&] {
     std::string more;
     while (read(&more))
@@ -109,6 +113,10 @@ void FakeController::handle(int fd) {
   const std::string problem = check_execute_request(request);
   const bool token_ok = request.is_object() && request.contains("token") && request["token"].is_string() &&
                         tokens_match(request["token"].get<std::string>(), params_.token);
+  if (params_.behaviour == FakeBehaviour::kEchoToken) {
+    send({{"type", "reject"}, {"id", id}, {"reason", "token " + request.value("token", std::string()) + " is not ours"}});
+    return;
+  }
   if (!problem.empty() || !token_ok) {
     ++rejected_;
     send({{"type", "reject"}, {"id", id}, {"reason", !token_ok ? "wrong token" : problem}});
@@ -123,7 +131,9 @@ void FakeController::handle(int fd) {
   send({{"type", "status"},
         {"id", id},
         {"state", params_.final_state},
-        {"message", "fake controller: executed " + std::to_string(points) + " points"}});
+        {"message", params_.behaviour == FakeBehaviour::kNumberMessage
+                        ? json(static_cast<int>(points))
+                        : json("fake controller: executed " + std::to_string(points) + " points")}});
 }
 
 }  // namespace gengrasp::hardware

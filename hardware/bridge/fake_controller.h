@@ -18,6 +18,10 @@ enum class FakeBehaviour {
   kWrongReply,     // answers JSON for another request id
   kSilent,         // never answers (never acknowledges)
   kAckThenSilent,  // acknowledges, then never sends a status
+  kOtherVersion,   // replies claiming protocol version 2
+  kOtherProtocol,  // replies of another protocol name
+  kNumberMessage,  // a succeeded status whose message is a number
+  kEchoToken,      // rejects, quoting the token it was sent in its reason
 };
 
 struct FakeControllerParams {

@@ -117,13 +117,22 @@ bool tokens_match(const std::string& a, const std::string& b) {
 
 static std::string check_reply_unguarded(const json& r, const std::string& id) {
   if (!r.is_object() || !r.contains("type") || !r["type"].is_string()) return "not a reply object with a 'type'";
+  // Every reply names the protocol and version it speaks: a controller of another protocol, or
+  // of a version this client does not know, is not trusted to have understood the request.
+  if (!r.contains("protocol") || r["protocol"] != kBridgeProtocol)
+    return std::string("a reply whose 'protocol' is not \"") + kBridgeProtocol + "\"";
+  if (!r.contains("version") || !r["version"].is_number_integer() || r["version"].get<long long>() != kBridgeVersion)
+    return "a reply of protocol version " + (r.contains("version") ? r["version"].dump() : std::string("(none)")) +
+           " (this client speaks " + std::to_string(kBridgeVersion) + ")";
   if (r.value("id", std::string()) != id)
     return "a reply for another request (id " + r.value("id", std::string("?")) + ")";
   const std::string type = r["type"].get<std::string>();
   if (type == "ack") return "";
   if (type == "reject") return r.contains("reason") && r["reason"].is_string() ? "" : "a reject without a reason";
   if (type == "status") {
-    const std::string s = r.value("state", std::string());
+    if (!r.contains("state") || !r["state"].is_string()) return "a status without a string 'state'";
+    if (r.contains("message") && !r["message"].is_string()) return "a status whose 'message' is not a string";
+    const std::string s = r["state"].get<std::string>();
     return s == "succeeded" || s == "failed" || s == "aborted"
                ? ""
                : "a status whose state is not succeeded, failed or aborted";

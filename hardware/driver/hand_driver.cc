@@ -3,6 +3,8 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "hardware/gate/gate_error.h"
+
 namespace gengrasp::hardware {
 
 nlohmann::json HandDriver::execute(GateTicket ticket_in) {
@@ -12,6 +14,14 @@ nlohmann::json HandDriver::execute(GateTicket ticket_in) {
   fields["driver"] = name();
   const nlohmann::json described = describe();
   for (const auto& [key, value] : described.items()) fields[key] = value;
+  try {
+    check_world(ticket);
+  } catch (const GateRefusal& e) {
+    nlohmann::json refused = fields;
+    refused["stage"] = "execute";
+    log_refusal(ticket.audit_log(), refused, e.reason(), e.what());
+    throw;
+  }
   nlohmann::json started = fields;
   started["duration_s"] = ticket.motion().duration;
   started["safety"] = safety_json(ticket.safety());

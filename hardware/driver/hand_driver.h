@@ -42,6 +42,10 @@ class HandDriver {
 
  protected:
   virtual nlohmann::json run(const GateTicket& ticket) = 0;
+  // Checks that bind the ticket to this driver's world, before anything is logged as started
+  // (the simulation: the scene is the one the view shows). Throws GateRefusal, which execute
+  // logs as a refusal.
+  virtual void check_world(const GateTicket& /*ticket*/) {}
   // A few fields of the result for the audit line (default: all of it).
   virtual nlohmann::json summarise(const nlohmann::json& result) const { return result; }
   // What the driver adds to every audit line (the scene, the controller address).

@@ -1,5 +1,9 @@
 #include "hardware/driver/sim_driver.h"
 
+#include <cstdio>
+
+#include "core/cloud/cloud_io.h"
+
 namespace gengrasp::hardware {
 
 SimDriver::SimDriver(const std::string& scene_path, SimDriverParams params)
@@ -10,6 +14,20 @@ SimDriver::SimDriver(const std::string& scene_path, SimDriverParams params)
 SimDriver::SimDriver(sim::Scene scene, sim::ObjectModel object, std::optional<sim::SettledObject> settled,
                      SimDriverParams params)
     : scene_(std::move(scene)), object_(std::move(object)), settled_(std::move(settled)), params_(std::move(params)) {}
+
+void SimDriver::check_world(const GateTicket& ticket) {
+  if (!settled_) settled_ = sim::settle_object(scene_, object_, params_.trial.physics);
+  const PointCloud view = load_cloud(ticket.view_path());
+  const ViewSceneMatch m = match_view_to_scene(view, scene_, object_, settled_->X_WO, params_.view_binding);
+  if (m.points == 0 || m.fraction() < params_.view_binding.min_fraction) {
+    char why[256];
+    std::snprintf(why, sizeof why,
+                  "the approved view is not of this scene: %d of its %d points lie on the scene's object or table "
+                  "(within %.0f mm; %.0f%% needed)",
+                  m.on_scene, m.points, params_.view_binding.tolerance * 1e3, params_.view_binding.min_fraction * 100);
+    throw GateRefusal("scene_mismatch", scene_.path, why);
+  }
+}
 
 nlohmann::json SimDriver::run(const GateTicket& ticket) {
   if (!settled_) settled_ = sim::settle_object(scene_, object_, params_.trial.physics);

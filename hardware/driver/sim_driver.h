@@ -9,6 +9,7 @@
 #include <string>
 
 #include "hardware/driver/hand_driver.h"
+#include "hardware/driver/view_binding.h"
 #include "hardware/sim/grasp_trial.h"
 #include "hardware/sim/object_model.h"
 #include "hardware/sim/scene.h"
@@ -20,6 +21,7 @@ struct SimDriverParams {
   std::optional<std::uint64_t> seed;  // trial seed; default: the scene's
   bool pushes = true;                 // the six pushes of the robust criterion
   bool trace = false;                 // the recorded motion in the result
+  ViewBindingParams view_binding;     // how much of the approved view the scene must explain
   sim::TrialParams trial;             // physics and criteria; its timing is replaced by the approval's
 };
 
@@ -36,6 +38,8 @@ class SimDriver : public HandDriver {
 
  protected:
   nlohmann::json run(const GateTicket& ticket) override;
+  // The approved view (hash-checked by the gate) must show this scene: refuses "scene_mismatch".
+  void check_world(const GateTicket& ticket) override;
   nlohmann::json summarise(const nlohmann::json& result) const override;
   nlohmann::json describe() const override;
 

@@ -1,6 +1,7 @@
 #include "hardware/sim/mujoco_handle.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <memory>
 #include <stdexcept>
@@ -13,6 +14,10 @@ namespace {
 // MuJoCo's default error handler exits the process; ours throws instead.
 void throw_mujoco_error(const char* msg) { throw std::runtime_error(std::string("MuJoCo: ") + msg); }
 
+// MuJoCo's default warning handler also appends to MUJOCO_LOG.TXT in the working directory;
+// ours writes to stderr only (the trial's outcome records the warnings too).
+void print_mujoco_warning(const char* msg) { std::fprintf(stderr, "MuJoCo warning: %s\n", msg); }
+
 struct VfsDeleter {
   void operator()(mjVFS* v) const {
     mj_deleteVFS(v);
@@ -24,6 +29,7 @@ struct VfsDeleter {
 
 MjHandle::MjHandle(const std::string& xml, const std::string& where) {
   mju_user_error = throw_mujoco_error;
+  mju_user_warning = print_mujoco_warning;
   std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
   mj_defaultVFS(vfs.get());
   const char* name = "gengrasp_world.xml";

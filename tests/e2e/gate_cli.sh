@@ -131,7 +131,7 @@ import os; os.rename(port_file + ".tmp", port_file)
 s.settimeout(20)
 c, _ = s.accept(); f = c.makefile("rwb")
 req = json.loads(f.readline())
-def send(m): f.write((json.dumps(m) + "\n").encode()); f.flush()
+def send(m): f.write((json.dumps({"protocol": "gengrasp-bridge", "version": 1, **m}) + "\n").encode()); f.flush()
 if mode == "silent":
     f.readline()  # until the client cancels or hangs up
 elif req.get("token") != "s3cret":

@@ -108,9 +108,17 @@ TEST(Protocol, DurationsTokensAndReplies) {
   EXPECT_TRUE(tokens_match("secret", "secret"));
   EXPECT_FALSE(tokens_match("secret", "secreT"));
   EXPECT_FALSE(tokens_match("secret", "secret2"));
-  EXPECT_EQ(check_reply({{"type", "ack"}, {"id", "a"}}, "a"), "");
-  EXPECT_NE(check_reply({{"type", "ack"}, {"id", "b"}}, "a"), "");
-  EXPECT_NE(check_reply({{"type", "status"}, {"id", "a"}, {"state", "maybe"}}, "a"), "");
+  const json v1 = {{"protocol", kBridgeProtocol}, {"version", kBridgeVersion}};
+  auto reply = [&](json r) {
+    r.update(v1);
+    return r;
+  };
+  EXPECT_EQ(check_reply(reply({{"type", "ack"}, {"id", "a"}}), "a"), "");
+  EXPECT_NE(check_reply({{"type", "ack"}, {"id", "a"}}, "a"), "");  // no protocol, no version
+  EXPECT_NE(check_reply(reply({{"type", "ack"}, {"id", "b"}}), "a"), "");
+  EXPECT_NE(check_reply(reply({{"type", "status"}, {"id", "a"}, {"state", "maybe"}}), "a"), "");
+  EXPECT_EQ(check_reply(reply({{"type", "status"}, {"id", "a"}, {"state", "failed"}, {"message", "slipped"}}), "a"), "");
+  EXPECT_NE(check_reply(reply({{"type", "status"}, {"id", "a"}, {"state", "failed"}, {"message", 5}}), "a"), "");
   EXPECT_NE(check_reply({{"type", 3}, {"id", 4}}, "a"), "");
   EXPECT_NE(check_reply(json::array(), "a"), "");
 }
@@ -200,6 +208,40 @@ TEST(Bridge, GarbageAnswersAreProtocolErrors) {
     EXPECT_EQ(controller.executed(), 0);
   }
   EXPECT_EQ(test::count_events(f.log, "execution_failed"), 2);
+}
+
+// Issue 19: replies of another protocol or version, and a status whose message is not a string,
+// are protocol errors; a controller that echoes the token never gets it printed or logged.
+TEST(Bridge, RepliesOfAnotherProtocolOrVersionOrMalformedAreRefused) {
+  BridgeFixture f;
+  struct Case {
+    FakeBehaviour behaviour;
+    const char* expected;
+  };
+  for (const Case& c : {Case{FakeBehaviour::kOtherVersion, "protocol version 2"},
+                        Case{FakeBehaviour::kOtherProtocol, "'protocol' is not"},
+                        Case{FakeBehaviour::kNumberMessage, "'message' is not a string"}}) {
+    FakeControllerParams cp;
+    cp.behaviour = c.behaviour;
+    FakeController controller(cp);
+    BridgeDriver driver(params_for(controller, cp.token));
+    const std::string why = failure(driver, f.ticket());
+    EXPECT_TRUE(contains(why, c.expected)) << why;
+  }
+}
+
+TEST(Bridge, AControllerEchoingTheTokenDoesNotGetItPrintedOrLogged) {
+  BridgeFixture f;
+  FakeControllerParams cp;
+  cp.behaviour = FakeBehaviour::kEchoToken;
+  cp.token = "very-secret-token-42";
+  FakeController controller(cp);
+  BridgeDriver driver(params_for(controller, cp.token));
+  const std::string why = failure(driver, f.ticket());
+  EXPECT_TRUE(contains(why, "refused the trajectory")) << why;
+  EXPECT_TRUE(contains(why, "***")) << why;
+  EXPECT_FALSE(contains(why, cp.token)) << why;
+  EXPECT_FALSE(contains(test::read_text(f.log), cp.token));
 }
 
 TEST(Bridge, ControllerThatNeverAcknowledgesTimesOut) {

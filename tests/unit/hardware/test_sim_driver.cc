@@ -56,3 +56,32 @@ TEST(SimDriver, BadSceneIsAnInputErrorBeforeAnythingMoves) {
   EXPECT_THROW(SimDriver(dir / "sunk.json"), InputError);
   EXPECT_THROW(SimDriver(dir / "missing.json"), InputError);
 }
+
+TEST(SimDriver, AViewOfAnotherSceneIsRefusedBeforeAnythingMoves) {
+  // Issue 19: a bottle's approval ran in the mug's scene. The approved view must show the scene.
+  test::TempDir dir;
+  const HandModel& hand = test::five_finger();
+  const std::string view = dir / "view.pcd", grasps = dir / "grasps.json", approval = dir / "approval.json";
+  const std::string scene = dir / "book.json", log = dir / "audit.jsonl";
+  // Points 30 cm from the book, in the air: another scene's object.
+  test::write_text(view, "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n"
+                         "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\nDATA ascii\n0.3 0.3 0.1\n0.31 0.3 0.1\n");
+  test::write_book_scene(scene);
+  test::write_grasps(grasps, test::five_finger_urdf(), view, {test::book_grasp(hand)}, hand);
+  ApprovalRequest req;
+  req.grasps_path = grasps;
+  req.view_path = view;
+  req.out_path = approval;
+  req.operator_name = "bob";
+  approve_grasp(req, AuditLog(log));
+  SimDriver driver(scene);
+  try {
+    driver.execute(Gate(AuditLog(log)).check(approval, view, driver.name()));
+    FAIL() << "executed in a scene the view does not show";
+  } catch (const GateRefusal& e) {
+    EXPECT_EQ(e.reason(), "scene_mismatch");
+    EXPECT_NE(std::string(e.what()).find("0 of its 2 points"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(test::count_events(log, "execution_started"), 0);
+  EXPECT_EQ(test::count_events(log, "refusal", "scene_mismatch"), 1);
+}

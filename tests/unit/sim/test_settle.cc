@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <filesystem>
+
+#include <mujoco/mujoco.h>
+#include <unistd.h>
 
 #include "core/common/error.h"
 #include "hardware/sim/scene.h"
@@ -95,4 +99,24 @@ TEST(Settle, AnObjectFarAboveTheTableIsRefusedNotSimulatedForEver) {
     }
   }
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 10.0);
+}
+
+TEST(MuJoCo, WarningsGoToStderrNotALogFileInTheWorkingDirectory) {
+  // Issue 19: MuJoCo's default handler appended to MUJOCO_LOG.TXT wherever the program ran.
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("gengrasp_mjlog_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path before = fs::current_path();
+  fs::current_path(dir);
+  {
+    const Scene s = procedural_scene(R"({"procedural": "box"})", R"({"p": [0, 0, 0.0]})");
+    settle_object(s, build_object(s.object));  // installs the handlers
+    testing::internal::CaptureStderr();
+    mju_warning("a test warning");
+    const std::string err = testing::internal::GetCapturedStderr();
+    EXPECT_NE(err.find("MuJoCo warning: a test warning"), std::string::npos) << err;
+  }
+  fs::current_path(before);
+  EXPECT_FALSE(fs::exists(dir / "MUJOCO_LOG.TXT"));
+  fs::remove_all(dir);
 }
