@@ -11,6 +11,7 @@ endif()
 
 option(GENGRASP_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(GENGRASP_BUILD_TESTS "Build tests and benchmarks" ON)
+option(GENGRASP_FUZZ "Build only core, hardware and the libFuzzer targets, with clang (make fuzz)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GengraspOptions)
@@ -24,6 +25,11 @@ get_filename_component(_default_shared ${CMAKE_CURRENT_SOURCE_DIR}/../shared ABS
 set(GENGRASP_SHARED_DIR ${_default_shared} CACHE PATH "Folder of third-party test data (assets/hands, assets/scans, assets/objects/ycb)")
 
 add_subdirectory(core)
+if(GENGRASP_FUZZ)
+  add_subdirectory(hardware)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(render)
 add_subdirectory(hardware)
 add_subdirectory(app)

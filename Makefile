@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build demo test asan bench clean
+.PHONY: all deps configure build demo test asan fuzz bench clean
 
 all: build
 
@@ -29,8 +29,16 @@ test: build
 asan:
 	@$(MAKE) test BUILD=build-asan CMAKE_FLAGS="-DCMAKE_BUILD_TYPE=RelWithDebInfo -DGENGRASP_SANITIZE=ON"
 
+# libFuzzer targets for every parser (clang, AddressSanitizer + UBSan), FUZZ_SECONDS each.
+FUZZ_SECONDS ?= 60
+fuzz:
+	@bash cmake/install_deps.sh clang
+	CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGENGRASP_FUZZ=ON
+	cmake --build build-fuzz -j $(JOBS)
+	bash tests/fuzz/run_fuzz.sh build-fuzz $(FUZZ_SECONDS)
+
 bench: build
 	./$(BUILD)/tests/bench/gengrasp_bench
 
 clean:
-	rm -rf $(BUILD) build-asan
+	rm -rf $(BUILD) build-asan build-fuzz

@@ -6,6 +6,7 @@ packages=(
   libpcl-dev libeigen3-dev libfcl-dev liburdfdom-dev libassimp-dev libopencv-dev
   libosmesa6-dev libmujoco-dev libssl-dev nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev
   xvfb xauth xdotool
+  "$@"  # extra packages a make target needs (make fuzz: clang)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,25 @@
+// GRASPS.json as the gate and the simulator read it: the file, a candidate, its motion for the
+// bundled hand.
+#include "core/common/error.h"
+#include "fuzz_util.h"
+#include "hardware/gate/approval.h"
+#include "hardware/sim/grasp.h"
+
+#ifndef GENGRASP_FUZZ_HAND
+#error "GENGRASP_FUZZ_HAND (the bundled hand's URDF) must be defined"
+#endif
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static const gengrasp::HandModel hand = gengrasp::hardware::load_gate_hand(GENGRASP_FUZZ_HAND);
+  const std::string path = gengrasp::fuzz::input_file(data, size, "GRASPS.json");
+  try {
+    const nlohmann::json g = gengrasp::hardware::read_grasps_file(path);
+    for (int rank = 1; rank <= 2; ++rank) {
+      const nlohmann::json content = gengrasp::sim::grasp_content(gengrasp::sim::grasps_candidate(g, rank, path));
+      gengrasp::sim::grasp_from_candidate(content, hand, path);
+    }
+    gengrasp::hardware::table_plane_of(g, path);
+  } catch (const gengrasp::InputError&) {
+  }
+  return 0;
+}
