@@ -54,7 +54,9 @@ void print_sim(const nlohmann::json& o) {
   std::printf("simulated trial (%s, seed %llu): lift %s (object rose %.3f m), robust %s\n",
               o["scene"].get<std::string>().c_str(), static_cast<unsigned long long>(o["seed"].get<std::uint64_t>()),
               o["lift_success"].get<bool>() ? "SUCCESS" : "failure", o["object_rise_m"].get<double>(),
-              o["robust_success"].get<bool>() ? "SUCCESS" : "failure");
+              o.value("robustness", std::string()) == "not tested" ? "not tested (--no-pushes)"
+              : o["robust_success"].get<bool>()                    ? "SUCCESS"
+                                                                   : "failure");
   std::string links;
   for (const auto& l : o["links_in_contact"]) links += (links.empty() ? "" : ", ") + l.get<std::string>();
   std::printf("  links in contact: %s; hand touched the table: %s; wrist error %.4f m\n",
@@ -92,8 +94,11 @@ void run_execute(const ExecuteArgs& a) {
   } else {
     print_bridge(result);
   }
-  // A controller that reports a failure is not the gate's or the input's fault: exit 1.
-  set_exit_code(driver_name == "bridge" && result.value("state", std::string()) != "succeeded" ? 1 : 0);
+  // A grasp that did not lift, or a controller that reports a failure, is not the gate's or the
+  // input's fault: exit 1.
+  const bool done = driver_name == "bridge" ? result.value("state", std::string()) == "succeeded"
+                                            : result.value("lift_success", false);
+  set_exit_code(done ? 0 : 1);
 }
 
 }  // namespace

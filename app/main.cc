@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 
 #include "app/commands.h"
@@ -50,10 +51,26 @@ int main(int argc, char** argv) {
   gengrasp::app::register_experiment_command(app);
   gengrasp::app::register_approve_command(app);
   gengrasp::app::register_execute_command(app);
+  // A word that is no command: say which (CLI11 would say only that a subcommand is required).
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    std::string names;
+    const CLI::App& root = app;
+    for (const CLI::App* sub : root.get_subcommands(std::function<bool(const CLI::App*)>())) {
+      known = known || sub->check_name(argv[1]);
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "gengrasp: error: unknown command '" << argv[1] << "' (commands: " << names << ")\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; a command-line mistake (an unknown or misspelt flag, a missing
+    // value) is printed by CLI11 and exits 2, as every input error does.
+    return app.exit(e) == 0 ? 0 : 2;
   } catch (const gengrasp::InputError& e) {
     std::cerr << "gengrasp: error: " << e.what() << "\n";
     return 2;

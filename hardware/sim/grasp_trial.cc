@@ -136,6 +136,7 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
   }
   motion_between(X_PO_closed, object_in_palm(w), &out.object_displacement_m, &out.object_rotation_deg);
   const bool still_held = !w.contacts().object_links.empty();
+  out.pushes_run = params.pushes;
   out.robust_success = out.lift_success && params.pushes && still_held &&
                        out.push_displacement_m < params.max_displacement &&
                        out.push_rotation_deg < params.max_rotation_deg;
@@ -148,6 +149,7 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
 nlohmann::json outcome_json(const TrialOutcome& o, bool trace) {
   nlohmann::json j = {{"lift_success", o.lift_success},
           {"robust_success", o.robust_success},
+          {"robustness", !o.pushes_run ? "not tested" : o.robust_success ? "robust" : "not robust"},
           {"object_displacement_m", o.object_displacement_m},
           {"object_rotation_deg", o.object_rotation_deg},
           {"links_in_contact", o.links_in_contact},

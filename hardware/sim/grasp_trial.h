@@ -73,6 +73,7 @@ struct TrialSample {
 struct TrialOutcome {
   bool lift_success = false;
   bool robust_success = false;
+  bool pushes_run = false;               // false: robustness was not tested (--no-pushes)
   double object_rise_m = 0.0;            // height gained after the hold
   double object_displacement_m = 0.0;    // relative to the palm, end of closing -> end of trial
   double object_rotation_deg = 0.0;      // likewise

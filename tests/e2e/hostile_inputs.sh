@@ -57,6 +57,11 @@ expect2 "timing.sample_period must be in" approve "$tmp/GRASPS.json" --view "$tm
 expect2 "timing.pregrasp_time must be in" approve "$tmp/GRASPS.json" --view "$tmp/view.pcd" -o "$tmp/a.json" --operator e2e --timing pregrasp_time=1e9
 expect2 "timing.reach_speed must be in" approve "$tmp/GRASPS.json" --view "$tmp/view.pcd" -o "$tmp/a.json" --operator e2e --timing reach_speed=1e-9
 
+# Command-line mistakes exit 2 and name the mistake.
+expect2 "unknown command 'frobnicate'" frobnicate
+expect2 "not expected: x --modle" plan --model m.ggm --cloud c.pcd --modle x
+"$exe" --help >/dev/null || fail "--help did not exit 0"
+
 [ -e "$tmp/MUJOCO_LOG.TXT" ] && fail "MuJoCo wrote its log into the working directory"
 [ "$fails" -eq 0 ] || exit 1
 echo "hostile inputs: all refused with exit 2"

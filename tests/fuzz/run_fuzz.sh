@@ -20,7 +20,11 @@ seed fuzz_cloud $(ls $a/demos/*/*.pcd 2>/dev/null | head -20) $(find $a -name '*
 seed fuzz_depth $(find $a $src/tests -name '*.png' -size -64k | head -10) $(find $a $src/tests -name '*.npy' -o -name '*.pfm' | head -5)
 seed fuzz_urdf $(find $a/hands -name '*.urdf')
 seed fuzz_demonstration $a/demos/*/demonstration.json
-seed fuzz_model $(find $src/out $build/.. -maxdepth 3 -name '*.ggm' -size -2M 2>/dev/null | head -2)
+# fuzz_model takes a payload (it adds the header and checksum): the first 200 kB of a model's.
+for m in $(find "$src/out" "$src/build" -maxdepth 4 -name '*.ggm' 2>/dev/null | head -2); do
+  mkdir -p "$build/fuzz/seeds/fuzz_model"
+  tail -c +21 "$m" | head -c 200000 >"$build/fuzz/seeds/fuzz_model/$(basename "$m").payload"
+done
 seed fuzz_scene $a/scenes/*.json
 seed fuzz_testset $a/testsets/*.json
 seed fuzz_trial_record $(find $src/screenshots $src/tests -name 'TRIAL*.json' -size -1M 2>/dev/null | head -5)
