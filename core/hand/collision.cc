@@ -74,6 +74,11 @@ struct HandCollision::Impl {
   struct Part {
     Geometry geometry;
     Pose X_LS;
+    // A mesh's vertices in its shape frame, for the table test: the lowest point of a mesh is
+    // one of its vertices, so "a vertex at or below the plane" is exact. FCL's mesh-half-space
+    // test gains nothing from its hierarchy (the half-space's bounding box overlaps every
+    // node) and visits every triangle: 1,398 per Allegro fingertip.
+    std::vector<Eigen::Vector3d> vertices_S;
   };
   struct Body {
     int link = -1;
@@ -105,7 +110,11 @@ HandCollision::HandCollision(const HandModel& model, const HandCollisionParams& 
     if (surface.empty()) continue;
     Impl::Body body;
     body.link = l;
-    for (const Shape& s : surface.shapes()) body.parts.push_back({make_geometry(s), s.X_LS});
+    for (const Shape& s : surface.shapes()) {
+      Impl::Part part{make_geometry(s), s.X_LS, {}};
+      if (s.type == ShapeType::kMesh) part.vertices_S = s.mesh->mesh().vertices;
+      body.parts.push_back(std::move(part));
+    }
     body.center_L = surface.sphere_center();
     body.radius = surface.sphere_radius();
     body_of[l] = static_cast<int>(impl_->bodies.size());
@@ -192,11 +201,21 @@ bool HandCollision::table_collision(const HandWorkspace& ws, const Pose& X_PW, d
     if ((X_PW * (X_WL * body.center_L)).z() - body.radius > table_height) continue;
     const Pose X_PL = X_PW * X_WL;
     bool hit = false;
-    for (const Impl::Part& part : body.parts)
-      if (collide(part.geometry.get(), X_PL * part.X_LS, &table, Pose::Identity())) {
-        hit = true;
-        break;
+    for (const Impl::Part& part : body.parts) {
+      if (part.vertices_S.empty()) {
+        hit = collide(part.geometry.get(), X_PL * part.X_LS, &table, Pose::Identity());
+      } else {
+        const Pose X_PS = X_PL * part.X_LS;
+        const Eigen::Vector3d up_S = X_PS.rotation().row(2).transpose();  // P's z axis in S
+        const double height_S = table_height - X_PS.translation().z();
+        for (const Eigen::Vector3d& v : part.vertices_S)
+          if (up_S.dot(v) <= height_S) {
+            hit = true;
+            break;
+          }
       }
+      if (hit) break;
+    }
     if (!hit) continue;
     any = true;
     if (!links) return true;

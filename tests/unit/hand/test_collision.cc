@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/common/random.h"
 #include "core/hand/collision.h"
 #include "core/hand/hand_model.h"
 #include "core/hand/kinematics.h"
@@ -102,4 +103,36 @@ TEST(Collision, AllegroHandWithMeshLinks) {
   // The hand hangs from base_link; its lowest point is tens of centimetres from z = -1.
   EXPECT_FALSE(collision.table_collision(ws, -1.0));
   EXPECT_TRUE(collision.table_collision(ws, 0.0));
+}
+
+TEST(Collision, AMeshLinkMeetsTheTableExactlyWhenItsLowestVertexDoes) {
+  // The table test of mesh links compares vertex heights (FCL visits every triangle for a
+  // half-space): the answer must be the mesh's lowest point against the plane, either side.
+  GENGRASP_REQUIRE_SHARED(testdata::kAllegroUrdf);
+  const HandModel m = load_hand(test::allegro_path());
+  const HandCollision collision(m);
+  HandWorkspace ws = make_workspace(m);
+  const int tip = m.link_index("link_3.0_tip");
+  Rng rng(5);
+  int tested = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::Quaterniond q = Eigen::Quaterniond(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalized();
+    forward_kinematics(m, make_pose(Eigen::Vector3d(0, 0, 0.3), q), reference_configuration(m), ws);
+    // The tip's lowest vertex in the world.
+    double lowest = INFINITY;
+    for (const Shape& s : m.surface(tip).shapes())
+      for (const Eigen::Vector3d& v : s.mesh->mesh().vertices) lowest = std::min(lowest, (ws.X_WL[tip] * s.X_LS * v).z());
+    // Every other link's bounding sphere bottom: the table must pass under all of them.
+    double others = INFINITY;
+    for (int l = 0; l < m.num_links(); ++l)
+      if (l != tip && !m.surface(l).empty())
+        others = std::min(others, (ws.X_WL[l] * m.surface(l).sphere_center()).z() - m.surface(l).sphere_radius());
+    if (lowest > others - 1e-4) continue;  // another link is lower: not this mesh's test
+    ++tested;
+    std::vector<int> links;
+    EXPECT_TRUE(collision.table_collision(ws, lowest + 1e-6, &links));
+    EXPECT_EQ(links, std::vector<int>{tip});
+    EXPECT_FALSE(collision.table_collision(ws, lowest - 1e-6));
+  }
+  EXPECT_GE(tested, 5);
 }
