@@ -4,6 +4,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,10 @@ struct CandidateInputs {
   HandModel hand;
   PointCloud cloud;  // "cloud.path" with its camera pose "cloud.camera"
   std::vector<Candidate> candidates;  // sorted by rank
+  // GRASPS.json's "table" when it holds one (found by the view's plane fit, or given): the
+  // plane n.p + d = 0 (unit n towards the object) and where it came from ("view", "given").
+  std::optional<Eigen::Vector4d> table_plane;
+  std::string table_source;
 };
 
 // Reads GRASPS.json, its hand ("hand.urdf") and cloud ("cloud.path"); paths
@@ -40,10 +45,13 @@ struct CandidateStyle {
   int count = 4;                 // translucent candidates after the best
   float others_opacity = 0.3f;
   float point_size = 3.0f;
+  bool draw_table = true;        // GRASPS.json's table: the plane, its points and the object's
 };
 
-// The cloud (grey) and the best `1 + count` candidates: node "candidate_R"
-// per rank R holding the hand; the best opaque, the rest translucent.
+// The cloud and the best `1 + count` candidates: node "candidate_R" per rank R holding the
+// hand; the best opaque, the rest translucent. With GRASPS.json's table (and draw_table): the
+// plane translucent (node "table"), its points tan and the points above it blue (the object
+// cluster), the camera upright along the table's normal; otherwise the cloud grey.
 Picture make_candidates_picture(const CandidateInputs& in, const CandidateStyle& style = {});
 
 }  // namespace gengrasp::render

@@ -267,3 +267,28 @@ TEST(Pictures, SameInputsSamePixels) {
   const Image b = render_picture(make_demo_picture(load_demo_inputs(files().demo_dir, 0)), 200, 150);
   EXPECT_TRUE(a == b);
 }
+
+TEST(Pictures, CandidatesDrawTheTableAndWhatStandsOnIt) {
+  // Issue 17: with GRASPS.json's table, the picture shows the plane, its points and the points
+  // above it (the object cluster) in their own colours, and says so in the legend.
+  CandidateInputs in = load_candidate_inputs(files().grasps_json);
+  EXPECT_EQ(make_candidates_picture(in).scene.root.find("table"), nullptr);  // none recorded
+  double lowest = INFINITY;
+  for (const auto& p : in.cloud.points)
+    if (p.allFinite()) lowest = std::min(lowest, static_cast<double>(p.z()));
+  in.table_plane = Eigen::Vector4d(0, 0, 1, -lowest);  // z = the lowest point: some points on it
+  in.table_source = "given";
+  const Picture pic = make_candidates_picture(in);
+  ASSERT_NE(pic.scene.root.find("table"), nullptr);
+  const Node* cloud = pic.scene.root.find("cloud");
+  ASSERT_NE(cloud, nullptr);
+  const auto& points = std::get<render::PointSet>(cloud->geometry.at(0));
+  std::set<std::tuple<float, float, float>> colours;
+  for (const auto& c : points.colors) colours.insert({c.r, c.g, c.b});
+  EXPECT_GT(colours.size(), 2u);  // table tan, the object shaded blue
+  EXPECT_TRUE(legend_texts(pic).count("table (given)"));
+  EXPECT_EQ(pic.fit.up, Eigen::Vector3d::UnitZ());
+  CandidateStyle plain;
+  plain.draw_table = false;
+  EXPECT_EQ(make_candidates_picture(in, plain).scene.root.find("table"), nullptr);
+}
