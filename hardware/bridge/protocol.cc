@@ -48,6 +48,9 @@ double ros_duration_seconds(const json& d) {
 
 json execute_request(const GateTicket& ticket, const std::string& token) {
   const HandModel& hand = ticket.hand();
+  // The poses are in the frame of the view the grasp was planned on: the world of a simulated
+  // scene (table top z = 0) or, where the view's table is known, that view's frame.
+  const std::string frame = ticket.safety_table() ? "view" : "world";
   json points = json::array();
   json poses = json::array();
   for (const TimedPoint& p : ticket.motion().points) {
@@ -56,7 +59,7 @@ json execute_request(const GateTicket& ticket, const std::string& token) {
     poses.push_back({{"pose", ros_pose(p.X_W_wrist)}, {"time_from_start", ros_duration(p.t)}});
   }
   const json& r = ticket.record();
-  return {
+  json request = {
       {"protocol", kBridgeProtocol},
       {"version", kBridgeVersion},
       {"type", "execute"},
@@ -71,9 +74,16 @@ json execute_request(const GateTicket& ticket, const std::string& token) {
         {"record_hash", r.value("record_hash", std::string())}}},
       {"duration_s", ticket.motion().duration},
       {"joint_trajectory",
-       {{"header", {{"frame_id", "world"}}}, {"joint_names", hand.dof_names()}, {"points", points}}},
+       {{"header", {{"frame_id", frame}}}, {"joint_names", hand.dof_names()}, {"points", points}}},
       {"wrist_poses",
-       {{"header", {{"frame_id", "world"}}}, {"child_frame_id", hand.link(hand.wrist_link()).name}, {"poses", poses}}}};
+       {{"header", {{"frame_id", frame}}}, {"child_frame_id", hand.link(hand.wrist_link()).name}, {"poses", poses}}}};
+  // The table the gate checked the motion against, in the poses' frame (issue 17): a controller
+  // given a camera-frame plan knows where the table is without assuming z = 0.
+  if (ticket.safety_table()) {
+    const Eigen::Vector4d& t = *ticket.safety_table();
+    request["table"] = {{"plane", {t[0], t[1], t[2], t[3]}}};
+  }
+  return request;
 }
 
 static std::string check_execute_request_unguarded(const json& m) {

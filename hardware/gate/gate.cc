@@ -20,6 +20,7 @@ GateTicket::GateTicket(GateTicket&& o) noexcept
       approval_path_(std::move(o.approval_path_)),
       view_path_(std::move(o.view_path_)),
       safety_(std::move(o.safety_)),
+      table_(std::move(o.table_)),
       log_(std::move(o.log_)) {
   o.valid_ = false;
 }
@@ -35,6 +36,7 @@ GateTicket& GateTicket::operator=(GateTicket&& o) noexcept {
     approval_path_ = std::move(o.approval_path_);
     view_path_ = std::move(o.view_path_);
     safety_ = std::move(o.safety_);
+    table_ = std::move(o.table_);
     log_ = std::move(o.log_);
     o.valid_ = false;
   }
@@ -145,6 +147,7 @@ GateTicket Gate::check_unlogged(const std::string& approval_path, const std::str
     throw GateRefusal("unapproved", approval_path,
                       "the table it was approved against is not the table " + grasps_path + " records");
   safety.table_plane = planned;
+  t.table_ = planned;
   t.safety_ = check_safety(*t.hand_, HandCollision(*t.hand_), t.grasp_, t.motion_, safety);
   if (!t.safety_.ok) throw GateRefusal(t.safety_.reason, where, t.safety_.message);
 

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -49,6 +50,9 @@ class GateTicket {
   const std::string& approval_path() const { return approval_path_; }
   const std::string& view_path() const { return view_path_; }
   const SafetyReport& safety() const { return safety_; }
+  // The table the motion was checked against (the plane n.p + d = 0 GRASPS.json records), or
+  // none: the plane z = 0 of the world.
+  const std::optional<Eigen::Vector4d>& safety_table() const { return table_; }
   const AuditLog& audit_log() const { return log_; }
   // Fields naming the approval in audit lines: approval, record_hash, grasp_hash, rank, operator.
   nlohmann::json audit_fields() const;
@@ -64,6 +68,7 @@ class GateTicket {
   nlohmann::json record_;
   std::string approval_path_, view_path_;
   SafetyReport safety_;
+  std::optional<Eigen::Vector4d> table_;
   AuditLog log_;
 };
 

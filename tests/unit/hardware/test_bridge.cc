@@ -129,6 +129,9 @@ TEST(Protocol, RequestIsAJointTrajectoryWithWristPoses) {
   const json r = execute_request(t, "tok");
   EXPECT_EQ(check_execute_request(r), "");
   EXPECT_EQ(r["id"], t.record()["record_hash"]);
+  // No table in GRASPS.json: the world's, z = 0.
+  EXPECT_EQ(r["wrist_poses"]["header"]["frame_id"], "world");
+  EXPECT_FALSE(r.contains("table"));
   const json& jt = r["joint_trajectory"];
   EXPECT_EQ(jt["joint_names"].size(), 15u);
   EXPECT_EQ(jt["points"].size(), t.motion().points.size());

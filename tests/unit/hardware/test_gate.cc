@@ -390,6 +390,10 @@ TEST(Gate, TheViewsTableIsTheTableChecked) {
     with_table(f.grasps, {{"found", true}, {"plane", {std::sin(t), 0.0, std::cos(t), 0.05}}});
     EXPECT_TRUE(f.approve().contains("table"));
     EXPECT_NO_THROW(f.check());
+    // The ticket carries that table to the drivers (the bridge sends it with the poses).
+    const GateTicket ticket = f.check();
+    ASSERT_TRUE(ticket.safety_table().has_value());
+    EXPECT_NEAR((*ticket.safety_table())[3], 0.05, 1e-12);
     // A record without the table (an older program's, or edited and its hash made again) is refused.
     json rec = json::parse(test::read_text(f.approval));
     rec.erase("table");
