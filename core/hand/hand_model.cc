@@ -1,5 +1,7 @@
 #include "core/hand/hand_model.h"
 
+#include "core/common/check.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -35,7 +37,8 @@ int HandModel::dof_index(const std::string& joint_name) const {
 
 Eigen::VectorXd joint_difference(const HandModel& model, const Eigen::VectorXd& a,
                                  const Eigen::VectorXd& b) {
-  assert(a.size() == model.num_dof() && b.size() == model.num_dof());
+  GENGRASP_CHECK_ARGUMENT_SIZE(a.size(), model.num_dof(), "configuration a");
+  GENGRASP_CHECK_ARGUMENT_SIZE(b.size(), model.num_dof(), "configuration b");
   Eigen::VectorXd d = a - b;
   const auto& wraps = model.dof_wraps();
   for (int i = 0; i < d.size(); ++i)
@@ -45,7 +48,8 @@ Eigen::VectorXd joint_difference(const HandModel& model, const Eigen::VectorXd& 
 
 double joint_distance_squared(const HandModel& model, const Eigen::VectorXd& a,
                               const Eigen::VectorXd& b) {
-  assert(a.size() == model.num_dof() && b.size() == model.num_dof());
+  GENGRASP_CHECK_ARGUMENT_SIZE(a.size(), model.num_dof(), "configuration a");
+  GENGRASP_CHECK_ARGUMENT_SIZE(b.size(), model.num_dof(), "configuration b");
   const auto& wraps = model.dof_wraps();
   double sum = 0.0;
   for (int i = 0; i < a.size(); ++i) {
@@ -61,7 +65,7 @@ double joint_distance(const HandModel& model, const Eigen::VectorXd& a, const Ei
 }
 
 Eigen::VectorXd clamp_to_limits(const HandModel& model, const Eigen::VectorXd& q) {
-  assert(q.size() == model.num_dof());
+  GENGRASP_CHECK_ARGUMENT_SIZE(q.size(), model.num_dof(), "q");
   Eigen::VectorXd out = q.cwiseMax(model.lower_limits()).cwiseMin(model.upper_limits());
   // Continuous dofs wrap into [-pi, pi) instead of stopping at a limit.
   for (int i = 0; i < q.size(); ++i)
@@ -70,7 +74,7 @@ Eigen::VectorXd clamp_to_limits(const HandModel& model, const Eigen::VectorXd& q
 }
 
 bool within_limits(const HandModel& model, const Eigen::VectorXd& q, double tolerance) {
-  assert(q.size() == model.num_dof());
+  GENGRASP_CHECK_ARGUMENT_SIZE(q.size(), model.num_dof(), "q");
   for (int i = 0; i < q.size(); ++i) {
     if (model.dof_wraps()[i]) continue;
     if (q[i] < model.lower_limits()[i] - tolerance || q[i] > model.upper_limits()[i] + tolerance)

@@ -1,5 +1,7 @@
 #include "core/hand/kinematics.h"
 
+#include "core/common/check.h"
+
 #include <cassert>
 #include <cmath>
 
@@ -95,9 +97,9 @@ inline void place_child(const HandJoint& joint, const Eigen::VectorXd& q, std::s
 
 void forward_kinematics(const HandModel& model, const Pose& X_W_wrist, const Eigen::VectorXd& q,
                         HandWorkspace& ws) {
-  assert(q.size() == model.num_dof());
-  assert(static_cast<int>(ws.X_WL.size()) == model.num_links());
-  assert(static_cast<int>(ws.joint_position.size()) == model.num_joints());
+  GENGRASP_CHECK_ARGUMENT_SIZE(q.size(), model.num_dof(), "forward_kinematics: q");
+  GENGRASP_CHECK_ARGUMENT_SIZE(ws.X_WL.size(), model.num_links(), "forward_kinematics: the workspace's link poses");
+  GENGRASP_CHECK_ARGUMENT_SIZE(ws.joint_position.size(), model.num_joints(), "forward_kinematics: the workspace's joints");
   ws.X_WL[0] = X_W_wrist;
   const std::vector<HandJoint>& joints = model.joints();
   for (std::size_t j = 0; j < joints.size(); ++j) place_child(joints[j], q, j, ws);
@@ -118,7 +120,8 @@ std::vector<int> joints_placing(const HandModel& model, const std::vector<int>& 
 
 void forward_kinematics_of(const HandModel& model, const std::vector<int>& joint_list, const Pose& X_W_wrist,
                            const Eigen::VectorXd& q, HandWorkspace& ws) {
-  assert(q.size() == model.num_dof());
+  GENGRASP_CHECK_ARGUMENT_SIZE(q.size(), model.num_dof(), "forward_kinematics_of: q");
+  GENGRASP_CHECK_ARGUMENT_SIZE(ws.X_WL.size(), model.num_links(), "forward_kinematics_of: the workspace's link poses");
   ws.X_WL[0] = X_W_wrist;
   const std::vector<HandJoint>& joints = model.joints();
   for (int j : joint_list) place_child(joints[static_cast<std::size_t>(j)], q, static_cast<std::size_t>(j), ws);
@@ -126,7 +129,7 @@ void forward_kinematics_of(const HandModel& model, const std::vector<int>& joint
 
 Pose wrist_pose_for_link(const HandModel& model, int link, const Pose& X_WL,
                          const Eigen::VectorXd& q, HandWorkspace& ws) {
-  assert(link >= 0 && link < model.num_links());
+  GENGRASP_CHECK(link >= 0 && link < model.num_links(), "wrist_pose_for_link: no such link");
   forward_kinematics(model, Pose::Identity(), q, ws);
   const Pose& X_wrist_L = ws.X_WL[link];
   return X_WL * X_wrist_L.inverse(Eigen::Isometry);

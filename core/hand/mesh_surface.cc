@@ -1,5 +1,7 @@
 #include "core/hand/mesh_surface.h"
 
+#include "core/common/check.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -121,7 +123,7 @@ MeshSurface::MeshSurface(TriangleMesh mesh, bool distance_grid) : mesh_(std::mov
     nodes_.emplace_back();
     build(0, 0, nt, centroids, 1);
   }
-  assert(max_depth_ < kMaxStack);
+  GENGRASP_CHECK(max_depth_ < kMaxStack, "the mesh hierarchy is deeper than the search stack");
   if (distance_grid && nt > 0) build_grid();
 }
 
@@ -263,7 +265,7 @@ SurfacePoint MeshSurface::search(const Eigen::Vector3d& p, int seed, int* triang
     const Node& r = nodes_[node.child + 1];
     const double dl = box_distance_squared(l.lo, l.hi, p);
     const double dr = box_distance_squared(r.lo, r.hi, p);
-    assert(top + 2 <= kMaxStack);
+    GENGRASP_CHECK(top + 2 <= kMaxStack, "search stack overflow");
     // Push the farther first so the nearer is visited next.
     if (dl <= dr) {
       stack[top] = node.child + 1;

@@ -1,5 +1,7 @@
 #include "core/hand/penetration.h"
 
+#include "core/common/check.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -90,7 +92,7 @@ void PenetrationQuery::evaluate(const HandWorkspace& ws, PenetrationResult& out)
   for (size_t li = 0; li < links_.size(); ++li) {
     const LinkEntry& e = links_[li];
     if (e.surface.empty()) continue;
-    assert(e.link < static_cast<int>(ws.X_WL.size()));
+    GENGRASP_CHECK(e.link < static_cast<int>(ws.X_WL.size()), "the workspace is not of this query's hand");
     const Pose& X_WL = ws.X_WL[e.link];
     Eigen::Vector3i lo, hi;
     if (!cell_range(X_WL, e.center_L, e.half_L, &lo, &hi)) continue;

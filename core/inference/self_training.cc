@@ -1,5 +1,7 @@
 #include "core/inference/self_training.h"
 
+#include "core/common/check.h"
+
 #include <cassert>
 
 #include "core/common/atomic_file.h"
@@ -11,7 +13,7 @@ namespace {
 Waypoint waypoint_of(const TrajectoryPoint& t, const HandModel& hand) {
   Waypoint w;
   w.X_WH = t.X_WH;
-  assert(t.q.size() == hand.num_dof());
+  GENGRASP_CHECK_ARGUMENT_SIZE(t.q.size(), hand.num_dof(), "a trajectory point's q");
   for (int d = 0; d < hand.num_dof(); ++d) w.joints[hand.dof_names()[static_cast<size_t>(d)]] = t.q[d];
   return w;
 }
@@ -31,7 +33,7 @@ Demonstration demonstration_from_grasp(const RankedGrasp& grasp, const HandModel
     if (t.label == "pregrasp") d.trajectory.push_back(waypoint_of(t, hand));
   TrajectoryPoint at_grasp{"grasp", grasp.X_WH, grasp.q};
   d.trajectory.push_back(waypoint_of(at_grasp, hand));
-  assert(d.trajectory.size() == 2 && "a planned grasp has one pre-grasp waypoint");
+  GENGRASP_CHECK(d.trajectory.size() == 2, "a planned grasp has one pre-grasp waypoint");
   d.approach_index = 0;
   d.views.push_back({source.view_path, source.X_WC});
   return d;

@@ -1,5 +1,7 @@
 #include "core/learning/affinity_propagation.h"
 
+#include "core/common/check.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -83,8 +85,8 @@ void update_availabilities(const Eigen::MatrixXd& R, double damping, Eigen::Matr
 
 AffinityPropagationResult affinity_propagation(const Eigen::MatrixXd& S_in,
                                                const AffinityPropagationParams& params, Rng& rng) {
-  assert(S_in.rows() == S_in.cols());
-  assert(params.damping >= 0.5 && params.damping < 1.0);
+  GENGRASP_CHECK(S_in.rows() == S_in.cols(), "the similarity matrix must be square");
+  GENGRASP_CHECK(params.damping >= 0.5 && params.damping < 1.0, "damping must be in [0.5, 1)");
   const Eigen::Index n = S_in.rows();
   AffinityPropagationResult result;
   if (n == 0) return result;

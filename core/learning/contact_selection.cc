@@ -1,5 +1,7 @@
 #include "core/learning/contact_selection.h"
 
+#include "core/common/check.h"
+
 #include <cassert>
 #include <cstddef>
 #include <map>
@@ -19,7 +21,7 @@ SelectionResult select_contact_models(const std::vector<NormEntry>& entries, int
   std::map<std::pair<int, int>, int> per_view;  // (grasp, view) -> count of b_img
   for (std::size_t k = 0; k < entries.size(); ++k) {
     const NormEntry& e = entries[k];
-    assert(e.grasp >= 0 && e.grasp < static_cast<int>(views_per_grasp.size()));
+    GENGRASP_CHECK(e.grasp >= 0 && e.grasp < static_cast<int>(views_per_grasp.size()), "a contact model of an unknown grasp");
     const double n_views = views_per_grasp[static_cast<std::size_t>(e.grasp)];
     const double normalised = num_links * n_views * num_grasps * e.norm / total;
     r.hypothesis[k] = e.norm > 0.0 && normalised > params.eta;  // Eq. 15

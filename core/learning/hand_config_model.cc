@@ -1,5 +1,7 @@
 #include "core/learning/hand_config_model.h"
 
+#include "core/common/check.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -19,8 +21,8 @@ double log_sum_exp_add(double acc, double x) {
 HandConfigModel::HandConfigModel(const Eigen::VectorXd& h_grasp, const Eigen::VectorXd& h_approach,
                                  const HandConfigParams& params)
     : params_(params), h_grasp_(h_grasp), h_approach_(h_approach) {
-  assert(h_grasp.size() == h_approach.size());
-  assert(params.num_kernels >= 2 && params.sigma > 0 && params.beta > 0);
+  GENGRASP_CHECK_ARGUMENT_SIZE(h_approach.size(), h_grasp.size(), "the approach configuration");
+  GENGRASP_CHECK(params.num_kernels >= 2 && params.sigma > 0 && params.beta > 0, "hand-configuration parameters");
   direction_ = h_approach_ - h_grasp_;
   length_ = direction_.norm();
   weights_.resize(static_cast<size_t>(params.num_kernels));
@@ -130,7 +132,7 @@ double gaussian_sum_euler_maclaurin(double a, double v, int N, int j0) {
 // the Euler-Maclaurin formula (gaussian_sum_euler_maclaurin); both agree with
 // the sum over every kernel to about 1e-13 relative. No allocation.
 double HandConfigModel::log_density(const Eigen::VectorXd& h) const {
-  assert(h.size() == h_grasp_.size());
+  GENGRASP_CHECK_ARGUMENT_SIZE(h.size(), h_grasp_.size(), "the configuration");
   const double s2 = params_.sigma * params_.sigma;
   const double log_norm = -0.5 * dim() * std::log(2.0 * M_PI * s2);
   double d2 = 0.0, t = 0.0;

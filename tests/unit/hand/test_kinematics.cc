@@ -258,3 +258,21 @@ TEST(JointSpace, DistancesWrapContinuousJointsOnly) {
   EXPECT_NEAR(ref[12], 0.263, 1e-12);  // the thumb's rotation cannot be 0
   EXPECT_EQ(ref[0], 0.0);
 }
+
+TEST(Kinematics, WrongArgumentSizesAreCaughtInEveryBuild) {
+  // Issue 20: the size checks were asserts, gone in Release (-DNDEBUG) where this test runs.
+  const HandModel m = load_hand(test::bundled_hand_path());
+  HandWorkspace ws = make_workspace(m);
+  const Eigen::VectorXd short_q = Eigen::VectorXd::Zero(m.num_dof() - 1);
+  try {
+    forward_kinematics(m, Pose::Identity(), short_q, ws);
+    FAIL() << "forward kinematics took a q of the wrong size";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("forward_kinematics: q has size " + std::to_string(m.num_dof() - 1) +
+                                         ", expected " + std::to_string(m.num_dof())),
+              std::string::npos)
+        << e.what();
+  }
+  HandWorkspace empty;
+  EXPECT_THROW(forward_kinematics(m, Pose::Identity(), reference_configuration(m), empty), std::logic_error);
+}
