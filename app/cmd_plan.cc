@@ -52,6 +52,8 @@ Eigen::VectorXd parse_numbers(const std::string& text, int n, const std::string&
 }
 
 int run_plan(const PlanArgs& a) {
+  // Refused before any work: a plan written nowhere is seconds of computing thrown away.
+  if (a.output.empty() && !a.json) throw InputError("plan", "give -o GRASPS.json or --json (the plan would be written nowhere)");
   PlanParams params;
   if (!a.config.empty()) apply_plan_json(read_json_file(a.config), params, a.config);
   for (const auto& s : a.sets) apply_plan_json(assignment_to_json(s), params, "--set " + s);

@@ -61,6 +61,7 @@ expect2 "timing.reach_speed must be in" approve "$tmp/GRASPS.json" --view "$tmp/
 expect2 "unknown command 'frobnicate'" frobnicate
 expect2 "not expected: x --modle" plan --model m.ggm --cloud c.pcd --modle x
 "$exe" --help >/dev/null || fail "--help did not exit 0"
+expect2 "give -o GRASPS.json or --json" plan --model nowhere.ggm --cloud nowhere.pcd  # before reading anything
 
 [ -e "$tmp/MUJOCO_LOG.TXT" ] && fail "MuJoCo wrote its log into the working directory"
 [ "$fails" -eq 0 ] || exit 1
