@@ -31,8 +31,11 @@ Params resolve(const Params& defaults, const Params& user, const std::string& na
       throw InputError(where, "procedural object '" + name + "' has no parameter '" + key +
                                   "' (known: " + known + ")");
     }
-    if (!std::isfinite(value) || value <= 0.0)
-      throw InputError(where, "procedural parameter '" + key + "' must be positive, got " +
+    // Every parameter is a length in metres; a graspable object is well under a metre (a bottle
+    // of radius 5 m took seconds to build and decompose: issue 19's bound on physical ranges).
+    constexpr double kMaxLength = 1.0;
+    if (!std::isfinite(value) || value <= 0.0 || value > kMaxLength)
+      throw InputError(where, "procedural parameter '" + key + "' must be a length in (0, 1] m, got " +
                                   std::to_string(value));
     p[key] = value;
   }

@@ -147,7 +147,9 @@ TEST(ProceduralObjects, BadParametersAreInputErrorsThatSayWhy) {
   expect_input_error("wedge", {{"low_height", 0.09}}, "low_height");
   expect_input_error("tin", {{"corner_radius", 0.05}}, "corner_radius");
   expect_input_error("tin", {{"lip_height", 0.05}}, "lip_height");
-  expect_input_error("tube", {{"radius", -0.01}}, "positive");
+  expect_input_error("tube", {{"radius", -0.01}}, "a length in (0, 1] m");
+  // Found by fuzz_testset (issue 19): a bottle of radius 5 m took seconds to build.
+  expect_input_error("bottle", {{"radius", 5.042}}, "a length in (0, 1] m");
   expect_input_error("tube", {{"length", 0.3}}, "no parameter 'length'");
   expect_input_error("teapot", {}, "unknown procedural object");
 }
