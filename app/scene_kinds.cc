@@ -116,6 +116,7 @@ BuiltScene build_cloud(const SceneArgs& a) {
   const PointCloud cloud = load_cloud(a.cloud);
   render::CloudStyle style;
   style.point_size = a.point_size;
+  style.file_colours = a.cloud_colour != "height";
   BuiltScene b;
   b.scene.root.add_child(render::make_cloud_node(cloud, style));
   const render::CloudView view = render::natural_view(cloud);
@@ -196,10 +197,13 @@ const Kind kKinds[] = {
        c->add_flag("--colour-by-link", a.colour_by_link, "A different colour per link");
      },
      "640x480"},
-    {"cloud", "A view's points coloured by height",
+    {"cloud", "A view's points in their colours (rgb/rgba fields), else coloured by height",
      [](CLI::App* c, SceneArgs& a) {
        c->add_option("FILE", a.cloud, "Cloud file (.pcd, .ply, depth image)")->required();
        c->add_option("--point-size", a.point_size, "Point size in pixels")->capture_default_str();
+       c->add_option("--colour", a.cloud_colour, "file (the cloud's own colours when it has them) or height")
+           ->check(CLI::IsMember({"file", "height"}))
+           ->capture_default_str();
      },
      "640x480"},
     {"demo", "A demonstration: its view, the hand at the grasp, contact points by link",

@@ -44,6 +44,7 @@ struct SceneArgs {
   // cloud
   std::string cloud;
   float point_size = render::CloudStyle{}.point_size;
+  std::string cloud_colour = "file";  // cloud: "file" (its rgb when it has them) or "height"
   // demo, receptive-field
   std::string demo;
   int view = 0;

@@ -1,6 +1,7 @@
 #include "core/cloud/pcd_io.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -202,13 +203,22 @@ double read_scalar(const std::uint8_t* p, char type, int size) {
 struct Wanted {
   const PcdField* f[6] = {};
   bool normals = false;
+  const PcdField* rgb = nullptr;  // "rgb" (float-packed, as PCL writes it) or "rgba" (uint32): 0xAARRGGBB
 };
+
+std::array<std::uint8_t, 3> unpack_rgb(std::uint32_t v) {
+  return {static_cast<std::uint8_t>((v >> 16) & 0xff), static_cast<std::uint8_t>((v >> 8) & 0xff),
+          static_cast<std::uint8_t>(v & 0xff)};
+}
 
 Wanted wanted_fields(const PcdHeader& h, const std::string& name) {
   Wanted w;
   const char* names[6] = {"x", "y", "z", "normal_x", "normal_y", "normal_z"};
   for (int i = 0; i < 6; ++i) w.f[i] = find_field(h, names[i], name, i < 3);
   w.normals = w.f[3] && w.f[4] && w.f[5];
+  w.rgb = find_field(h, "rgb", name, false);
+  if (!w.rgb) w.rgb = find_field(h, "rgba", name, false);
+  if (w.rgb && (w.rgb->size != 4 || w.rgb->count != 1)) w.rgb = nullptr;  // not a packed colour: ignored
   return w;
 }
 
@@ -224,6 +234,15 @@ void read_binary_values(const PcdHeader& h, const Wanted& w, const std::uint8_t*
     auto& target = k < 3 ? cloud.points : cloud.normals;
     for (std::size_t i = 0; i < n; ++i)
       target[i][k % 3] = static_cast<float>(read_scalar(data + start + i * stride, f.type, f.size));
+  }
+  if (w.rgb) {
+    const std::size_t start = field_major ? w.rgb->offset * n : w.rgb->offset;
+    const std::size_t stride = field_major ? 4 : h.point_size;
+    for (std::size_t i = 0; i < n; ++i) {
+      std::uint32_t v;
+      std::memcpy(&v, data + start + i * stride, 4);  // the bits, whatever the TYPE (PCL's rgb is a float)
+      cloud.colors[i] = unpack_rgb(v);
+    }
   }
 }
 
@@ -244,6 +263,23 @@ void read_ascii_values(const PcdHeader& h, const Wanted& w, const std::string& b
                                    std::to_string(h.points) + " (truncated)");
       const std::size_t start = pos;
       while (pos < end && !std::isspace(static_cast<unsigned char>(bytes[pos]))) ++pos;
+      if (w.rgb && w.rgb->token == t) {
+        // PCL writes a float-packed rgb as the float's decimal value, rgba as an integer.
+        const std::size_t len = std::min(pos - start, sizeof buf - 1);
+        std::memcpy(buf, bytes.data() + start, len);
+        buf[len] = '\0';
+        char* stop = nullptr;
+        std::uint32_t bits = 0;
+        if (w.rgb->type == 'F') {
+          const float f = std::strtof(buf, &stop);
+          std::memcpy(&bits, &f, 4);
+        } else {
+          bits = static_cast<std::uint32_t>(std::strtoull(buf, &stop, 10));
+        }
+        if (stop == buf || *stop != '\0')
+          throw InputError(name, "point " + std::to_string(i) + ": colour '" + std::string(buf) + "' is not a number");
+        cloud.colors[i] = unpack_rgb(bits);
+      }
       for (int k = 0; k < nf; ++k) {
         if (token_of_slot[k] != t) continue;
         const std::size_t len = std::min(pos - start, sizeof buf - 1);
@@ -320,6 +356,7 @@ PointCloud parse_pcd(const std::string& bytes, const std::string& name) {
   cloud.height = static_cast<std::uint32_t>(h.height);
   cloud.points.resize(static_cast<std::size_t>(h.points));
   if (w.normals) cloud.normals.resize(cloud.points.size());
+  if (w.rgb) cloud.colors.resize(cloud.points.size());
   switch (h.encoding) {
     case PcdEncoding::kAscii: read_ascii_values(h, w, bytes, name, cloud); break;
     case PcdEncoding::kBinary:

@@ -18,6 +18,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <array>
+#include <cstdint>
 #include <vector>
 
 #include "core/common/pose.h"
@@ -27,6 +29,10 @@ namespace gengrasp {
 struct PointCloud {
   std::vector<Eigen::Vector3f> points;   // p_W, metres; NaN marks a missing point
   std::vector<Eigen::Vector3f> normals;  // empty, or one unit normal per point
+  // Empty, or one colour per point (r, g, b) as the file gave it (PCD rgb/rgba, PLY red/green/
+  // blue). Only drawing uses it; steps that drop or reorder points do not keep it, and
+  // has_colors() is false once its size no longer matches.
+  std::vector<std::array<std::uint8_t, 3>> colors;
   std::uint32_t width = 0;               // points per row (== size() when unorganised)
   std::uint32_t height = 1;              // rows; 1 when unorganised
   Pose X_WC = Pose::Identity();          // camera pose in the cloud's frame
@@ -35,6 +41,7 @@ struct PointCloud {
   std::size_t size() const { return points.size(); }
   bool empty() const { return points.empty(); }
   bool has_normals() const { return !normals.empty() && normals.size() == points.size(); }
+  bool has_colors() const { return !colors.empty() && colors.size() == points.size(); }
   bool is_organised() const { return height > 1; }
   // Camera position in the cloud's frame: the point normals are oriented towards.
   Eigen::Vector3d viewpoint() const { return X_WC.translation(); }

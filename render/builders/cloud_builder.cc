@@ -67,7 +67,18 @@ Node make_cloud_node(const std::vector<Eigen::Vector3f>& p_W, const Eigen::Vecto
 }
 
 Node make_cloud_node(const PointCloud& cloud, const CloudStyle& style, const std::string& name) {
-  return make_cloud_node(cloud.points, natural_view(cloud).up, style, name);
+  if (!style.file_colours || !cloud.has_colors()) return make_cloud_node(cloud.points, natural_view(cloud).up, style, name);
+  PointSet points;
+  points.size = style.point_size;
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    if (!is_finite_point(cloud.points[i])) continue;
+    points.positions.push_back(cloud.points[i]);
+    const auto& c = cloud.colors[i];
+    points.colors.push_back(Color{c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f});
+  }
+  Node node(name, Pose::Identity(), style.layer);
+  node.add(std::move(points));
+  return node;
 }
 
 }  // namespace gengrasp::render

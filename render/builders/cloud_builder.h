@@ -13,6 +13,7 @@ namespace gengrasp::render {
 struct CloudStyle {
   float point_size = 3.0f;       // output pixels
   bool colour_by_height = true;  // colormap() of the height, else `color`
+  bool file_colours = true;      // a cloud with rgb/rgba is drawn in its colours (pcl_viewer's default)
   Color color = colors::kGrey;
   // Heights below / above these percentiles take the ends of the colour map,
   // so a few stray points do not flatten the colours of the rest.

@@ -113,6 +113,10 @@ if [ -f "$scan" ]; then
     fail "render cloud: $(cat "$tmp/out.txt")"
   read -r w h frac < <(info "$tmp/cloud.png")
   python3 -c "import sys; sys.exit(0 if $frac > 0.1 else 1)" || fail "cloud image is blank ($frac)"
+  # The scan has rgba: drawn in its colours by default, by height on request (another picture).
+  "$exe" render cloud "$scan" -o "$tmp/cloud_h.png" --size 320x240 --colour height > "$tmp/out.txt" 2>&1 ||
+    fail "render cloud --colour height: $(cat "$tmp/out.txt")"
+  cmp -s "$tmp/cloud.png" "$tmp/cloud_h.png" && fail "--colour height drew the same picture as the file's colours"
 else
   echo "skip: no $scan"
 fi

@@ -443,3 +443,27 @@ TEST_F(CloudIo, DepthPfmAndNpyInMetres) {
   write_file_atomic(path("t.npy"), npy("<f4", "(2, 3)", std::string(20, '\0')));
   EXPECT_NE(input_error_of([&] { load_cloud(path("t.npy"), o); }).find("truncated"), std::string::npos);
 }
+
+TEST_F(CloudIo, PcdColoursAreReadFromRgbAndRgbaFields) {
+  // Issue 17: PCL packs rgb into a float's bits (0x00RRGGBB) and writes rgba as a uint32.
+  const std::uint32_t orange = 0x00ff8010, teal = 0xff2090a0;
+  float orange_f;
+  std::memcpy(&orange_f, &orange, 4);
+  char text[64];
+  std::snprintf(text, sizeof text, "%.9g", static_cast<double>(orange_f));
+  const PointCloud a = parse_pcd(pcd_header("x y z rgb", "4 4 4 4", "F F F F", 1, 1, "ascii") + "1 2 3 " + text + "\n",
+                                 "a.pcd");
+  ASSERT_TRUE(a.has_colors());
+  EXPECT_EQ(a.colors[0], (std::array<std::uint8_t, 3>{0xff, 0x80, 0x10}));
+  std::string bin = pcd_header("x y z rgba", "4 4 4 4", "F F F U", 2, 1, "binary");
+  for (std::uint32_t c : {orange, teal}) {
+    const float p[3] = {0.1f, 0.2f, 0.3f};
+    bin.append(reinterpret_cast<const char*>(p), 12);
+    bin.append(reinterpret_cast<const char*>(&c), 4);
+  }
+  const PointCloud b = parse_pcd(bin, "b.pcd");
+  ASSERT_TRUE(b.has_colors());
+  EXPECT_EQ(b.colors[1], (std::array<std::uint8_t, 3>{0x20, 0x90, 0xa0}));
+  // No colour field: no colours.
+  EXPECT_FALSE(parse_pcd(pcd_header("x y z", "4 4 4", "F F F", 1, 1, "ascii") + "1 2 3\n", "c.pcd").has_colors());
+}
