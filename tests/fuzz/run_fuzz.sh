@@ -30,6 +30,9 @@ seed fuzz_testset $a/testsets/*.json
 seed fuzz_trial_record $(find $src/screenshots $src/tests -name 'TRIAL*.json' -size -1M 2>/dev/null | head -5)
 seed fuzz_grasps $(find $src/screenshots $src/tests $src/out -name '*rasps*.json' -size -2M 2>/dev/null | head -5)
 seed fuzz_approval $(find $src/out -name 'approval*.json' 2>/dev/null | head -3)
+# Seconds one input may take: a test set builds every object it names (49 procedural objects
+# with their convex pieces take about 5 s under the sanitizers on a loaded machine).
+timeout_of() { case $1 in fuzz_testset) echo 60 ;; *) echo 10 ;; esac; }
 status=0
 printf '%-20s %10s %8s %8s %s\n' target executions coverage features findings
 for t in "${targets[@]}"; do
@@ -38,7 +41,7 @@ for t in "${targets[@]}"; do
   mkdir -p "$build/fuzz/corpus/$t" "$build/fuzz/findings/$t" "$build/fuzz/seeds/$t"
   log=$build/fuzz/$t.log
   (cd "$build/fuzz/findings/$t" &&
-   "$exe" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=1024 -malloc_limit_mb=1024 -max_len=262144 \
+   "$exe" -max_total_time="$seconds" -timeout="$(timeout_of "$t")" -rss_limit_mb=1024 -malloc_limit_mb=1024 -max_len=262144 \
      -print_final_stats=1 "$build/fuzz/corpus/$t" "$build/fuzz/seeds/$t" >"$log" 2>&1)
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)
   cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*')
