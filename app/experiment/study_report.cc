@@ -193,8 +193,11 @@ ModelSummaries model_summaries(const fs::path& dir) {
   if (fs::is_directory(models))
     for (const auto& e : fs::directory_iterator(models))
       if (e.path().extension() == ".json") {
-        const json s = interpret_json(e.path().string(), [&] { return read_json_file(e.path().string()); });
-        by[condition_name(s.value("variant", ""), s.value("regime", ""))].push_back(s);
+        const std::string file = e.path().string();
+        const json s = read_json_file(file);
+        // value() throws type_error for a variant or regime that is not a string: name the file.
+        by[interpret_json(file, [&] { return condition_name(s.value("variant", ""), s.value("regime", "")); })]
+            .push_back(s);
       }
   return by;
 }

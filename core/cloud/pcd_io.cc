@@ -263,18 +263,26 @@ void read_ascii_values(const PcdHeader& h, const Wanted& w, const std::string& b
                                    std::to_string(h.points) + " (truncated)");
       const std::size_t start = pos;
       while (pos < end && !std::isspace(static_cast<unsigned char>(bytes[pos]))) ++pos;
+      // The token as a C string, copied once and only when a wanted field reads it.
+      bool copied = false;
+      const auto token = [&]() -> const char* {
+        if (!copied) {
+          const std::size_t len = std::min(pos - start, sizeof buf - 1);
+          std::memcpy(buf, bytes.data() + start, len);
+          buf[len] = '\0';
+          copied = true;
+        }
+        return buf;
+      };
       if (w.rgb && w.rgb->token == t) {
         // PCL writes a float-packed rgb as the float's decimal value, rgba as an integer.
-        const std::size_t len = std::min(pos - start, sizeof buf - 1);
-        std::memcpy(buf, bytes.data() + start, len);
-        buf[len] = '\0';
         char* stop = nullptr;
         std::uint32_t bits = 0;
         if (w.rgb->type == 'F') {
-          const float f = std::strtof(buf, &stop);
+          const float f = std::strtof(token(), &stop);
           std::memcpy(&bits, &f, 4);
         } else {
-          bits = static_cast<std::uint32_t>(std::strtoull(buf, &stop, 10));
+          bits = static_cast<std::uint32_t>(std::strtoull(token(), &stop, 10));
         }
         if (stop == buf || *stop != '\0')
           throw InputError(name, "point " + std::to_string(i) + ": colour '" + std::string(buf) + "' is not a number");
@@ -282,11 +290,8 @@ void read_ascii_values(const PcdHeader& h, const Wanted& w, const std::string& b
       }
       for (int k = 0; k < nf; ++k) {
         if (token_of_slot[k] != t) continue;
-        const std::size_t len = std::min(pos - start, sizeof buf - 1);
-        std::memcpy(buf, bytes.data() + start, len);
-        buf[len] = '\0';
         char* stop = nullptr;
-        const double v = std::strtod(buf, &stop);
+        const double v = std::strtod(token(), &stop);
         if (stop == buf || *stop != '\0')
           throw InputError(name, "point " + std::to_string(i) + ": '" + std::string(buf) +
                                      "' is not a number");

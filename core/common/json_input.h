@@ -14,6 +14,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/common/error.h"
+
 namespace gengrasp {
 
 struct JsonLimits {
@@ -36,8 +38,12 @@ nlohmann::json read_json_file(const std::string& path, const JsonLimits& limits 
 // Runs `interpret` (a reader's walk over parsed JSON) and turns the nlohmann errors it throws
 // (a key of the wrong type, a missing key read with at()) into InputError naming `source`.
 template <class F>
-auto interpret_json(const std::string& source, F&& interpret) -> decltype(interpret());
+auto interpret_json(const std::string& source, F&& interpret) -> decltype(interpret()) {
+  try {
+    return interpret();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(source, std::string("unexpected content: ") + e.what());
+  }
+}
 
 }  // namespace gengrasp
-
-#include "core/common/json_input_impl.h"

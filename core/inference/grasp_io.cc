@@ -149,4 +149,21 @@ json grasps_to_json(const PlanResult& result, const GraspModel& model, const Han
           {"table", table_json(result, params)}};
 }
 
+std::optional<Eigen::Vector4d> table_plane_of(const json& j, const std::string& path) {
+  if (!j.contains("table") || !j["table"].is_object()) return std::nullopt;
+  const json& t = j["table"];
+  if (t.contains("found") && !(t["found"].is_boolean() && t["found"].get<bool>())) return std::nullopt;
+  if (!t.contains("plane") || !t["plane"].is_array() || t["plane"].size() != 4)
+    throw InputError(path, "'table.plane' must be 4 numbers a, b, c, d (a x + b y + c z + d = 0)");
+  Eigen::Vector4d plane;
+  for (int i = 0; i < 4; ++i) {
+    if (!t["plane"][i].is_number() || !std::isfinite(t["plane"][i].get<double>()))
+      throw InputError(path, "'table.plane' holds a value that is not a finite number");
+    plane[i] = t["plane"][i].get<double>();
+  }
+  const double norm = plane.head<3>().norm();
+  if (!(norm > 1e-9)) throw InputError(path, "'table.plane' has no normal (a = b = c = 0)");
+  return Eigen::Vector4d(plane / norm);
+}
+
 }  // namespace gengrasp

@@ -29,6 +29,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "core/common/pose_json.h"
@@ -48,5 +49,10 @@ void apply_plan_json(const nlohmann::json& j, PlanParams& p, const std::string& 
 
 nlohmann::json grasps_to_json(const PlanResult& result, const GraspModel& model, const HandModel& hand,
                               const PlanParams& params, const PlanSources& sources);
+
+// The table plane (n.p + d = 0, unit n towards the object) of a GRASPS.json or an approval
+// record (which copies it): its "table" when it holds a plane (GRASPS.json: when "found"),
+// otherwise none. Throws InputError naming `path` for a malformed plane.
+std::optional<Eigen::Vector4d> table_plane_of(const nlohmann::json& grasps_or_record, const std::string& path);
 
 }  // namespace gengrasp

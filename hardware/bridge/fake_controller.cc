@@ -9,6 +9,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "core/common/constant_time.h"
 #include "core/common/json_input.h"
 #include "hardware/bridge/line_socket.h"
 #include "hardware/bridge/protocol.h"
@@ -112,7 +113,7 @@ void FakeController::handle(int fd) {
   }
   const std::string problem = check_execute_request(request);
   const bool token_ok = request.is_object() && request.contains("token") && request["token"].is_string() &&
-                        tokens_match(request["token"].get<std::string>(), params_.token);
+                        constant_time_equal(request["token"].get<std::string>(), params_.token);
   if (params_.behaviour == FakeBehaviour::kEchoToken) {
     send({{"type", "reject"}, {"id", id}, {"reason", "token " + request.value("token", std::string()) + " is not ours"}});
     return;

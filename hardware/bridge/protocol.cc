@@ -114,17 +114,6 @@ static std::string check_execute_request_unguarded(const json& m) {
   return "";
 }
 
-bool tokens_match(const std::string& a, const std::string& b) {
-  unsigned char diff = static_cast<unsigned char>(a.size() != b.size());
-  const size_t n = std::max(a.size(), b.size());
-  for (size_t i = 0; i < n; ++i) {
-    const unsigned char x = i < a.size() ? static_cast<unsigned char>(a[i]) : 0;
-    const unsigned char y = i < b.size() ? static_cast<unsigned char>(b[i]) : 0;
-    diff |= static_cast<unsigned char>(x ^ y);
-  }
-  return diff == 0;
-}
-
 static std::string check_reply_unguarded(const json& r, const std::string& id) {
   if (!r.is_object() || !r.contains("type") || !r["type"].is_string()) return "not a reply object with a 'type'";
   // Every reply names the protocol and version it speaks: a controller of another protocol, or

@@ -30,8 +30,7 @@ nlohmann::json execute_request(const GateTicket& ticket, const std::string& toke
 // times, one wrist pose per point); otherwise what is wrong. For controllers.
 std::string check_execute_request(const nlohmann::json& request);
 
-// Whether two tokens are equal, in time independent of where they differ.
-bool tokens_match(const std::string& a, const std::string& b);
+// Tokens are compared with constant_time_equal (core/common/constant_time.h).
 
 // A controller's reply to request `id`: {"type": "ack"|"reject"|"status", ...}.
 // "" when well formed; otherwise what is wrong.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/common/constant_time.h"
 #include "core/common/json_input.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -132,23 +133,6 @@ json read_grasps_file(const std::string& path) {
   return j;
 }
 
-std::optional<Eigen::Vector4d> table_plane_of(const json& j, const std::string& path) {
-  if (!j.contains("table") || !j["table"].is_object()) return std::nullopt;
-  const json& t = j["table"];
-  if (t.contains("found") && !(t["found"].is_boolean() && t["found"].get<bool>())) return std::nullopt;
-  if (!t.contains("plane") || !t["plane"].is_array() || t["plane"].size() != 4)
-    throw InputError(path, "'table.plane' must be 4 numbers a, b, c, d (a x + b y + c z + d = 0)");
-  Eigen::Vector4d plane;
-  for (int i = 0; i < 4; ++i) {
-    if (!t["plane"][i].is_number() || !std::isfinite(t["plane"][i].get<double>()))
-      throw InputError(path, "'table.plane' holds a value that is not a finite number");
-    plane[i] = t["plane"][i].get<double>();
-  }
-  const double norm = plane.head<3>().norm();
-  if (!(norm > 1e-9)) throw InputError(path, "'table.plane' has no normal (a = b = c = 0)");
-  return Eigen::Vector4d(plane / norm);
-}
-
 HandModel load_gate_hand(const std::string& urdf) {
   HandLoadOptions o;
   o.load_visual_meshes = false;
@@ -208,7 +192,7 @@ json read_approval(const std::string& path, const std::string& key_path) {
   } catch (const InputError& e) {
     throw GateRefusal("no_key", path, std::string("cannot authenticate the record: ") + e.what());
   }
-  if (!macs_equal(approval_record_mac(r, key), r["record_mac"].get<std::string>()))
+  if (!constant_time_equal(approval_record_mac(r, key), r["record_mac"].get<std::string>()))
     throw GateRefusal("tampered", path,
                       "the record's record_mac does not verify with this machine's approval key (" + key.path +
                           "): edited, forged, or approved on another machine");

@@ -64,10 +64,7 @@ std::string approval_record_mac(const nlohmann::json& record, const ApprovalKey&
 nlohmann::json read_grasps_file(const std::string& path);
 // Its candidates: sim::grasps_candidate and sim::grasp_content (hardware/sim/grasp.h).
 
-// The table plane (n.p + d = 0, unit n towards the object) of a GRASPS.json or an
-// approval record: its "table" when it holds a plane (GRASPS.json: when "found"),
-// otherwise none. Throws InputError naming `path` for a malformed plane.
-std::optional<Eigen::Vector4d> table_plane_of(const nlohmann::json& grasps_or_record, const std::string& path);
+// The table plane of a GRASPS.json or an approval record: table_plane_of (core/inference/grasp_io.h).
 // Loads the hand a record or GRASPS.json names (collision geometry only).
 HandModel load_gate_hand(const std::string& urdf);
 

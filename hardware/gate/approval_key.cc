@@ -117,8 +117,4 @@ std::string hmac_sha256_hex(const ApprovalKey& key, const std::string& message) 
   return to_hex(mac, size);
 }
 
-bool macs_equal(const std::string& a, const std::string& b) {
-  return a.size() == b.size() && CRYPTO_memcmp(a.data(), b.data(), a.size()) == 0;
-}
-
 }  // namespace gengrasp::hardware

@@ -35,7 +35,4 @@ ApprovalKey load_approval_key(const std::string& path, bool create);
 // HMAC-SHA-256 of `message` under `key`, as 64 lower-case hex digits.
 std::string hmac_sha256_hex(const ApprovalKey& key, const std::string& message);
 
-// Compares two MACs in time independent of where they differ.
-bool macs_equal(const std::string& a, const std::string& b);
-
 }  // namespace gengrasp::hardware

@@ -4,6 +4,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/hand/collision.h"
+#include "core/inference/grasp_io.h"
 #include "hardware/gate/approval.h"
 
 namespace gengrasp::hardware {

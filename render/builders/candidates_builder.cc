@@ -77,20 +77,8 @@ static CandidateInputs load_candidate_inputs_walk(const std::string& grasps_json
   if (cloud.contains("camera")) co.X_WC = pose_from_json(cloud["camera"], grasps_json + ": cloud.camera");
   in.cloud = load_cloud(path_field(j, "cloud", "path", grasps_json), co);
   in.candidates = parse_candidates(j, in.hand, grasps_json);
-  if (j.contains("table") && j["table"].is_object() && j["table"].value("found", false)) {
-    const json& t = j["table"];
-    const json& plane = member(t, "plane", grasps_json + ": table");
-    if (!plane.is_array() || plane.size() != 4) throw InputError(grasps_json, "\"table.plane\" must be 4 numbers");
-    Eigen::Vector4d v;
-    for (int i = 0; i < 4; ++i) {
-      if (!plane[i].is_number()) throw InputError(grasps_json, "\"table.plane\" must be 4 numbers");
-      v[i] = plane[i].get<double>();
-    }
-    const double n = v.head<3>().norm();
-    if (!(n > 1e-9) || !v.allFinite()) throw InputError(grasps_json, "\"table.plane\" has no normal");
-    in.table_plane = v / n;
-    in.table_source = t.value("source", std::string("view"));
-  }
+  in.table_plane = table_plane_of(j, grasps_json);
+  if (in.table_plane) in.table_source = j["table"].value("source", std::string("view"));
   return in;
 }
 

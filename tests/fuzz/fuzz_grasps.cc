@@ -2,6 +2,7 @@
 // bundled hand.
 #include "core/common/error.h"
 #include "fuzz_util.h"
+#include "core/inference/grasp_io.h"
 #include "hardware/gate/approval.h"
 #include "hardware/sim/grasp.h"
 
@@ -18,7 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       const nlohmann::json content = gengrasp::sim::grasp_content(gengrasp::sim::grasps_candidate(g, rank, path));
       gengrasp::sim::grasp_from_candidate(content, hand, path);
     }
-    gengrasp::hardware::table_plane_of(g, path);
+    gengrasp::table_plane_of(g, path);
   } catch (const gengrasp::InputError&) {
   }
   return 0;

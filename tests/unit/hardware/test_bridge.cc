@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "core/common/constant_time.h"
 #include "gate_test_util.h"
 #include "hardware/bridge/bridge_client.h"
 #include "hardware/bridge/endpoint.h"
@@ -105,9 +106,9 @@ TEST(Protocol, DurationsTokensAndReplies) {
   EXPECT_EQ(ros_duration(1.25), json({{"sec", 1}, {"nanosec", 250000000}}));
   EXPECT_EQ(ros_duration(0.9999999999), json({{"sec", 1}, {"nanosec", 0}}));
   EXPECT_NEAR(ros_duration_seconds(ros_duration(3.141592)), 3.141592, 1e-9);
-  EXPECT_TRUE(tokens_match("secret", "secret"));
-  EXPECT_FALSE(tokens_match("secret", "secreT"));
-  EXPECT_FALSE(tokens_match("secret", "secret2"));
+  EXPECT_TRUE(constant_time_equal("secret", "secret"));
+  EXPECT_FALSE(constant_time_equal("secret", "secreT"));
+  EXPECT_FALSE(constant_time_equal("secret", "secret2"));
   const json v1 = {{"protocol", kBridgeProtocol}, {"version", kBridgeVersion}};
   auto reply = [&](json r) {
     r.update(v1);

@@ -12,20 +12,34 @@ using namespace gengrasp;
 using namespace gengrasp::hardware;
 using nlohmann::json;
 
-TEST(SimDriver, ApproveThenExecuteInSimulationLifts) {
+namespace {
+
+// A folder with the book scene and, for the view written at `view` first, a GRASPS.json of the
+// book grasp that bob approved.
+struct BookApproval {
   test::TempDir dir;
-  const HandModel& hand = test::five_finger();
-  const std::string view = dir / "view.pcd", grasps = dir / "grasps.json", approval = dir / "approval.json";
-  const std::string scene = dir / "book.json", log = dir / "audit.jsonl";
-  test::write_view(view, "book");
-  test::write_book_scene(scene);
-  test::write_grasps(grasps, test::five_finger_urdf(), view, {test::book_grasp(hand)}, hand);
-  ApprovalRequest req;
-  req.grasps_path = grasps;
-  req.view_path = view;
-  req.out_path = approval;
-  req.operator_name = "bob";
-  approve_grasp(req, AuditLog(log));
+  std::string view = dir / "view.pcd", grasps = dir / "grasps.json", approval = dir / "approval.json";
+  std::string scene = dir / "book.json", log = dir / "audit.jsonl";
+  void approve() const {
+    const HandModel& hand = test::five_finger();
+    test::write_book_scene(scene);
+    test::write_grasps(grasps, test::five_finger_urdf(), view, {test::book_grasp(hand)}, hand);
+    ApprovalRequest req;
+    req.grasps_path = grasps;
+    req.view_path = view;
+    req.out_path = approval;
+    req.operator_name = "bob";
+    approve_grasp(req, AuditLog(log));
+  }
+};
+
+}  // namespace
+
+TEST(SimDriver, ApproveThenExecuteInSimulationLifts) {
+  BookApproval b;
+  test::write_view(b.view, "book");
+  b.approve();
+  const std::string &view = b.view, &approval = b.approval, &scene = b.scene, &log = b.log;
 
   SimDriverParams p;
   p.pushes = false;  // lift success only: keeps the test short
@@ -59,21 +73,12 @@ TEST(SimDriver, BadSceneIsAnInputErrorBeforeAnythingMoves) {
 
 TEST(SimDriver, AViewOfAnotherSceneIsRefusedBeforeAnythingMoves) {
   // Issue 19: a bottle's approval ran in the mug's scene. The approved view must show the scene.
-  test::TempDir dir;
-  const HandModel& hand = test::five_finger();
-  const std::string view = dir / "view.pcd", grasps = dir / "grasps.json", approval = dir / "approval.json";
-  const std::string scene = dir / "book.json", log = dir / "audit.jsonl";
+  BookApproval b;
   // Points 30 cm from the book, in the air: another scene's object.
-  test::write_text(view, "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n"
-                         "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\nDATA ascii\n0.3 0.3 0.1\n0.31 0.3 0.1\n");
-  test::write_book_scene(scene);
-  test::write_grasps(grasps, test::five_finger_urdf(), view, {test::book_grasp(hand)}, hand);
-  ApprovalRequest req;
-  req.grasps_path = grasps;
-  req.view_path = view;
-  req.out_path = approval;
-  req.operator_name = "bob";
-  approve_grasp(req, AuditLog(log));
+  test::write_text(b.view, "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n"
+                           "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\nDATA ascii\n0.3 0.3 0.1\n0.31 0.3 0.1\n");
+  b.approve();
+  const std::string &view = b.view, &approval = b.approval, &scene = b.scene, &log = b.log;
   SimDriver driver(scene);
   try {
     driver.execute(Gate(AuditLog(log)).check(approval, view, driver.name()));
