@@ -26,6 +26,7 @@
 #include "hardware/sim/grasp.h"
 #include "hardware/sim/grasp_trial.h"
 #include "hardware/sim/object_model.h"
+#include "hardware/sim/physics_check.h"
 #include "hardware/sim/scene.h"
 #include "hardware/sim/settle.h"
 
@@ -40,6 +41,7 @@ struct EvaluateArgs {
   int camera = 0;
   std::uint64_t seed = 1;
   int threads = 0;
+  sim::PhysicsCheckParams check;  // --physics-check K: the best K also tried on the view's stand-in
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
@@ -80,6 +82,32 @@ nlohmann::json ranking_terms(const RankedGrasp& g) {
     if (d.norm() > 1e-9) t["approach_W"] = {d.normalized().x(), d.normalized().y(), d.normalized().z()};
   }
   return t;
+}
+
+// The physics check (physics_check.h) on this plan: which candidate it chose, what each tried
+// candidate did on the stand-in, and what the chosen one does on the real object.
+nlohmann::json physics_check_json(const PlanResult& plan, const HandModel& hand, const hardware::Capture& cap,
+                                  const sim::Scene& scene, const sim::ObjectModel& object,
+                                  const sim::SettledObject& settled, const sim::TrialParams& tp,
+                                  const nlohmann::json& row, const EvaluateArgs& a) {
+  sim::PhysicsCheckParams cp = a.check;
+  cp.try_all = true;  // record every tried candidate's stand-in outcome
+  const sim::PhysicsCheck c = sim::physics_check(plan, hand, cap.cloud.viewpoint(), tp, cp, scene.seed);
+  nlohmann::json j = {{"chosen_rank", c.chosen + 1}, {"held", c.held}, {"seconds", c.seconds},
+                      {"front_pieces", c.front_pieces}, {"back_pieces", c.back_pieces}, {"mass", c.proxy_mass}};
+  for (std::size_t k = 0; k < c.outcomes.size(); ++k)
+    j["proxy"].push_back({{"rank", k + 1}, {"lift", c.outcomes[k].lift_success}, {"robust", c.outcomes[k].robust_success}});
+  if (c.chosen < static_cast<int>(row["trials"].size())) {
+    const nlohmann::json& t = row["trials"][static_cast<std::size_t>(c.chosen)];
+    j["lift_success"] = t["lift_success"];
+    j["robust_success"] = t["robust_success"];
+  } else if (!plan.candidates.empty()) {
+    const RankedGrasp& g = plan.candidates[static_cast<std::size_t>(c.chosen)];
+    const sim::TrialOutcome out = sim::run_trial(scene, object, settled, hand, sim::grasp_from_ranked(g, "checked"), scene.seed, tp);
+    j["lift_success"] = out.lift_success;
+    j["robust_success"] = out.robust_success;
+  }
+  return j;
 }
 
 nlohmann::json evaluate_scene(const std::string& scene_path, const sim::Scene& scene, const GraspModel& model,
@@ -124,6 +152,7 @@ nlohmann::json evaluate_scene(const std::string& scene_path, const sim::Scene& s
       if (!a.learn.empty()) row["self_demonstration"] = save_self_demonstration(a.learn, scene_path, object.name, cap, g, hand);
     }
   }
+  if (a.check.candidates > 0) row["physics_check"] = physics_check_json(plan, hand, cap, scene, object, settled, tp, row, a);
   row["total_s"] = seconds_since(t0);
   return row;
 }
@@ -140,7 +169,7 @@ int run_evaluate(const EvaluateArgs& a) {
 
   nlohmann::json report = {{"model", fs::absolute(a.model).string()}, {"variant", describe(model.variant)},
                            {"seed", a.seed}, {"tries", a.tries}, {"params", plan_params_json(params)}};
-  int lifted = 0, robust = 0, lifted_any = 0;
+  int lifted = 0, robust = 0, lifted_any = 0, checked_lifted = 0, checked_robust = 0;
   std::cout << std::left << std::setw(28) << "scene" << std::setw(18) << "object" << std::setw(8) << "lift"
             << std::setw(8) << "robust" << std::setw(12) << "rise [cm]" << "first lift (rank)\n";
   // Scenes named on the command line, then every case of every test set.
@@ -154,6 +183,10 @@ int run_evaluate(const EvaluateArgs& a) {
     lifted += row["lift_success"].get<bool>();
     robust += row["robust_success"].get<bool>();
     lifted_any += !row["first_lift_rank"].is_null();
+    if (row.contains("physics_check")) {
+      checked_lifted += row["physics_check"].value("lift_success", false);
+      checked_robust += row["physics_check"].value("robust_success", false);
+    }
     std::cout << std::left << std::setw(28) << scene_label(s) << std::setw(18)
               << row["object"].get<std::string>() << std::setw(8) << (row["lift_success"].get<bool>() ? "yes" : "no")
               << std::setw(8) << (row["robust_success"].get<bool>() ? "yes" : "no") << std::setw(12) << std::fixed
@@ -165,8 +198,15 @@ int run_evaluate(const EvaluateArgs& a) {
   }
   const int n = static_cast<int>(scenes.size());
   report["summary"] = {{"scenes", n}, {"lifted", lifted}, {"robust", robust}, {"lifted_within_tries", lifted_any}};
+  if (a.check.candidates > 0) {
+    report["summary"]["checked_lifted"] = checked_lifted;
+    report["summary"]["checked_robust"] = checked_robust;
+  }
   std::cout << "best grasp lifted " << lifted << " of " << n << " (robust " << robust << "); some grasp of the best "
             << a.tries << " lifted " << lifted_any << " of " << n << "\n";
+  if (a.check.candidates > 0)
+    std::cout << "chosen by the physics check among the best " << a.check.candidates << ": lifted " << checked_lifted
+              << " of " << n << " (robust " << checked_robust << ")\n";
   if (!a.output.empty()) {
     write_file_atomic(a.output, report.dump(2) + "\n");
     std::cout << "report -> " << a.output << "\n";
@@ -184,6 +224,10 @@ void register_evaluate_command(CLI::App& app) {
   cmd->add_option("--testset", a->testsets, "Every case of a test set (assets/testsets/*.json); repeatable")
       ->check(CLI::ExistingFile);
   cmd->add_option("--tries", a->tries, "Candidates tried per scene, best first")->capture_default_str()->check(CLI::Range(1, 100));
+  cmd->add_option("--physics-check", a->check.candidates,
+                  "Also try the best K candidates on a stand-in built from the view (physics_check.h) and report "
+                  "what the one it chooses does")
+      ->capture_default_str()->check(CLI::Range(0, 100));
   cmd->add_option("--camera", a->camera, "The scene's camera that sees the object")->capture_default_str();
   cmd->add_option("--config", a->config, "Planner parameters (JSON, as GRASPS.json's params)");
   cmd->add_option("--set", a->sets, "Override a planner parameter, e.g. --set initial_grasps=5000");

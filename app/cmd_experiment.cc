@@ -34,6 +34,7 @@ struct ExperimentArgs {
   int threads = 0;
   bool no_pictures = false, progress = false, quiet = false;
   std::string at_from = "robust", at_posture = "closed";
+  int physics_check = 0;
 };
 
 std::vector<std::string> split_list(const std::string& s) {
@@ -86,6 +87,7 @@ int run_experiment(const ExperimentArgs& a) {
   o.self_closed_posture = a.at_posture == "closed";
   if (a.at_from != "robust" && a.at_from != "lift") throw InputError("--at-from", "must be robust or lift");
   o.self_requires_robust = a.at_from == "robust";
+  o.check.candidates = a.physics_check;
   if (!a.config.empty()) apply_plan_json(read_json_file(a.config), o.plan, a.config);
   for (const auto& s : a.sets) apply_plan_json(assignment_to_json(s), o.plan, "--set " + s);
   const int n = run_study(o);
@@ -142,6 +144,10 @@ void register_experiment_command(CLI::App& app) {
                   "The posture AT's self-taught demonstrations record: closed (where the fingers stopped in the "
                   "trial, as teaching records) or planned (the planned grasp)")
       ->capture_default_str();
+  cmd->add_option("--physics-check", a->physics_check,
+                  "Try the best K candidates on a stand-in built from the view and execute the first that holds "
+                  "there (hardware/sim/physics_check.h; 0: rank 1)")
+      ->capture_default_str()->check(CLI::Range(0, 100));
   cmd->add_flag("--quiet", a->quiet, "No progress and no summary");
 
   auto dirs = std::make_shared<std::vector<std::string>>();

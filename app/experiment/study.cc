@@ -262,6 +262,10 @@ class Study {
     // What a 10-grasp trial saves for AT (kept out of the key when off, so older runs resume).
     if (j.regime == "10" && o_.self_closed_posture) k["self_closed_posture"] = true;  // since 2026-12-20
     if (j.regime == "10" && !o_.self_requires_robust) k["self_from_lift"] = true;
+    if (o_.check.candidates > 0)
+      k["physics_check"] = {{"candidates", o_.check.candidates}, {"robust", o_.check.require_robust},
+                            {"cell", o_.check.proxy.cell}, {"shell", o_.check.proxy.shell},
+                            {"back", o_.check.proxy.back}, {"density", o_.check.proxy.density}};
     return content_hash(k.dump());
   }
 
@@ -317,8 +321,20 @@ class Study {
       r["failure"] = "not planned";
       return r;
     }
-    const RankedGrasp& g = plan.candidates.front();
+    int chosen = 0;
+    if (o_.check.candidates > 0) {
+      const sim::PhysicsCheck c = sim::physics_check(plan, *hand_, w.view.viewpoint(), o_.trial, o_.check, tc.scene.seed);
+      chosen = c.chosen;
+      json tried = json::array();
+      for (const sim::TrialOutcome& t : c.outcomes)
+        tried.push_back(t.robust_success ? "robust" : t.lift_success ? "lifted" : "failed");
+      r["physics_check"] = {{"chosen_rank", c.chosen + 1}, {"held", c.held}, {"tried", tried},
+                            {"proxy_mass", c.proxy_mass}, {"pieces", c.front_pieces + c.back_pieces}};
+      r["timing"]["physics_check_s"] = c.seconds;
+    }
+    const RankedGrasp& g = plan.candidates[static_cast<std::size_t>(chosen)];
     r["rank1"] = rank1_json(g, *m.model);
+    r["rank1"]["rank"] = chosen + 1;
     sim::TrialParams tp = o_.trial;
     tp.record_snapshots = o_.records != TrialRecords::kNone;
     const auto t1 = Clock::now();

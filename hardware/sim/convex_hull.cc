@@ -91,13 +91,41 @@ TriMesh convex_hull(const std::vector<Eigen::Vector3d>& points) {
   std::vector<int> visible;
   std::unordered_set<long long> visible_edges;
   std::vector<std::pair<int, int>> horizon;
+  std::unordered_map<long long, int> edge_face;
+  std::vector<int> joined;
   for (int pi : order) {
     if (pi == s[0] || pi == s[1] || pi == s[2] || pi == s[3]) continue;
     const Eigen::Vector3d& p = points[pi];
     visible.clear();
-    for (size_t f = 0; f < faces.size(); ++f)
-      if (faces[f].alive && faces[f].n.dot(p) - faces[f].d > eps) visible.push_back(static_cast<int>(f));
+    int most = -1;
+    double most_height = eps;
+    for (size_t f = 0; f < faces.size(); ++f) {
+      if (!faces[f].alive) continue;
+      const double h = faces[f].n.dot(p) - faces[f].d;
+      if (h > eps) visible.push_back(static_cast<int>(f));
+      if (h > most_height) most_height = h, most = static_cast<int>(f);
+    }
     if (visible.empty()) continue;
+    // Only the visible faces joined to the most visible one: rounding on nearly flat faces can mark
+    // a face elsewhere visible too, and a cap in pieces has a horizon that is not one loop (the
+    // faces then multiply without end: a noisy patch of a depth view exhausted memory).
+    edge_face.clear();
+    for (int f : visible)
+      for (int k = 0; k < 3; ++k) edge_face[edge_key(faces[f].v[k], faces[f].v[(k + 1) % 3])] = f;
+    joined.assign(1, most);
+    faces[most].alive = false;  // marks it taken; every face of the cap is removed below anyway
+    for (size_t i = 0; i < joined.size(); ++i) {
+      const Face& f = faces[joined[i]];
+      for (int k = 0; k < 3; ++k) {
+        const auto it = edge_face.find(edge_key(f.v[(k + 1) % 3], f.v[k]));
+        if (it != edge_face.end() && faces[it->second].alive) {
+          faces[it->second].alive = false;
+          joined.push_back(it->second);
+        }
+      }
+    }
+    // In their first order (the hull of a connected cap comes out as before).
+    visible.erase(std::remove_if(visible.begin(), visible.end(), [&](int f) { return faces[f].alive; }), visible.end());
     visible_edges.clear();
     for (int f : visible)
       for (int k = 0; k < 3; ++k) visible_edges.insert(edge_key(faces[f].v[k], faces[f].v[(k + 1) % 3]));
@@ -114,6 +142,7 @@ TriMesh convex_hull(const std::vector<Eigen::Vector3d>& points) {
     if (faces.size() > 64 && faces.size() > 4 * visible.size() + 64) {
       size_t alive = 0;
       for (const auto& f : faces) alive += f.alive;
+      if (alive > 2 * points.size() + 8) return {};  // more faces than a hull has: numerically broken
       if (alive * 2 < faces.size())
         faces.erase(std::remove_if(faces.begin(), faces.end(), [](const Face& f) { return !f.alive; }),
                     faces.end());

@@ -5,11 +5,14 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.h"
+#include "core/cloud/view_prep.h"
 #include "core/hand/hand_model.h"
+#include "hardware/camera/sim_capture.h"
 #include "hardware/sim/grasp.h"
 #include "hardware/sim/grasp_trial.h"
 #include "hardware/sim/scene.h"
 #include "hardware/sim/settle.h"
+#include "hardware/sim/view_proxy.h"
 #include "sim_test_util.h"
 
 using namespace gengrasp;
@@ -216,5 +219,74 @@ TEST(Trial, AMotionOfHoursIsRefusedNotRun) {
     FAIL() << "ran a reach of minutes";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("s of simulated time"), std::string::npos) << e.what();
+  }
+}
+
+// The view's stand-in (view_proxy.h): the box as the default camera sees it.
+namespace {
+
+struct SeenBox {
+  std::vector<Eigen::Vector3d> p_W;  // the object's points (above the table)
+  Eigen::Vector4d table;             // the fitted plane
+  Eigen::Vector3d camera;
+};
+
+const SeenBox& seen_box() {
+  static const SeenBox s = [] {
+    Fixture& f = fixture();
+    const hardware::Capture cap = hardware::capture_view(f.scene, f.object, f.settled, 0);
+    const PreparedView pv = prepare_view(cap.cloud);  // as the planner finds the object and the table
+    SeenBox b;
+    for (const Eigen::Vector3f& p : pv.object.points) b.p_W.push_back(p.cast<double>());
+    b.table = pv.plane->coefficients;
+    b.camera = cap.cloud.viewpoint();
+    return b;
+  }();
+  return s;
+}
+
+}  // namespace
+
+TEST(ViewProxy, IsBuiltFromTheViewAboveTheTableWithAGuessedBack) {
+  const SeenBox& s = seen_box();
+  ASSERT_GT(s.p_W.size(), 500u);
+  EXPECT_GT(s.table[2], 0.99);  // the table, normal up
+  const ViewProxy proxy = make_view_proxy(s.p_W, s.table, s.camera);
+  EXPECT_GT(proxy.front_pieces, 4);
+  EXPECT_GT(proxy.back_pieces, 4);
+  EXPECT_EQ(proxy.object.pieces.size(), static_cast<std::size_t>(proxy.front_pieces + proxy.back_pieces));
+  // The table frame: the table's top is z = 0; origin under the points.
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const auto& p : s.p_W) c += p;
+  c /= static_cast<double>(s.p_W.size());
+  const Eigen::Vector3d c_T = proxy.X_TW * c;
+  EXPECT_NEAR(c_T.x(), 0, 1e-9);
+  EXPECT_NEAR(c_T.y(), 0, 1e-9);
+  EXPECT_NEAR(c_T.z(), c.z(), 0.005);  // the fitted table is within millimetres of z = 0
+  for (const TriMesh& piece : proxy.object.pieces)
+    for (const Eigen::Vector3d& v : piece.vertices) EXPECT_GT(v.z(), 0.0);
+  // The box is 175 cm^3 (87 g at 500 kg/m^3; it weighs 200 g): the guess is its size's, within bounds.
+  EXPECT_GT(proxy.object.mass, 0.05);
+  EXPECT_LT(proxy.object.mass, 0.5);
+  EXPECT_GT(proxy.object.inertia.trace(), 0.0);
+  // Without the back: only what was seen.
+  ViewProxyParams front_only;
+  front_only.back = false;
+  EXPECT_EQ(make_view_proxy(s.p_W, s.table, s.camera, front_only).back_pieces, 0);
+  // Too little to build on.
+  EXPECT_THROW(make_view_proxy({Eigen::Vector3d(0, 0, 0.05)}, Eigen::Vector4d(0, 0, 1, 0), s.camera), InputError);
+}
+
+TEST(ViewProxy, AGraspThatHoldsTheBoxHoldsItsStandInAndOneThatMissesMissesIt) {
+  const SeenBox& s = seen_box();
+  const ViewProxy proxy = make_view_proxy(s.p_W, s.table, s.camera);
+  TrialParams p;
+  p.pushes = false;
+  for (double shift : {0.0, -0.10}) {
+    Grasp g = parse_grasp(box_grasp_json(shift), "g.json", five_finger());
+    for (Pose& X : g.wrist_path) X = proxy.X_TW * X;
+    const TrialOutcome o = run_trial(proxy.scene, proxy.object, proxy.settled, five_finger(), g, 1, p);
+    SCOPED_TRACE("shift " + std::to_string(shift) + ": " + outcome_json(o).dump());
+    EXPECT_EQ(o.lift_success, shift == 0.0);
   }
 }

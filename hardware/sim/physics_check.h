@@ -1,0 +1,43 @@
+// Trying the best candidates on the object as the view shows it (view_proxy.h)
+// before one is executed: Eq. 36 ranks a grasp by how well its contacts match
+// the demonstrations, not by whether it holds, and within the top ten the two
+// are nearly unrelated (issue 16: AUC 0.56). Each candidate, best first, runs
+// the same trial protocol (grasp_trial.h) on the stand-in, and the first that
+// holds there is chosen. Nothing but the view is used: the stand-in is built
+// from the view's points and camera position, its mass guessed from its size.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/hand/hand_model.h"
+#include "core/inference/planner.h"
+#include "hardware/sim/grasp_trial.h"
+#include "hardware/sim/view_proxy.h"
+
+namespace gengrasp::sim {
+
+struct PhysicsCheckParams {
+  int candidates = 0;          // best candidates tried on the stand-in (0: off, rank 1 is chosen)
+  bool require_robust = true;  // choose the first that holds through the pushes there (else: lifts)
+  bool try_all = false;        // try all `candidates` even after one held (to record them)
+  ViewProxyParams proxy;
+};
+
+struct PhysicsCheck {
+  int chosen = 0;                      // index into the plan's candidates
+  bool held = false;                   // the chosen one held on the stand-in
+  std::vector<TrialOutcome> outcomes;  // of the candidates tried, in rank order
+  int front_pieces = 0, back_pieces = 0;
+  double proxy_mass = 0.0;             // kg, guessed
+  double seconds = 0.0;                // wall time of the check
+};
+
+// The candidate to execute among `plan.candidates` (in W, the view's frame, with
+// `plan.object` and `plan.table`). With no table found or no candidates, or
+// candidates = 0, rank 1 (index 0) unchanged. `trial` is the protocol to try
+// them with (its pushes are forced on when require_robust).
+PhysicsCheck physics_check(const PlanResult& plan, const HandModel& hand, const Eigen::Vector3d& p_WCamera,
+                           const TrialParams& trial, const PhysicsCheckParams& params, std::uint64_t seed);
+
+}  // namespace gengrasp::sim
