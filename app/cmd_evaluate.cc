@@ -94,7 +94,8 @@ nlohmann::json physics_check_json(const PlanResult& plan, const HandModel& hand,
   cp.try_all = true;  // record every tried candidate's stand-in outcome
   const sim::PhysicsCheck c = sim::physics_check(plan, hand, cap.cloud.viewpoint(), tp, cp, scene.seed);
   nlohmann::json j = {{"chosen_rank", c.chosen + 1}, {"held", c.held}, {"seconds", c.seconds},
-                      {"front_pieces", c.front_pieces}, {"back_pieces", c.back_pieces}, {"mass", c.proxy_mass}};
+                      {"front_pieces", c.front_pieces}, {"back_pieces", c.back_pieces}, {"mass", c.proxy_mass},
+                      {"proxy", nlohmann::json::array()}};
   for (std::size_t k = 0; k < c.outcomes.size(); ++k)
     j["proxy"].push_back({{"rank", k + 1}, {"lift", c.outcomes[k].lift_success}, {"robust", c.outcomes[k].robust_success}});
   if (c.chosen < static_cast<int>(row["trials"].size())) {

@@ -1,4 +1,5 @@
 // `gengrasp plan`: ranked grasps for a novel object seen once (Kopicki 2019, Sec. 6).
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -17,6 +18,7 @@
 #include "core/inference/grasp_io.h"
 #include "core/inference/planner.h"
 #include "core/learning/model_io.h"
+#include "hardware/sim/physics_check.h"
 
 namespace gengrasp::app {
 namespace {
@@ -28,6 +30,7 @@ struct PlanArgs {
   int threads = 0;
   bool json = false;
   bool quiet = false;
+  sim::PhysicsCheckParams check;  // --physics-check K
 };
 
 // "x,y,z,..." with exactly n finite numbers; InputError naming the option otherwise.
@@ -49,6 +52,32 @@ Eigen::VectorXd parse_numbers(const std::string& text, int n, const std::string&
   if (static_cast<int>(v.size()) != n)
     throw InputError(option, "needs " + std::to_string(n) + " comma-separated numbers, got '" + text + "'");
   return Eigen::Map<const Eigen::VectorXd>(v.data(), n);
+}
+
+// The physics check (hardware/sim/physics_check.h): the best candidates tried on a stand-in
+// built from the view; the first that held there becomes rank 1, the others keep their order.
+nlohmann::json run_physics_check(PlanResult& r, const HandModel& hand, const PointCloud& view,
+                                 const PlanParams& params, const sim::PhysicsCheckParams& cp) {
+  sim::TrialParams tp;  // the protocol the grasp will be judged by, with the motion the planner checked
+  tp.reach_style = params.experts.open_reach ? sim::ReachStyle::kOpenReach : sim::ReachStyle::kBlendedReach;
+  const sim::PhysicsCheck c = sim::physics_check(r, hand, view.viewpoint(), tp, cp, params.seed);
+  nlohmann::json j = {{"candidates", cp.candidates}, {"tried", nlohmann::json::array()},
+                      {"chosen_rank", c.chosen + 1}, {"held", c.held}, {"proxy_mass_kg", c.proxy_mass},
+                      {"proxy_pieces", c.front_pieces + c.back_pieces}, {"seconds", c.seconds}};
+  for (const sim::TrialOutcome& o : c.outcomes)
+    j["tried"].push_back(o.robust_success ? "held" : o.lift_success ? "lifted, not robust" : "failed");
+  if (c.outcomes.empty()) {
+    j["summary"] = "not run (no table or too few points for a stand-in): the ranking is kept";
+    return j;
+  }
+  if (c.chosen > 0) {
+    std::rotate(r.candidates.begin(), r.candidates.begin() + c.chosen, r.candidates.begin() + c.chosen + 1);
+    for (std::size_t i = 0; i < r.candidates.size(); ++i) r.candidates[i].rank = static_cast<int>(i) + 1;
+  }
+  j["summary"] = std::string(c.held ? "held" : "none held") + " on the stand-in; rank 1 is the likelihood's rank " +
+                 std::to_string(c.chosen + 1) + " (" + std::to_string(c.outcomes.size()) + " tried in " +
+                 std::to_string(c.seconds) + " s)";
+  return j;
 }
 
 int run_plan(const PlanArgs& a) {
@@ -93,9 +122,14 @@ int run_plan(const PlanArgs& a) {
   if (talk)
     std::cout << "planning with " << a.model << " (" << describe(model.variant) << ", " << model.prototypes.size()
               << " prototypes, " << model.grasp_views.size() << " grasp-view pairs) on " << a.cloud << "\n";
-  const PlanResult r = plan_grasps(model, hand, view, params, [&](const std::string& s) {
+  PlanResult r = plan_grasps(model, hand, view, params, [&](const std::string& s) {
     if (talk) std::cout << "  " << s << "\n";
   });
+  nlohmann::json checked;
+  if (a.check.candidates > 0 && !r.candidates.empty()) {
+    checked = run_physics_check(r, hand, view, params, a.check);
+    if (talk) std::cout << "  physics check: " << checked["summary"].get<std::string>() << "\n";
+  }
   for (const std::string& w : r.warnings) std::cerr << "gengrasp: warning: " << a.cloud << ": " << w << "\n";
   if (!r.table) std::cerr << "gengrasp: warning: " << a.cloud << ": no table found; the gate will check the motion "
                           << "against z = 0 of the cloud's frame (give --table where the table is known)\n";
@@ -107,7 +141,8 @@ int run_plan(const PlanArgs& a) {
   src.cloud_path = std::filesystem::absolute(a.cloud).string();
   src.cloud_hash = file_hash(a.cloud);
   src.X_WC = view.X_WC;
-  const nlohmann::json out = grasps_to_json(r, model, hand, params, src);
+  nlohmann::json out = grasps_to_json(r, model, hand, params, src);
+  if (!checked.is_null()) out["physics_check"] = checked;
   if (!a.output.empty()) write_file_atomic(a.output, out.dump(2) + "\n");
   if (a.json) {
     std::cout << out.dump(2) << "\n";
@@ -155,6 +190,10 @@ void register_plan_command(CLI::App& app) {
   cmd->add_option("-o,--output", a->output, "GRASPS.json to write");
   cmd->add_flag("--json", a->json, "Print GRASPS.json to standard output");
   cmd->add_flag("--quiet", a->quiet, "No progress output");
+  cmd->add_option("--physics-check", a->check.candidates,
+                  "Try the best K candidates on a stand-in built from the view (MuJoCo) and rank first the first "
+                  "that holds there (0: the likelihood's order)")
+      ->capture_default_str()->check(CLI::Range(0, 100));
   cmd->callback([a] { set_exit_code(run_plan(*a)); });
 }
 

@@ -69,7 +69,7 @@ std::string assemble_mjcf(const MjcfParts& parts, const PhysicsOptions& physics,
     << mjcf_numbers(&physics.impratio, 1) << "\" noslip_iterations=\"" << physics.noslip_iterations
     << "\" cone=\"" << (physics.elliptic_cones ? "elliptic" : "pyramidal") << "\" gravity=\"0 0 "
     << mjcf_numbers(std::array<double, 1>{-physics.gravity}.data(), 1) << "\"/>\n"
-    << "<size nconmax=\"400\" njmax=\"2000\"/>\n"
+    << "<size nconmax=\"" << physics.max_contacts << "\" njmax=\"" << physics.max_constraints << "\"/>\n"
     << "<default><geom condim=\"" << physics.condim << "\" solref=\""
     << mjcf_numbers(&physics.contact_timeconst, 1) << " 1\"/></default>\n";
   auto section = [&](const char* tag, const std::string& body) {

@@ -23,6 +23,10 @@ struct PhysicsOptions {
   // bundled hand crept down its fingers at about 1 cm/s under these settings;
   // at 0.008 s it stays put (measured, tests/unit/sim/test_trial.cc).
   double contact_timeconst = 0.008;
+  // Contact points and constraint rows MuJoCo preallocates: a stand-in object of hundreds of
+  // pieces (view_proxy.h) needs more than one object's handful of hulls.
+  int max_contacts = 400;
+  int max_constraints = 2000;
 };
 
 // Pieces of MJCF that a world is assembled from; each is the inside of its element.

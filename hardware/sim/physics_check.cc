@@ -31,6 +31,8 @@ PhysicsCheck physics_check(const PlanResult& plan, const HandModel& hand, const 
   tp.record_snapshots = false;
   tp.trace_period = 0.0;
   tp.pose_jitter = 0.0;
+  tp.physics.max_contacts = std::max(tp.physics.max_contacts, 1000);
+  tp.physics.max_constraints = std::max(tp.physics.max_constraints, 2000);
   int first_lift = -1;
   for (int k = 0; k < n; ++k) {
     Grasp g = grasp_from_ranked(plan.candidates[static_cast<size_t>(k)], "candidate " + std::to_string(k + 1));

@@ -42,6 +42,23 @@ sed 's/^VIEWPOINT \([^ ]*\) \([^ ]*\) \([^ ]*\) .*/VIEWPOINT \1 \2 \3 0.70710678
 run 0 "away.pcd: the camera pose (VIEWPOINT) puts every point behind" cloud inspect "$tmp/away.pcd"
 run 0 "query densities" plan --model "$tmp/m.ggm" --cloud "$tmp/view.pcd" "${small[@]}" -o "$tmp/grasps.json"
 check "$tmp/grasps.json" "len(j['candidates']) > 0 and j['candidates'][0]['rank'] == 1 and [t['label'] for t in j['candidates'][0]['trajectory']] == ['pregrasp', 'grasp', 'squeeze']"
+# The physics check: the best three tried on a stand-in built from the view; the first that held
+# there is rank 1, the other candidates follow in the likelihood's order.
+run 0 "physics check:" plan --model "$tmp/m.ggm" --cloud "$tmp/view.pcd" "${small[@]}" --physics-check 3 -o "$tmp/checked.json"
+python3 - "$tmp/grasps.json" "$tmp/checked.json" <<'PY' || fail "physics check's GRASPS.json"
+import json, sys
+plain, checked = (json.load(open(f)) for f in sys.argv[1:3])
+pc = checked["physics_check"]
+assert pc["candidates"] == 3 and 1 <= len(pc["tried"]) <= 3, pc
+assert all(t in ("held", "lifted, not robust", "failed") for t in pc["tried"]), pc
+assert pc["held"] == ("held" in pc["tried"]) and pc["proxy_pieces"] > 0 and pc["proxy_mass_kg"] > 0, pc
+k = pc["chosen_rank"] - 1
+a, b = plain["candidates"], checked["candidates"]
+assert [c["rank"] for c in b] == list(range(1, len(b) + 1))
+assert b[0]["wrist"] == a[k]["wrist"], "rank 1 is the chosen one"
+assert [c["wrist"] for c in b[1:]] == [c["wrist"] for i, c in enumerate(a) if i != k], "the rest keep their order"
+PY
+run 2 "--physics-check" plan --model "$tmp/m.ggm" --cloud "$tmp/view.pcd" --physics-check 500 -o "$tmp/x.json"
 # The plan's GRASPS.json goes straight into a simulated trial.
 run 0 '"lift_success"' sim trial "$src/assets/scenes/ball.json" "$tmp/grasps.json" --rank 1 --no-pushes --json
 run 2 "has no candidate of rank 99" sim trial "$src/assets/scenes/ball.json" "$tmp/grasps.json" --rank 99
@@ -68,6 +85,11 @@ run 0 "best grasp lifted" evaluate --model "$tmp/m.ggm" --testset "$src/tests/da
   -o "$tmp/eval_set.json"
 check "$tmp/eval_set.json" "j['summary']['scenes'] == 3 and all(s['scene'].split('#')[1] for s in j['scenes'])"
 check "$tmp/eval_set.json" "all('log_collision' in t['terms'] and t['terms']['link_terms'] > 0 for s in j['scenes'] for t in s.get('trials', []))"
+# With the physics check: what each of the best two did on the stand-in, and what the chosen one does.
+run 0 "chosen by the physics check" evaluate --model "$tmp/m.ggm" --testset "$src/tests/data/study/mini.json" \
+  "${small[@]}" --tries 2 --physics-check 2 -o "$tmp/eval_checked.json"
+check "$tmp/eval_checked.json" "all(len(s['physics_check']['proxy']) == min(2, s['candidates']) and 1 <= s['physics_check']['chosen_rank'] <= 2 and s['physics_check']['lift_success'] == s['trials'][s['physics_check']['chosen_rank'] - 1]['lift_success'] for s in j['scenes'])"
+check "$tmp/eval_checked.json" "j['summary']['checked_lifted'] == sum(s['physics_check']['lift_success'] for s in j['scenes'])"
 
 # Bad input.
 run 2 "needs a SCENE or a --testset" evaluate --model "$tmp/m.ggm"
