@@ -26,6 +26,7 @@
 #include "hardware/sim/grasp.h"
 #include "hardware/sim/grasp_trial.h"
 #include "hardware/sim/object_model.h"
+#include "hardware/sim/physics_check.h"
 #include "hardware/sim/scene.h"
 #include "hardware/sim/settle.h"
 #include "hardware/teach/teach.h"
@@ -47,6 +48,7 @@ struct DemoArgs {
   int threads = 0;
   std::uint64_t seed = 1;
   bool teach = false;               // teach the bundled specs afresh instead of loading assets/demos/NAME/
+  sim::PhysicsCheckParams check;    // --physics-check K (hardware/sim/physics_check.h)
 };
 
 double since(std::chrono::steady_clock::time_point t) {
@@ -152,18 +154,30 @@ int run_demo(const DemoArgs& a) {
   pp.annealing.selection_steps = {1, std::max(2, a.steps / 10)};
   pp.threads = a.threads;
   pp.seed = a.seed;
-  const PlanResult plan = plan_grasps(model, hand, cap.cloud, pp);
+  PlanResult plan = plan_grasps(model, hand, cap.cloud, pp);
+  nlohmann::json checked;
+  if (a.check.candidates > 0 && !plan.candidates.empty()) {
+    sim::TrialParams tp;  // the protocol the grasp will be judged by, with the motion the planner checked
+    tp.reach_style = pp.experts.open_reach ? sim::ReachStyle::kOpenReach : sim::ReachStyle::kBlendedReach;
+    checked = sim::check_and_rank(plan, hand, cap.cloud.viewpoint(), tp, a.check, pp.seed);
+  }
   PlanSources src{fs::absolute(model_path).string(), file_hash(model_path), fs::absolute(hand.source_path()).string(),
                   file_hash(hand.source_path()), fs::absolute(view_path).string(), file_hash(view_path), cap.cloud.X_WC};
   const std::string grasps_path = (fs::path(a.out) / "grasps.json").string();
-  write_file_atomic(grasps_path, grasps_to_json(plan, model, hand, pp, src).dump(2) + "\n");
+  nlohmann::json grasps = grasps_to_json(plan, model, hand, pp, src);
+  if (!checked.is_null()) grasps["physics_check"] = checked;
+  write_file_atomic(grasps_path, grasps.dump(2) + "\n");
   std::cout << "4. planned (H1 " << pp.initial_grasps << ", K " << pp.annealing.steps << "): query densities "
             << plan.timing.query_densities << " s, generation " << plan.timing.generation << " s, optimisation "
             << plan.timing.optimisation << " s; " << plan.candidates.size() << " candidates -> " << grasps_path << "\n";
+  if (!checked.is_null()) {
+    std::cout << "   physics check: " << checked["summary"].get<std::string>() << "\n";
+  }
   report["plan"] = {{"candidates", plan.candidates.size()},
                     {"timing_s", {{"query_densities", plan.timing.query_densities},
                                   {"generation", plan.timing.generation},
                                   {"optimisation", plan.timing.optimisation}}}};
+  if (!checked.is_null()) report["plan"]["physics_check"] = checked;
   if (plan.candidates.empty()) throw InputError(scene_path, "the planner found no collision-free grasp");
 
   // 5. Draw it headless.
@@ -219,6 +233,10 @@ void register_demo_command(CLI::App& app) {
   cmd->add_option("--steps", a->steps, "Annealing steps K for the demo")->capture_default_str();
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str();
   cmd->add_option("--seed", a->seed, "Random seed")->capture_default_str();
+  cmd->add_option("--physics-check", a->check.candidates,
+                  "Try the best K candidates on a stand-in built from the view and approve the first that held "
+                  "there (0: rank 1 by likelihood)")
+      ->capture_default_str()->check(CLI::Range(0, 100));
   cmd->add_flag("--teach", a->teach, "Teach the bundled demonstrations afresh in simulation (into OUT/demos)");
   cmd->callback([a] { set_exit_code(run_demo(*a)); });
 }

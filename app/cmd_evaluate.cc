@@ -13,6 +13,7 @@
 #include "app/commands.h"
 #include "app/param_args.h"
 #include "core/common/atomic_file.h"
+#include "core/common/trial_record.h"
 #include "core/common/error.h"
 #include "core/hand/hand_model.h"
 #include "core/inference/grasp_io.h"
@@ -22,6 +23,7 @@
 #include "core/learning/demonstration.h"
 #include "core/learning/model_io.h"
 #include "hardware/camera/sim_capture.h"
+#include "hardware/experiment/failure_class.h"
 #include "hardware/experiment/testset.h"
 #include "hardware/sim/grasp.h"
 #include "hardware/sim/grasp_trial.h"
@@ -42,6 +44,8 @@ struct EvaluateArgs {
   std::uint64_t seed = 1;
   int threads = 0;
   sim::PhysicsCheckParams check;  // --physics-check K: the best K also tried on the view's stand-in
+  std::vector<std::string> check_sets;  // --check-set NAME=VALUE
+  std::string proxy_records;            // --proxy-records DIR: TRIAL.json of each stand-in trial
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
@@ -86,18 +90,30 @@ nlohmann::json ranking_terms(const RankedGrasp& g) {
 
 // The physics check (physics_check.h) on this plan: which candidate it chose, what each tried
 // candidate did on the stand-in, and what the chosen one does on the real object.
-nlohmann::json physics_check_json(const PlanResult& plan, const HandModel& hand, const hardware::Capture& cap,
+nlohmann::json physics_check_json(const std::string& scene_path, const PlanResult& plan, const HandModel& hand,
+                                  const hardware::Capture& cap,
                                   const sim::Scene& scene, const sim::ObjectModel& object,
                                   const sim::SettledObject& settled, const sim::TrialParams& tp,
                                   const nlohmann::json& row, const EvaluateArgs& a) {
   sim::PhysicsCheckParams cp = a.check;
   cp.try_all = true;  // record every tried candidate's stand-in outcome
+  cp.record = !a.proxy_records.empty();
   const sim::PhysicsCheck c = sim::physics_check(plan, hand, cap.cloud.viewpoint(), tp, cp, scene.seed);
+  if (cp.record) {
+    fs::create_directories(a.proxy_records);
+    for (std::size_t k = 0; k < c.outcomes.size(); ++k) {
+      TrialRecord rec = sim::make_trial_record(c.outcomes[k], c.proxy.scene, c.proxy.object, hand,
+                                               fs::absolute(hand.source_path()).string());
+      const fs::path f = fs::path(a.proxy_records) / (scene_label(scene_path) + "_rank" + std::to_string(k + 1) + ".TRIAL.json");
+      write_file_atomic(f.string(), trial_record_to_json(rec).dump() + "\n");
+    }
+  }
   nlohmann::json j = {{"chosen_rank", c.chosen + 1}, {"held", c.held}, {"seconds", c.seconds},
                       {"front_pieces", c.front_pieces}, {"back_pieces", c.back_pieces}, {"mass", c.proxy_mass},
                       {"proxy", nlohmann::json::array()}};
   for (std::size_t k = 0; k < c.outcomes.size(); ++k)
-    j["proxy"].push_back({{"rank", k + 1}, {"lift", c.outcomes[k].lift_success}, {"robust", c.outcomes[k].robust_success}});
+    j["proxy"].push_back({{"rank", k + 1}, {"lift", c.outcomes[k].lift_success}, {"robust", c.outcomes[k].robust_success},
+                          {"failure", sim::failure_class(c.outcomes[k])}, {"outcome", sim::outcome_json(c.outcomes[k])}});
   if (c.chosen < static_cast<int>(row["trials"].size())) {
     const nlohmann::json& t = row["trials"][static_cast<std::size_t>(c.chosen)];
     j["lift_success"] = t["lift_success"];
@@ -153,12 +169,14 @@ nlohmann::json evaluate_scene(const std::string& scene_path, const sim::Scene& s
       if (!a.learn.empty()) row["self_demonstration"] = save_self_demonstration(a.learn, scene_path, object.name, cap, g, hand);
     }
   }
-  if (a.check.candidates > 0) row["physics_check"] = physics_check_json(plan, hand, cap, scene, object, settled, tp, row, a);
+  if (a.check.candidates > 0) row["physics_check"] = physics_check_json(scene_path, plan, hand, cap, scene, object, settled, tp, row, a);
   row["total_s"] = seconds_since(t0);
   return row;
 }
 
-int run_evaluate(const EvaluateArgs& a) {
+int run_evaluate(const EvaluateArgs& args) {
+  EvaluateArgs a = args;
+  for (const std::string& s : a.check_sets) apply_field_assignment(sim::physics_check_fields(a.check), s);
   PlanParams params;
   if (!a.config.empty()) apply_plan_json(read_json_file(a.config), params, a.config);
   for (const auto& s : a.sets) apply_plan_json(assignment_to_json(s), params, "--set " + s);
@@ -170,6 +188,7 @@ int run_evaluate(const EvaluateArgs& a) {
 
   nlohmann::json report = {{"model", fs::absolute(a.model).string()}, {"variant", describe(model.variant)},
                            {"seed", a.seed}, {"tries", a.tries}, {"params", plan_params_json(params)}};
+  if (a.check.candidates > 0) report["physics_check_params"] = fields_to_json(sim::physics_check_fields(a.check));
   int lifted = 0, robust = 0, lifted_any = 0, checked_lifted = 0, checked_robust = 0;
   std::cout << std::left << std::setw(28) << "scene" << std::setw(18) << "object" << std::setw(8) << "lift"
             << std::setw(8) << "robust" << std::setw(12) << "rise [cm]" << "first lift (rank)\n";
@@ -229,6 +248,10 @@ void register_evaluate_command(CLI::App& app) {
                   "Also try the best K candidates on a stand-in built from the view (physics_check.h) and report "
                   "what the one it chooses does")
       ->capture_default_str()->check(CLI::Range(0, 100));
+  cmd->add_option("--check-set", a->check_sets,
+                  "Override a physics-check parameter, e.g. --check-set proxy.density=300 (repeatable)");
+  cmd->add_option("--proxy-records", a->proxy_records,
+                  "Write each physics-check trial on the stand-in as DIR/SCENE_rankK.TRIAL.json (gengrasp render trial)");
   cmd->add_option("--camera", a->camera, "The scene's camera that sees the object")->capture_default_str();
   cmd->add_option("--config", a->config, "Planner parameters (JSON, as GRASPS.json's params)");
   cmd->add_option("--set", a->sets, "Override a planner parameter, e.g. --set initial_grasps=5000");

@@ -35,6 +35,7 @@ struct ExperimentArgs {
   bool no_pictures = false, progress = false, quiet = false;
   std::string at_from = "robust", at_posture = "closed";
   int physics_check = 0;
+  std::vector<std::string> check_sets;
 };
 
 std::vector<std::string> split_list(const std::string& s) {
@@ -88,6 +89,7 @@ int run_experiment(const ExperimentArgs& a) {
   if (a.at_from != "robust" && a.at_from != "lift") throw InputError("--at-from", "must be robust or lift");
   o.self_requires_robust = a.at_from == "robust";
   o.check.candidates = a.physics_check;
+  for (const std::string& s : a.check_sets) apply_field_assignment(sim::physics_check_fields(o.check), s);
   if (!a.config.empty()) apply_plan_json(read_json_file(a.config), o.plan, a.config);
   for (const auto& s : a.sets) apply_plan_json(assignment_to_json(s), o.plan, "--set " + s);
   const int n = run_study(o);
@@ -148,6 +150,8 @@ void register_experiment_command(CLI::App& app) {
                   "Try the best K candidates on a stand-in built from the view and execute the first that holds "
                   "there (hardware/sim/physics_check.h; 0: rank 1)")
       ->capture_default_str()->check(CLI::Range(0, 100));
+  cmd->add_option("--check-set", a->check_sets,
+                  "Override a physics-check parameter, e.g. --check-set proxy.density=300 (repeatable)");
   cmd->add_flag("--quiet", a->quiet, "No progress and no summary");
 
   auto dirs = std::make_shared<std::vector<std::string>>();

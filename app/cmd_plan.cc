@@ -31,6 +31,7 @@ struct PlanArgs {
   bool json = false;
   bool quiet = false;
   sim::PhysicsCheckParams check;  // --physics-check K
+  std::vector<std::string> check_sets;  // --check-set NAME=VALUE
 };
 
 // "x,y,z,..." with exactly n finite numbers; InputError naming the option otherwise.
@@ -54,32 +55,6 @@ Eigen::VectorXd parse_numbers(const std::string& text, int n, const std::string&
   return Eigen::Map<const Eigen::VectorXd>(v.data(), n);
 }
 
-// The physics check (hardware/sim/physics_check.h): the best candidates tried on a stand-in
-// built from the view; the first that held there becomes rank 1, the others keep their order.
-nlohmann::json run_physics_check(PlanResult& r, const HandModel& hand, const PointCloud& view,
-                                 const PlanParams& params, const sim::PhysicsCheckParams& cp) {
-  sim::TrialParams tp;  // the protocol the grasp will be judged by, with the motion the planner checked
-  tp.reach_style = params.experts.open_reach ? sim::ReachStyle::kOpenReach : sim::ReachStyle::kBlendedReach;
-  const sim::PhysicsCheck c = sim::physics_check(r, hand, view.viewpoint(), tp, cp, params.seed);
-  nlohmann::json j = {{"candidates", cp.candidates}, {"tried", nlohmann::json::array()},
-                      {"chosen_rank", c.chosen + 1}, {"held", c.held}, {"proxy_mass_kg", c.proxy_mass},
-                      {"proxy_pieces", c.front_pieces + c.back_pieces}, {"seconds", c.seconds}};
-  for (const sim::TrialOutcome& o : c.outcomes)
-    j["tried"].push_back(o.robust_success ? "held" : o.lift_success ? "lifted, not robust" : "failed");
-  if (c.outcomes.empty()) {
-    j["summary"] = "not run (no table or too few points for a stand-in): the ranking is kept";
-    return j;
-  }
-  if (c.chosen > 0) {
-    std::rotate(r.candidates.begin(), r.candidates.begin() + c.chosen, r.candidates.begin() + c.chosen + 1);
-    for (std::size_t i = 0; i < r.candidates.size(); ++i) r.candidates[i].rank = static_cast<int>(i) + 1;
-  }
-  j["summary"] = std::string(c.held ? "held" : "none held") + " on the stand-in; rank 1 is the likelihood's rank " +
-                 std::to_string(c.chosen + 1) + " (" + std::to_string(c.outcomes.size()) + " tried in " +
-                 std::to_string(c.seconds) + " s)";
-  return j;
-}
-
 int run_plan(const PlanArgs& a) {
   // Refused before any work: a plan written nowhere is seconds of computing thrown away.
   if (a.output.empty() && !a.json) throw InputError("plan", "give -o GRASPS.json or --json (the plan would be written nowhere)");
@@ -100,6 +75,8 @@ int run_plan(const PlanArgs& a) {
     params.prep.up = Eigen::Vector3d(u);
   }
   const bool talk = !a.json && !a.quiet;
+  sim::PhysicsCheckParams check = a.check;
+  for (const std::string& s : a.check_sets) apply_field_assignment(sim::physics_check_fields(check), s);
 
   const GraspModel model = load_grasp_model(a.model);
   const std::string urdf = a.hand.empty() ? model.hand_urdf : a.hand;
@@ -126,8 +103,10 @@ int run_plan(const PlanArgs& a) {
     if (talk) std::cout << "  " << s << "\n";
   });
   nlohmann::json checked;
-  if (a.check.candidates > 0 && !r.candidates.empty()) {
-    checked = run_physics_check(r, hand, view, params, a.check);
+  if (check.candidates > 0 && !r.candidates.empty()) {
+    sim::TrialParams tp;  // the protocol the grasp will be judged by, with the motion the planner checked
+    tp.reach_style = params.experts.open_reach ? sim::ReachStyle::kOpenReach : sim::ReachStyle::kBlendedReach;
+    checked = sim::check_and_rank(r, hand, view.viewpoint(), tp, check, params.seed);
     if (talk) std::cout << "  physics check: " << checked["summary"].get<std::string>() << "\n";
   }
   for (const std::string& w : r.warnings) std::cerr << "gengrasp: warning: " << a.cloud << ": " << w << "\n";
@@ -194,6 +173,8 @@ void register_plan_command(CLI::App& app) {
                   "Try the best K candidates on a stand-in built from the view (MuJoCo) and rank first the first "
                   "that holds there (0: the likelihood's order)")
       ->capture_default_str()->check(CLI::Range(0, 100));
+  cmd->add_option("--check-set", a->check_sets,
+                  "Override a physics-check parameter, e.g. --check-set proxy.density=300 (repeatable)");
   cmd->callback([a] { set_exit_code(run_plan(*a)); });
 }
 

@@ -262,10 +262,10 @@ class Study {
     // What a 10-grasp trial saves for AT (kept out of the key when off, so older runs resume).
     if (j.regime == "10" && o_.self_closed_posture) k["self_closed_posture"] = true;  // since 2026-12-20
     if (j.regime == "10" && !o_.self_requires_robust) k["self_from_lift"] = true;
-    if (o_.check.candidates > 0)
-      k["physics_check"] = {{"candidates", o_.check.candidates}, {"robust", o_.check.require_robust},
-                            {"cell", o_.check.proxy.cell}, {"shell", o_.check.proxy.shell},
-                            {"back", o_.check.proxy.back}, {"density", o_.check.proxy.density}};
+    if (o_.check.candidates > 0) {
+      sim::PhysicsCheckParams check = o_.check;
+      k["physics_check"] = fields_to_json(sim::physics_check_fields(check));
+    }
     return content_hash(k.dump());
   }
 

@@ -118,7 +118,8 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
   out.lift_success = out.object_rise_m >= params.lift_success_height && !held.object_links.empty();
 
   // Pushes: 10 x m newtons along each axis in turn, measured against the palm.
-  if (params.pushes) {
+  const bool push = params.pushes && (out.lift_success || !params.pushes_only_if_lifted);
+  if (push) {
     const Pose X_PO_held = object_in_palm(w);
     const Eigen::Vector3d dirs[6] = {Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
                                      -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitZ()};
@@ -136,8 +137,8 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
   }
   motion_between(X_PO_closed, object_in_palm(w), &out.object_displacement_m, &out.object_rotation_deg);
   const bool still_held = !w.contacts().object_links.empty();
-  out.pushes_run = params.pushes;
-  out.robust_success = out.lift_success && params.pushes && still_held &&
+  out.pushes_run = push;
+  out.robust_success = out.lift_success && push && still_held &&
                        out.push_displacement_m < params.max_displacement &&
                        out.push_rotation_deg < params.max_rotation_deg;
   out.simulated_time_s = w.time();

@@ -48,6 +48,7 @@ struct TrialParams {
   double lift_time = 2.0;           // s
   double hold_time = 1.0;           // s
   bool pushes = true;               // run the six pushes (robust success)
+  bool pushes_only_if_lifted = false;  // skip them when the lift failed (robust fails either way)
   double push_force_per_kg = 10.0;  // N per kg of the object's mass (10 x m N, simulation.md)
   double push_time = 1.0;           // s per direction
   double lift_success_height = 0.10;  // m the object must have risen after the hold

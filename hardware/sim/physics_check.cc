@@ -2,11 +2,29 @@
 
 #include <algorithm>
 #include <chrono>
+#include <nlohmann/json.hpp>
 
 #include "core/common/error.h"
 #include "hardware/sim/grasp.h"
 
 namespace gengrasp::sim {
+
+std::vector<ParamField> physics_check_fields(PhysicsCheckParams& p) {
+  ViewProxyParams& v = p.proxy;
+  return {field("candidates", p.candidates, "best candidates tried on the stand-in (0: off)"),
+          field("require_robust", p.require_robust, "choose the first that holds through the pushes (else: lifts)"),
+          field("proxy.cell", v.cell, "edge of the cubes the seen surface is cut into [m]"),
+          field("proxy.overlap", v.overlap, "points a cube's piece takes from beyond it [m]"),
+          field("proxy.shell", v.shell, "depth of each piece behind the surface, along the rays [m]"),
+          field("proxy.back", v.back, "add the guessed unseen back"),
+          field("proxy.density", v.density, "of the hull of front and back, for the guessed mass [kg/m^3]"),
+          field("proxy.min_mass", v.min_mass, "lower bound of the guessed mass [kg]"),
+          field("proxy.max_mass", v.max_mass, "upper bound of the guessed mass [kg]"),
+          field("proxy.rest_height", v.rest_height, "a lowest seen point under this rests on the table [m]"),
+          field("proxy.base_band", v.base_band, "points this close to the lowest are carried down to the table [m]"),
+          field("proxy.min_piece_points", v.min_piece_points, "fewest points of a piece"),
+          field("proxy.max_pieces", v.max_pieces, "most pieces per side")};
+}
 
 PhysicsCheck physics_check(const PlanResult& plan, const HandModel& hand, const Eigen::Vector3d& p_WCamera,
                            const TrialParams& trial, const PhysicsCheckParams& params, std::uint64_t seed) {
@@ -17,7 +35,7 @@ PhysicsCheck physics_check(const PlanResult& plan, const HandModel& hand, const 
   std::vector<Eigen::Vector3d> points;
   points.reserve(plan.object.size());
   for (const Eigen::Vector3f& p : plan.object.points) points.push_back(p.cast<double>());
-  ViewProxy proxy;
+  ViewProxy& proxy = check.proxy;
   try {
     proxy = make_view_proxy(points, plan.table->coefficients, p_WCamera, params.proxy);
   } catch (const InputError&) {
@@ -28,28 +46,57 @@ PhysicsCheck physics_check(const PlanResult& plan, const HandModel& hand, const 
   check.proxy_mass = proxy.object.mass;
   TrialParams tp = trial;
   tp.pushes = params.require_robust;
-  tp.record_snapshots = false;
+  tp.pushes_only_if_lifted = true;  // a stand-in left on the table need not be pushed across it
+  tp.record_snapshots = params.record;
   tp.trace_period = 0.0;
   tp.pose_jitter = 0.0;
   tp.physics.max_contacts = std::max(tp.physics.max_contacts, 1000);
   tp.physics.max_constraints = std::max(tp.physics.max_constraints, 2000);
-  int first_lift = -1;
   for (int k = 0; k < n; ++k) {
     Grasp g = grasp_from_ranked(plan.candidates[static_cast<size_t>(k)], "candidate " + std::to_string(k + 1));
     for (Pose& X : g.wrist_path) X = proxy.X_TW * X;
     const TrialOutcome out = run_trial(proxy.scene, proxy.object, proxy.settled, hand, g, seed, tp);
     check.outcomes.push_back(out);
     const bool held = params.require_robust ? out.robust_success : out.lift_success;
-    if (out.lift_success && first_lift < 0) first_lift = k;
     if (held && !check.held) {
       check.held = true;
       check.chosen = k;
       if (!params.try_all) break;
     }
   }
-  if (!check.held && first_lift >= 0) check.chosen = first_lift;
+  // None held: rank 1. (Falling back on the first that lifted there was worse on the tuning split:
+  // 35 lifts of 48 against 38.)
   check.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return check;
+}
+
+void put_chosen_first(PlanResult& plan, int chosen) {
+  if (chosen <= 0 || chosen >= static_cast<int>(plan.candidates.size())) return;
+  std::rotate(plan.candidates.begin(), plan.candidates.begin() + chosen, plan.candidates.begin() + chosen + 1);
+  for (std::size_t i = 0; i < plan.candidates.size(); ++i) plan.candidates[i].rank = static_cast<int>(i) + 1;
+}
+
+nlohmann::json physics_check_json(const PhysicsCheck& c, PhysicsCheckParams params) {
+  nlohmann::json j = {{"candidates", params.candidates}, {"params", fields_to_json(physics_check_fields(params))},
+                      {"tried", nlohmann::json::array()}, {"chosen_rank", c.chosen + 1}, {"held", c.held},
+                      {"proxy_mass_kg", c.proxy_mass}, {"proxy_pieces", c.front_pieces + c.back_pieces},
+                      {"seconds", c.seconds}};
+  for (const TrialOutcome& o : c.outcomes)
+    j["tried"].push_back(o.robust_success ? "held" : o.lift_success ? "lifted, not robust" : "failed");
+  if (c.outcomes.empty())
+    j["summary"] = "not run (no table, or too few points for a stand-in): the likelihood's order is kept";
+  else
+    j["summary"] = std::string(c.held ? "held" : "none held") + " on the stand-in; rank 1 is the likelihood's rank " +
+                   std::to_string(c.chosen + 1) + " (" + std::to_string(c.outcomes.size()) + " tried in " +
+                   std::to_string(c.seconds) + " s)";
+  return j;
+}
+
+nlohmann::json check_and_rank(PlanResult& plan, const HandModel& hand, const Eigen::Vector3d& p_WCamera,
+                              const TrialParams& trial, const PhysicsCheckParams& params, std::uint64_t seed) {
+  const PhysicsCheck c = physics_check(plan, hand, p_WCamera, trial, params, seed);
+  put_chosen_first(plan, c.chosen);
+  return physics_check_json(c, params);
 }
 
 }  // namespace gengrasp::sim

@@ -3,13 +3,15 @@
 // the demonstrations, not by whether it holds, and within the top ten the two
 // are nearly unrelated (issue 16: AUC 0.56). Each candidate, best first, runs
 // the same trial protocol (grasp_trial.h) on the stand-in, and the first that
-// holds there is chosen. Nothing but the view is used: the stand-in is built
+// holds there is chosen; when none does, rank 1. Nothing but the view is used: the stand-in is built
 // from the view's points and camera position, its mass guessed from its size.
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json_fwd.hpp>
 #include <vector>
 
+#include "core/common/param_fields.h"
 #include "core/hand/hand_model.h"
 #include "core/inference/planner.h"
 #include "hardware/sim/grasp_trial.h"
@@ -21,8 +23,13 @@ struct PhysicsCheckParams {
   int candidates = 0;          // best candidates tried on the stand-in (0: off, rank 1 is chosen)
   bool require_robust = true;  // choose the first that holds through the pushes there (else: lifts)
   bool try_all = false;        // try all `candidates` even after one held (to record them)
+  bool record = false;         // keep the trials' snapshots (TrialOutcome::snapshots, for TRIAL.json)
   ViewProxyParams proxy;
 };
+
+// The parameters by dotted name (candidates, require_robust, proxy.cell, proxy.density, ...):
+// what --check-set NAME=VALUE edits and what outputs record.
+std::vector<ParamField> physics_check_fields(PhysicsCheckParams& p);
 
 struct PhysicsCheck {
   int chosen = 0;                      // index into the plan's candidates
@@ -31,6 +38,7 @@ struct PhysicsCheck {
   int front_pieces = 0, back_pieces = 0;
   double proxy_mass = 0.0;             // kg, guessed
   double seconds = 0.0;                // wall time of the check
+  ViewProxy proxy;                     // the stand-in they ran on (frame T; outcomes are in T too)
 };
 
 // The candidate to execute among `plan.candidates` (in W, the view's frame, with
@@ -39,5 +47,18 @@ struct PhysicsCheck {
 // them with (its pushes are forced on when require_robust).
 PhysicsCheck physics_check(const PlanResult& plan, const HandModel& hand, const Eigen::Vector3d& p_WCamera,
                            const TrialParams& trial, const PhysicsCheckParams& params, std::uint64_t seed);
+
+// The chosen candidate moved to rank 1, the others after it in their order, ranks renumbered.
+void put_chosen_first(PlanResult& plan, int chosen);
+
+// What GRASPS.json records of a check: the parameters, what each tried candidate did on the
+// stand-in ("held", "lifted, not robust", "failed"), the chosen rank, the stand-in's guessed
+// mass and pieces, the time, and a one-line summary.
+nlohmann::json physics_check_json(const PhysicsCheck& check, PhysicsCheckParams params);
+
+// The physics check on a plan, then the chosen candidate first (put_chosen_first); the record
+// of physics_check_json. `trial` is the protocol the grasp will be judged by.
+nlohmann::json check_and_rank(PlanResult& plan, const HandModel& hand, const Eigen::Vector3d& p_WCamera,
+                              const TrialParams& trial, const PhysicsCheckParams& params, std::uint64_t seed);
 
 }  // namespace gengrasp::sim

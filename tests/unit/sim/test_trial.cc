@@ -12,6 +12,7 @@
 #include "hardware/sim/grasp_trial.h"
 #include "hardware/sim/scene.h"
 #include "hardware/sim/settle.h"
+#include "hardware/sim/physics_check.h"
 #include "hardware/sim/view_proxy.h"
 #include "sim_test_util.h"
 
@@ -289,4 +290,72 @@ TEST(ViewProxy, AGraspThatHoldsTheBoxHoldsItsStandInAndOneThatMissesMissesIt) {
     SCOPED_TRACE("shift " + std::to_string(shift) + ": " + outcome_json(o).dump());
     EXPECT_EQ(o.lift_success, shift == 0.0);
   }
+}
+
+namespace {
+
+// The box grasp (box_grasp_json) as a planner's candidate in the view's frame.
+RankedGrasp ranked_box_grasp(double shift_x) {
+  const Grasp g = parse_grasp(box_grasp_json(shift_x), "g.json", five_finger());
+  RankedGrasp r;
+  r.X_WH = g.wrist_path.back();
+  r.q = g.grasp;
+  r.trajectory = {{"pregrasp", g.wrist_path.front(), g.pregrasp},
+                  {"grasp", g.wrist_path.back(), g.grasp},
+                  {"squeeze", g.wrist_path.back(), g.squeeze}};
+  return r;
+}
+
+PlanResult box_plan(const std::vector<double>& shifts) {
+  const SeenBox& s = seen_box();
+  PlanResult plan;
+  for (const Eigen::Vector3d& p : s.p_W) plan.object.points.push_back(p.cast<float>());
+  make_unorganised(plan.object);
+  plan.table = PlaneFit{};
+  plan.table->found = true;
+  plan.table->coefficients = s.table;
+  for (double x : shifts) plan.candidates.push_back(ranked_box_grasp(x));
+  return plan;
+}
+
+}  // namespace
+
+TEST(PhysicsCheck, ChoosesTheFirstCandidateThatHoldsOnTheStandIn) {
+  PhysicsCheckParams p;
+  p.candidates = 3;
+  TrialParams tp;
+  // Rank 1 closes on air 10 cm short of the box; rank 2 is the power grasp that holds it.
+  const PhysicsCheck c = physics_check(box_plan({-0.10, 0.0, 0.0}), five_finger(), seen_box().camera, tp, p, 1);
+  EXPECT_EQ(c.chosen, 1);
+  EXPECT_TRUE(c.held);
+  ASSERT_EQ(c.outcomes.size(), 2u);  // it stops at the first that held
+  EXPECT_FALSE(c.outcomes[0].lift_success);
+  EXPECT_TRUE(c.outcomes[1].robust_success);
+  EXPECT_GT(c.proxy_mass, 0.0);
+  // try_all runs every one; off (candidates = 0) keeps rank 1 and runs nothing.
+  p.try_all = true;
+  EXPECT_EQ(physics_check(box_plan({-0.10, 0.0, 0.0}), five_finger(), seen_box().camera, tp, p, 1).outcomes.size(), 3u);
+  p.candidates = 0;
+  const PhysicsCheck off = physics_check(box_plan({-0.10, 0.0}), five_finger(), seen_box().camera, tp, p, 1);
+  EXPECT_EQ(off.chosen, 0);
+  EXPECT_TRUE(off.outcomes.empty());
+  // None holds: rank 1 stays.
+  p.candidates = 2;
+  const PhysicsCheck none = physics_check(box_plan({-0.10, -0.12}), five_finger(), seen_box().camera, tp, p, 1);
+  EXPECT_EQ(none.chosen, 0);
+  EXPECT_FALSE(none.held);
+  // Without a table there is no stand-in: rank 1, nothing tried.
+  PlanResult no_table = box_plan({-0.10, 0.0});
+  no_table.table.reset();
+  EXPECT_TRUE(physics_check(no_table, five_finger(), seen_box().camera, tp, p, 1).outcomes.empty());
+}
+
+TEST(PhysicsCheck, ItsParametersAreNamedFields) {
+  PhysicsCheckParams p;
+  apply_field_assignment(physics_check_fields(p), "proxy.density=300");
+  apply_field_assignment(physics_check_fields(p), "candidates=7");
+  EXPECT_EQ(p.proxy.density, 300.0);
+  EXPECT_EQ(p.candidates, 7);
+  EXPECT_THROW(apply_field_assignment(physics_check_fields(p), "proxy.densty=300"), InputError);
+  EXPECT_EQ(fields_to_json(physics_check_fields(p))["proxy"]["density"], 300.0);
 }
