@@ -46,6 +46,7 @@ struct EvaluateArgs {
   sim::PhysicsCheckParams check;  // --physics-check K: the best K also tried on the view's stand-in
   std::vector<std::string> check_sets;  // --check-set NAME=VALUE
   std::string proxy_records;            // --proxy-records DIR: TRIAL.json of each stand-in trial
+  EvaluateArgs() { check.candidates = 0; }  // evaluate tries the likelihood's order unless asked
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t) {

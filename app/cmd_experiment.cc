@@ -34,7 +34,7 @@ struct ExperimentArgs {
   int threads = 0;
   bool no_pictures = false, progress = false, quiet = false;
   std::string at_from = "robust", at_posture = "closed";
-  int physics_check = 0;
+  int physics_check = sim::PhysicsCheckParams{}.candidates;
   std::vector<std::string> check_sets;
 };
 

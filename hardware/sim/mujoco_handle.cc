@@ -16,7 +16,10 @@ void throw_mujoco_error(const char* msg) { throw std::runtime_error(std::string(
 
 // MuJoCo's default warning handler also appends to MUJOCO_LOG.TXT in the working directory;
 // ours writes to stderr only (the trial's outcome records the warnings too).
-void print_mujoco_warning(const char* msg) { std::fprintf(stderr, "MuJoCo warning: %s\n", msg); }
+thread_local int quiet_depth = 0;  // QuietMujocoWarnings scopes open on this thread
+void print_mujoco_warning(const char* msg) {
+  if (quiet_depth == 0) std::fprintf(stderr, "MuJoCo warning: %s\n", msg);
+}
 
 struct VfsDeleter {
   void operator()(mjVFS* v) const {
@@ -26,6 +29,9 @@ struct VfsDeleter {
 };
 
 }  // namespace
+
+QuietMujocoWarnings::QuietMujocoWarnings() { ++quiet_depth; }
+QuietMujocoWarnings::~QuietMujocoWarnings() { --quiet_depth; }
 
 MjHandle::MjHandle(const std::string& xml, const std::string& where) {
   mju_user_error = throw_mujoco_error;

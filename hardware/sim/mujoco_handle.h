@@ -11,6 +11,17 @@
 
 namespace gengrasp::sim {
 
+// While one lives, MuJoCo's warnings on this thread are not printed (they are still recorded in
+// each simulation's data: MjHandle::warnings). For trials whose warnings are reported otherwise
+// (the physics check's stand-in trials).
+class QuietMujocoWarnings {
+ public:
+  QuietMujocoWarnings();
+  ~QuietMujocoWarnings();
+  QuietMujocoWarnings(const QuietMujocoWarnings&) = delete;
+  QuietMujocoWarnings& operator=(const QuietMujocoWarnings&) = delete;
+};
+
 class MjHandle {
  public:
   // Compiles MJCF text (through MuJoCo's virtual file system, no temporary

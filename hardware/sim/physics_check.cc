@@ -6,6 +6,7 @@
 
 #include "core/common/error.h"
 #include "hardware/sim/grasp.h"
+#include "hardware/sim/mujoco_handle.h"
 
 namespace gengrasp::sim {
 
@@ -52,6 +53,7 @@ PhysicsCheck physics_check(const PlanResult& plan, const HandModel& hand, const 
   tp.pose_jitter = 0.0;
   tp.physics.max_contacts = std::max(tp.physics.max_contacts, 1000);
   tp.physics.max_constraints = std::max(tp.physics.max_constraints, 2000);
+  const QuietMujocoWarnings quiet;  // a stand-in of many pieces is unstable now and then: recorded, not printed
   for (int k = 0; k < n; ++k) {
     Grasp g = grasp_from_ranked(plan.candidates[static_cast<size_t>(k)], "candidate " + std::to_string(k + 1));
     for (Pose& X : g.wrist_path) X = proxy.X_TW * X;

@@ -20,7 +20,9 @@
 namespace gengrasp::sim {
 
 struct PhysicsCheckParams {
-  int candidates = 0;          // best candidates tried on the stand-in (0: off, rank 1 is chosen)
+  // Best candidates tried on the stand-in (0: off, rank 1 is chosen). 10 by default in plan,
+  // demo and experiment; evaluate tries it only when asked (--physics-check).
+  int candidates = 10;
   bool require_robust = true;  // choose the first that holds through the pushes there (else: lifts)
   bool try_all = false;        // try all `candidates` even after one held (to record them)
   bool record = false;         // keep the trials' snapshots (TrialOutcome::snapshots, for TRIAL.json)

@@ -10,7 +10,7 @@
 // with the table's own points. The unseen back is guessed by turning the
 // visible points half a turn about a vertical axis behind them (unseen_axis,
 // core/inference/unseen_side.h), in pieces made the same way. The mass is unknown from a view: the convex hull of
-// front and back at `density` (simulation.md's 500 kg/m^3), within bounds.
+// front and back at `density` (300 kg/m^3), within bounds.
 //
 // Frame T: the table's top is z = 0 (its normal +z, towards the camera), the
 // origin under the object's centroid. The proxy's scene, object and grasps
@@ -36,7 +36,10 @@ struct ViewProxyParams {
   // base_band of that lowest one are copied down onto the table (the view lost them with its points).
   double rest_height = 0.02;    // m
   double base_band = 0.004;     // m
-  double density = kDefaultDensity;  // kg/m^3 of the hull of front and back
+  // kg/m^3 of the hull of front and back. Household objects are hollow or shaped inside their
+  // hull: at simulation.md's 500 kg/m^3 the guess was 1.7 times the real mass (median of the 64
+  // validation and tuning cases), and 300 chose better there (README, The study).
+  double density = 300.0;
   double min_mass = 0.05;       // kg: bounds on that guess
   double max_mass = 1.5;
   int min_piece_points = 4;     // a cube with fewer points makes no piece
