@@ -192,11 +192,24 @@ void skip_element(PlyReader& in, const PlyElement& e, const std::string& name) {
     }
 }
 
+// Slots of the vertex properties read: position, normal, colour (as MeshLab and PCL write it).
+constexpr int kSlots = 9;
 int slot_of(const std::string& prop) {
-  static const char* kNames[6] = {"x", "y", "z", "nx", "ny", "nz"};
-  for (int k = 0; k < 6; ++k)
+  static const char* kNames[kSlots] = {"x", "y", "z", "nx", "ny", "nz", "red", "green", "blue"};
+  for (int k = 0; k < kSlots; ++k)
     if (prop == kNames[k]) return k;
+  if (prop == "diffuse_red") return 6;
+  if (prop == "diffuse_green") return 7;
+  if (prop == "diffuse_blue") return 8;
   return -1;
+}
+
+// A colour channel as 0-255: integer types as they are (16-bit ones scaled), floats as 0-1.
+std::uint8_t colour_byte(double v, const PlyType& t) {
+  if (!std::isfinite(v)) return 0;
+  if (t.kind == 'F') v *= 255.0;
+  else if (t.size == 2) v /= 257.0;
+  return static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
 }
 
 }  // namespace
@@ -209,14 +222,17 @@ PointCloud parse_ply(const std::string& bytes, const std::string& name) {
       skip_element(in, e, name);
       continue;
     }
-    bool found[6] = {};
+    bool found[kSlots] = {};
+    PlyType colour_type[3];
     for (const PlyProperty& p : e.props) {
       const int k = slot_of(p.name);
       if (k >= 0 && !p.list) found[k] = true;
+      if (k >= 6 && !p.list) colour_type[k - 6] = p.type;
     }
     if (!found[0] || !found[1] || !found[2])
       throw InputError(name, "PLY vertex element lacks scalar x, y and z properties");
     const bool normals = found[3] && found[4] && found[5];
+    const bool colours = found[6] && found[7] && found[8];
     // Each vertex takes at least one byte per property: refuse counts the data cannot hold.
     if (e.count > in.remaining() / std::max<std::size_t>(1, e.props.size()) + 1)
       throw InputError(name, "PLY vertex count " + std::to_string(e.count) +
@@ -225,8 +241,9 @@ PointCloud parse_ply(const std::string& bytes, const std::string& name) {
     cloud.source = name;
     cloud.points.resize(static_cast<std::size_t>(e.count));
     if (normals) cloud.normals.resize(cloud.points.size());
+    if (colours) cloud.colors.resize(cloud.points.size());
     for (std::uint64_t i = 0; i < e.count; ++i) {
-      float v[6] = {0, 0, 0, 0, 0, 0};
+      double v[kSlots] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
       for (const PlyProperty& p : e.props) {
         if (p.list) {
           const double n = in.read(p.count_type, "vertex");
@@ -235,11 +252,14 @@ PointCloud parse_ply(const std::string& bytes, const std::string& name) {
           continue;
         }
         const int k = slot_of(p.name);
-        if (k >= 0) v[k] = static_cast<float>(in.read(p.type, "vertex"));
+        if (k >= 0) v[k] = in.read(p.type, "vertex");
         else in.skip(p.type, 1, "vertex");
       }
-      cloud.points[i] = Eigen::Vector3f(v[0], v[1], v[2]);
-      if (normals) cloud.normals[i] = Eigen::Vector3f(v[3], v[4], v[5]);
+      cloud.points[i] = Eigen::Vector3d(v[0], v[1], v[2]).cast<float>();
+      if (normals) cloud.normals[i] = Eigen::Vector3d(v[3], v[4], v[5]).cast<float>();
+      if (colours)
+        cloud.colors[i] = {colour_byte(v[6], colour_type[0]), colour_byte(v[7], colour_type[1]),
+                           colour_byte(v[8], colour_type[2])};
     }
     make_unorganised(cloud);
     return cloud;

@@ -4,7 +4,8 @@
 // The "vertex" element must have scalar properties x, y, z (any PLY numeric
 // type: char/int8, uchar/uint8, short/int16, ushort/uint16, int/int32,
 // uint/uint32, float/float32, double/float64); nx, ny, nz are read as normals
-// when all three exist; other properties, list properties and other elements
+// when all three exist, red, green, blue (or diffuse_red, ...) as colours
+// (integers 0-255, 16-bit integers scaled, floats 0-1); other properties, list properties and other elements
 // (faces, ...) are skipped. The result is unorganised with X_WC = identity
 // (load_cloud applies a pose sidecar). Malformed or truncated files throw
 // InputError naming the file and the problem.

@@ -28,7 +28,8 @@ PY
 
 set_=$src/tests/data/study/mini.json
 small=(--set initial_grasps=600 --set annealing.steps=30 --set 'annealing.selection_steps=[1,8]' --set query.kernels=1000)
-base=(--testset "$set_" --at-variants A4 "${small[@]}")
+# The physics check on the best two (the default ten would take minutes here).
+base=(--testset "$set_" --at-variants A4 "${small[@]}" --physics-check 2)
 study=("${base[@]}" --variants A1,A4)
 
 run 0 "report in $tmp/full/report.md" experiment "${study[@]}" --train 5,10,AT -o "$tmp/full" --progress
@@ -49,6 +50,11 @@ import json, os, sys, glob
 d = sys.argv[1]
 rs = [json.load(open(f)) for f in glob.glob(d + '/trials/*/*/mini/*/result.json')]
 assert len(rs) == 15, len(rs)
+for r in rs:
+    if r['failure'] == 'not planned': continue
+    pc = r['physics_check']  # the best two tried on the stand-in; the executed one is the chosen
+    assert 1 <= len(pc['tried']) <= 2 and r['rank1']['rank'] == pc['chosen_rank'], r
+    assert pc['held'] == ('robust' in pc['tried']), pc
 for r in rs:
     t = d + '/trials/%s/%s/mini/%s' % (r['regime'], r['variant'], r['case'])
     if r['robust_success']:

@@ -2,6 +2,8 @@
 // depth images, sidecars, and every malformed input giving InputError.
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -466,4 +468,30 @@ TEST_F(CloudIo, PcdColoursAreReadFromRgbAndRgbaFields) {
   EXPECT_EQ(b.colors[1], (std::array<std::uint8_t, 3>{0x20, 0x90, 0xa0}));
   // No colour field: no colours.
   EXPECT_FALSE(parse_pcd(pcd_header("x y z", "4 4 4", "F F F", 1, 1, "ascii") + "1 2 3\n", "c.pcd").has_colors());
+}
+
+TEST(PlyColours, ReadAsBytesFromIntegersOrUnitFloats) {
+  // uchar red, green, blue as MeshLab writes them.
+  const PointCloud a = parse_ply(
+      "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\n"
+      "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n"
+      "0 0 0 255 128 0\n1 1 1 10 20 30\n",
+      "rgb.ply");
+  ASSERT_TRUE(a.has_colors());
+  EXPECT_EQ(a.colors[0], (std::array<std::uint8_t, 3>{255, 128, 0}));
+  EXPECT_EQ(a.colors[1], (std::array<std::uint8_t, 3>{10, 20, 30}));
+  // Float channels in 0-1 (diffuse_*), out-of-range values clamped.
+  const PointCloud b = parse_ply(
+      "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+      "property float diffuse_red\nproperty float diffuse_green\nproperty float diffuse_blue\nend_header\n"
+      "0 0 0 1.0 0.5 7\n",
+      "float.ply");
+  ASSERT_TRUE(b.has_colors());
+  EXPECT_EQ(b.colors[0], (std::array<std::uint8_t, 3>{255, 128, 255}));
+  // One channel alone is no colour.
+  const PointCloud c = parse_ply(
+      "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+      "property uchar red\nend_header\n0 0 0 9\n",
+      "red.ply");
+  EXPECT_FALSE(c.has_colors());
 }
