@@ -3,7 +3,7 @@
 // and their arguments are those of app/scene_kinds.h (shared with `view`):
 // scene-test, hand, cloud, demo, receptive-field, clusters, query, candidates,
 // trial. Options of every kind: --size WxH, --camera
-// from_x,from_y,from_z,at_x,at_y,at_z, --supersample N, -o OUT.png.
+// from_x,from_y,from_z,at_x,at_y,at_z[,up_x,up_y,up_z], --supersample N, -o OUT.png.
 #include <filesystem>
 #include <iostream>
 #include <memory>

@@ -315,7 +315,7 @@ void add_scene_kinds(CLI::App* parent, const std::function<void(CLI::App*)>& com
     k.options(cmd, *args);
     cmd->add_option("--size", args->size, "Image (window) size WxH in pixels")->capture_default_str();
     cmd->add_option("--camera", args->camera,
-                    "View from_x,from_y,from_z,at_x,at_y,at_z in metres (default: fitted to the scene)");
+                    "View from_x,from_y,from_z,at_x,at_y,at_z[,up_x,up_y,up_z] in metres (default: fitted to the scene)");
     common(cmd);
     const std::string kind = k.name;
     cmd->callback([args, kind, run] { run(kind, *args); });

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 #include <vector>
@@ -141,13 +142,28 @@ void parse_camera_view(const std::string& text, const std::string& what, Camera&
     if (!parse_number(item, d)) throw InputError(what, "'" + item + "' is not a number");
     v.push_back(d);
   }
-  if (v.size() != 6)
-    throw InputError(what, "expected from_x,from_y,from_z,at_x,at_y,at_z, got " +
+  if (v.size() != 6 && v.size() != 9)
+    throw InputError(what, "expected from_x,from_y,from_z,at_x,at_y,at_z[,up_x,up_y,up_z], got " +
                                std::to_string(v.size()) + " values");
   const Eigen::Vector3d from(v[0], v[1], v[2]), at(v[3], v[4], v[5]);
   if ((from - at).norm() < 1e-9) throw InputError(what, "look-from and look-at are the same point");
+  if (v.size() == 9) {
+    const Eigen::Vector3d up(v[6], v[7], v[8]);
+    if (up.norm() < 1e-9) throw InputError(what, "the up vector must not be zero");
+    if (up.normalized().cross((at - from).normalized()).norm() < 1e-6)
+      throw InputError(what, "the up vector must not point along the line of sight");
+    camera.up = up.normalized();
+  }
   camera.from = from;
   camera.at = at;
+}
+
+std::string camera_view_text(const Camera& camera) {
+  char text[256];
+  const Eigen::Vector3d up = camera.up.normalized();
+  std::snprintf(text, sizeof text, "%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f", camera.from.x(), camera.from.y(),
+                camera.from.z(), camera.at.x(), camera.at.y(), camera.at.z(), up.x(), up.y(), up.z());
+  return text;
 }
 
 }  // namespace gengrasp::render

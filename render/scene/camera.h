@@ -54,8 +54,12 @@ Camera fit_camera(const Eigen::AlignedBox3d& bounds, const FitCameraParams& para
 
 // Parses "WxH" (e.g. 800x600; each 16..8192). Throws InputError naming `what`.
 std::pair<int, int> parse_image_size(const std::string& text, const std::string& what);
-// Parses "from_x,from_y,from_z,at_x,at_y,at_z" into camera.from/at, keeping the
-// rest. Throws InputError naming `what` when malformed or when from == at.
+// Parses "from_x,from_y,from_z,at_x,at_y,at_z" into camera.from/at, and with three
+// more numbers "...,up_x,up_y,up_z" camera.up, keeping the rest. Throws InputError
+// naming `what` when malformed, when from == at, or for a zero up or one along the sight.
 void parse_camera_view(const std::string& text, const std::string& what, Camera& camera);
+// The camera's view as --camera takes it ("from,at,up", nine numbers to 0.1 mm and 1e-4):
+// what the viewer's `c` prints, so a view found by hand can be rendered headless.
+std::string camera_view_text(const Camera& camera);
 
 }  // namespace gengrasp::render

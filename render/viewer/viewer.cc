@@ -125,6 +125,14 @@ bool Viewer::Impl::on_key(const KeyEvent& e) {
     quit = true;
     return true;
   }
+  if (k == "c" || k == "C") {
+    // The view as --camera takes it: found here by hand, rendered headless the same.
+    const std::string text = "--camera " + camera_view_text(backend->camera());
+    std::cout << text << std::endl;
+    backend->set_status(text);
+    backend->render();
+    return true;
+  }
   if (k == "r" || k == "R") {
     apply_camera();
     backend->render();

@@ -32,7 +32,7 @@ std::vector<KeyHelp> viewer_key_help() {
           {"1-9", "show / hide layer N (listed below)"},
           {"0", "show every layer"},
           {"r", "back to the first camera"},
-          {"c", "print the camera"},
+          {"c", "print the camera (as --camera takes it)"},
           {"j", "screenshot (screenshot-TIME.png)"},
           {"w / s", "wireframe / surface"},
           {"h", "show / hide this help"},

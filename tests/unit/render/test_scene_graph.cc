@@ -170,6 +170,22 @@ TEST(Camera, ParsesSizeAndViewAndRejectsBadInput) {
   EXPECT_EQ(c.at, Eigen::Vector3d(0, 0, 0.5));
   EXPECT_THROW(parse_camera_view("1,2,3,0,0", "--camera", c), InputError);
   EXPECT_THROW(parse_camera_view("1,1,1,1,1,1", "--camera", c), InputError);
+  EXPECT_EQ(c.up, Eigen::Vector3d(0, 0, 1));  // six numbers keep the up vector
+  parse_camera_view("1,2,3,0,0,0.5,0,-2,0", "--camera", c);  // a camera-frame scan: -y is up
+  EXPECT_EQ(c.up, Eigen::Vector3d(0, -1, 0));
+  EXPECT_THROW(parse_camera_view("1,2,3,0,0,0.5,0,0,0", "--camera", c), InputError);
+  EXPECT_THROW(parse_camera_view("0,0,1,0,0,0,0,0,3", "--camera", c), InputError);  // up along the sight
+  EXPECT_THROW(parse_camera_view("1,2,3,0,0,0.5,0,1", "--camera", c), InputError);
+  // The viewer's `c` prints what --camera reads back.
+  Camera d;
+  d.from = Eigen::Vector3d(0.61234, -0.2, 0.45);
+  d.at = Eigen::Vector3d(0, 0.01, 0.05);
+  d.up = Eigen::Vector3d(0, -2, 0);
+  Camera back;
+  parse_camera_view(camera_view_text(d), "--camera", back);
+  EXPECT_NEAR((back.from - d.from).norm(), 0, 1e-4);
+  EXPECT_NEAR((back.at - d.at).norm(), 0, 1e-4);
+  EXPECT_NEAR((back.up - Eigen::Vector3d(0, -1, 0)).norm(), 0, 1e-4);
   try {
     parse_camera_view("1,2,x,0,0,0", "--camera", c);
     FAIL();
