@@ -151,6 +151,18 @@ TEST_F(ViewerWindow, NumberKeysHideLayersAndHelpAndQuitWork) {
   viewer.press_key({"h"});
   EXPECT_FALSE(viewer.help_visible());
 
+  // 'c' prints the view as --camera takes it; rendered headless it is the window's camera.
+  ::testing::internal::CaptureStdout();
+  viewer.press_key({"c"});
+  const std::string printed = ::testing::internal::GetCapturedStdout();
+  ASSERT_EQ(printed.rfind("--camera ", 0), 0u) << printed;
+  Camera back = viewer.camera();
+  back.from = back.at = Eigen::Vector3d::Zero();
+  render::parse_camera_view(printed.substr(9, printed.find('\n') - 9), "c", back);
+  EXPECT_NEAR((back.from - viewer.camera().from).norm(), 0, 1e-3);
+  EXPECT_NEAR((back.at - viewer.camera().at).norm(), 0, 1e-3);
+  EXPECT_NEAR((back.up - viewer.camera().up.normalized()).norm(), 0, 1e-3);
+
   // An app's handler sees keys first; 'p' (PCL: all actors as points) is kept from PCL.
   int seen = 0;
   viewer.set_key_handler([&seen](const KeyEvent& e, Viewer&) {
