@@ -5,47 +5,48 @@
 
 namespace gengrasp {
 
+namespace {
+
+// The points' centroid and the horizontal viewing direction towards it (unit, with the
+// direction across it), or false for fewer than 10 points or a camera straight above.
+struct ViewFrame {
+  Eigen::Vector3d u, c, d, across;
+};
+bool view_frame(const std::vector<Eigen::Vector3d>& p_W, const Eigen::Vector3d& p_WCamera, const Eigen::Vector3d& up,
+                ViewFrame* f) {
+  if (p_W.size() < 10) return false;
+  f->u = up.normalized();
+  f->c = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : p_W) f->c += p;
+  f->c /= static_cast<double>(p_W.size());
+  f->d = f->c - p_WCamera;
+  f->d -= f->d.dot(f->u) * f->u;  // horizontal viewing direction
+  if (f->d.norm() < 1e-6) return false;
+  f->d.normalize();
+  f->across = f->u.cross(f->d);
+  return true;
+}
+
+}  // namespace
+
 std::vector<Eigen::Vector3d> mirror_unseen_side(const std::vector<Eigen::Vector3d>& p_WO,
                                                 const Eigen::Vector3d& p_WCamera, const Eigen::Vector3d& up) {
-  std::vector<Eigen::Vector3d> out;
-  if (p_WO.size() < 10) return out;
-  const Eigen::Vector3d u = up.normalized();
-  Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& p : p_WO) c += p;
-  c /= static_cast<double>(p_WO.size());
-  Eigen::Vector3d d = c - p_WCamera;
-  d -= d.dot(u) * u;  // horizontal viewing direction
-  if (d.norm() < 1e-6) return out;
-  d.normalize();
-  const Eigen::Vector3d across = u.cross(d);
+  ViewFrame f;
+  if (!view_frame(p_WO, p_WCamera, up, &f)) return {};
   double lo = INFINITY, hi = -INFINITY;
   for (const Eigen::Vector3d& p : p_WO) {
-    const double s = (p - c).dot(across);
+    const double s = (p - f.c).dot(f.across);
     lo = std::min(lo, s), hi = std::max(hi, s);
   }
   const double R = 0.5 * (hi - lo);
-  const Eigen::Vector3d a = c + d * (2.0 / M_PI) * R;
-  out.reserve(p_WO.size());
-  for (const Eigen::Vector3d& p : p_WO) {
-    Eigen::Vector3d h = a - p;
-    h -= h.dot(u) * u;
-    out.push_back(p + 2.0 * h);
-  }
-  return out;
+  return turned_about_axis(p_WO, f.c + f.d * (2.0 / M_PI) * R, up);
 }
 
 std::optional<Eigen::Vector3d> unseen_axis(const std::vector<Eigen::Vector3d>& p_W, const Eigen::Vector3d& p_WCamera,
                                            const Eigen::Vector3d& up, double top_band) {
-  if (p_W.size() < 10) return std::nullopt;
-  const Eigen::Vector3d u = up.normalized();
-  Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& p : p_W) c += p;
-  c /= static_cast<double>(p_W.size());
-  Eigen::Vector3d d = c - p_WCamera;
-  d -= d.dot(u) * u;  // horizontal viewing direction
-  if (d.norm() < 1e-6) return std::nullopt;
-  d.normalize();
-  const Eigen::Vector3d across = u.cross(d);
+  ViewFrame f;
+  if (!view_frame(p_W, p_WCamera, up, &f)) return std::nullopt;
+  const Eigen::Vector3d &u = f.u, &c = f.c, &d = f.d, &across = f.across;
   double s_front = INFINITY, t_lo = INFINITY, t_hi = -INFINITY, top = -INFINITY;
   for (const Eigen::Vector3d& p : p_W) {
     const Eigen::Vector3d v = p - c;
