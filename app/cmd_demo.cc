@@ -158,7 +158,7 @@ int run_demo(const DemoArgs& a) {
   nlohmann::json checked;
   if (a.check.candidates > 0 && !plan.candidates.empty()) {
     sim::TrialParams tp;  // the protocol the grasp will be judged by, with the motion the planner checked
-    tp.reach_style = pp.experts.open_reach ? sim::ReachStyle::kOpenReach : sim::ReachStyle::kBlendedReach;
+    tp.reach_style = sim::planned_reach_style(pp.experts.open_reach);
     checked = sim::check_and_rank(plan, hand, cap.cloud.viewpoint(), tp, a.check, pp.seed);
   }
   PlanSources src{fs::absolute(model_path).string(), file_hash(model_path), fs::absolute(hand.source_path()).string(),

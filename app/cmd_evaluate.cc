@@ -143,7 +143,7 @@ nlohmann::json evaluate_scene(const std::string& scene_path, const sim::Scene& s
   row["robust_success"] = false;
   row["first_lift_rank"] = nullptr;
   sim::TrialParams tp;  // the motion the planner checked
-  tp.reach_style = params.experts.open_reach ? sim::ReachStyle::kOpenReach : sim::ReachStyle::kBlendedReach;
+  tp.reach_style = sim::planned_reach_style(params.experts.open_reach);
   for (int k = 0; k < std::min<int>(a.tries, static_cast<int>(plan.candidates.size())); ++k) {
     const RankedGrasp& g = plan.candidates[static_cast<size_t>(k)];
     const sim::TrialOutcome out = sim::run_trial(

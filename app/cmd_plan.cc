@@ -105,7 +105,7 @@ int run_plan(const PlanArgs& a) {
   nlohmann::json checked;
   if (check.candidates > 0 && !r.candidates.empty()) {
     sim::TrialParams tp;  // the protocol the grasp will be judged by, with the motion the planner checked
-    tp.reach_style = params.experts.open_reach ? sim::ReachStyle::kOpenReach : sim::ReachStyle::kBlendedReach;
+    tp.reach_style = sim::planned_reach_style(params.experts.open_reach);
     checked = sim::check_and_rank(r, hand, view.viewpoint(), tp, check, params.seed);
     if (talk) std::cout << "  physics check: " << checked["summary"].get<std::string>() << "\n";
   }

@@ -325,11 +325,7 @@ class Study {
     if (o_.check.candidates > 0) {
       const sim::PhysicsCheck c = sim::physics_check(plan, *hand_, w.view.viewpoint(), o_.trial, o_.check, tc.scene.seed);
       chosen = c.chosen;
-      json tried = json::array();
-      for (const sim::TrialOutcome& t : c.outcomes)
-        tried.push_back(t.robust_success ? "robust" : t.lift_success ? "lifted" : "failed");
-      r["physics_check"] = {{"chosen_rank", c.chosen + 1}, {"held", c.held}, {"tried", tried},
-                            {"proxy_mass", c.proxy_mass}, {"pieces", c.front_pieces + c.back_pieces}};
+      r["physics_check"] = sim::physics_check_json(c, o_.check);  // as GRASPS.json records it
       r["timing"]["physics_check_s"] = c.seconds;
     }
     const RankedGrasp& g = plan.candidates[static_cast<std::size_t>(chosen)];
@@ -436,7 +432,7 @@ int run_study(const StudyOptions& options) {
   if (options.testsets.empty()) throw InputError("--testset", "at least one test set is needed");
   // The trial runs the motion the planner checked (experts.open_reach).
   StudyOptions o = options;
-  o.trial.reach_style = o.plan.experts.open_reach ? sim::ReachStyle::kOpenReach : sim::ReachStyle::kBlendedReach;
+  o.trial.reach_style = sim::planned_reach_style(o.plan.experts.open_reach);
   Study study(o);
   return study.run();
 }

@@ -57,6 +57,11 @@ double min_segment_time(const HandModel& hand, const Eigen::VectorXd& q0, const 
 // the planner checked).
 enum class ReachStyle { kOpenReach, kBlendedReach };
 
+// The reach a plan was checked with (PlanParams::experts.open_reach): what its trials must run.
+inline ReachStyle planned_reach_style(bool open_reach) {
+  return open_reach ? ReachStyle::kOpenReach : ReachStyle::kBlendedReach;
+}
+
 // The durations of the grasp's reach (wrist along a path of `path_length`),
 // shape (pre-grasp -> grasp shape at the grasp pose; 0 for a blended reach)
 // and close (grasp -> squeeze): the reach at least min_reach_time and

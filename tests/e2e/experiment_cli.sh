@@ -54,7 +54,7 @@ for r in rs:
     if r['failure'] == 'not planned': continue
     pc = r['physics_check']  # the best two tried on the stand-in; the executed one is the chosen
     assert 1 <= len(pc['tried']) <= 2 and r['rank1']['rank'] == pc['chosen_rank'], r
-    assert pc['held'] == ('robust' in pc['tried']), pc
+    assert pc['held'] == ('held' in pc['tried']), pc
 for r in rs:
     t = d + '/trials/%s/%s/mini/%s' % (r['regime'], r['variant'], r['case'])
     if r['robust_success']:
