@@ -105,25 +105,38 @@ nlohmann::json physics_check_json(const std::string& scene_path, const PlanResul
     for (std::size_t k = 0; k < c.outcomes.size(); ++k) {
       TrialRecord rec = sim::make_trial_record(c.outcomes[k], c.proxy.scene, c.proxy.object, hand,
                                                fs::absolute(hand.source_path()).string());
-      const fs::path f = fs::path(a.proxy_records) / (scene_label(scene_path) + "_rank" + std::to_string(k + 1) + ".TRIAL.json");
+      const fs::path f = fs::path(a.proxy_records) / (scene_label(scene_path) + "_rank" + std::to_string(c.tried[k] + 1) + ".TRIAL.json");
       write_file_atomic(f.string(), trial_record_to_json(rec).dump() + "\n");
     }
   }
   nlohmann::json j = {{"chosen_rank", c.chosen + 1}, {"held", c.held}, {"seconds", c.seconds},
                       {"front_pieces", c.front_pieces}, {"back_pieces", c.back_pieces}, {"mass", c.proxy_mass},
                       {"proxy", nlohmann::json::array()}};
-  for (std::size_t k = 0; k < c.outcomes.size(); ++k)
-    j["proxy"].push_back({{"rank", k + 1}, {"lift", c.outcomes[k].lift_success}, {"robust", c.outcomes[k].robust_success},
-                          {"failure", sim::failure_class(c.outcomes[k])}, {"outcome", sim::outcome_json(c.outcomes[k])}});
-  if (c.chosen < static_cast<int>(row["trials"].size())) {
-    const nlohmann::json& t = row["trials"][static_cast<std::size_t>(c.chosen)];
-    j["lift_success"] = t["lift_success"];
-    j["robust_success"] = t["robust_success"];
-  } else if (!plan.candidates.empty()) {
-    const RankedGrasp& g = plan.candidates[static_cast<std::size_t>(c.chosen)];
+  // What a candidate does on the real object: the row's trial when it was tried, else tried here
+  // (so every candidate the check tried can be compared with the real outcome).
+  auto real = [&](int k) {
+    if (k < static_cast<int>(row["trials"].size())) {
+      const nlohmann::json& t = row["trials"][static_cast<std::size_t>(k)];
+      return std::make_pair(t["lift_success"].get<bool>(), t["robust_success"].get<bool>());
+    }
+    const RankedGrasp& g = plan.candidates[static_cast<std::size_t>(k)];
     const sim::TrialOutcome out = sim::run_trial(scene, object, settled, hand, sim::grasp_from_ranked(g, "checked"), scene.seed, tp);
-    j["lift_success"] = out.lift_success;
-    j["robust_success"] = out.robust_success;
+    return std::make_pair(out.lift_success, out.robust_success);
+  };
+  for (std::size_t k = 0; k < c.outcomes.size(); ++k) {
+    const int rank_index = c.tried[k];
+    const auto [real_lift, real_robust] = real(rank_index);
+    j["proxy"].push_back({{"rank", rank_index + 1},
+                          {"demonstration", plan.candidates[static_cast<std::size_t>(rank_index)].demonstration},
+                          {"lift", c.outcomes[k].lift_success}, {"robust", c.outcomes[k].robust_success},
+                          {"failure", sim::failure_class(c.outcomes[k])}, {"outcome", sim::outcome_json(c.outcomes[k])},
+                          {"real_lift", real_lift}, {"real_robust", real_robust}});
+    if (rank_index == c.chosen) j["lift_success"] = real_lift, j["robust_success"] = real_robust;
+  }
+  if (!j.contains("lift_success") && !plan.candidates.empty()) {
+    const auto [real_lift, real_robust] = real(c.chosen);
+    j["lift_success"] = real_lift;
+    j["robust_success"] = real_robust;
   }
   return j;
 }

@@ -50,6 +50,7 @@ std::vector<ParamField> plan_fields(PlanParams& p) {
       field("experts.table_clearance", p.experts.table_clearance, "paths closer to the table are pruned [m]"),
       field("experts.squeeze_gamma", p.experts.squeeze_gamma, "squeeze: gamma past the grasp (Eq. 25)"),
       field("candidates_out", p.candidates_out, "ranked candidates written"),
+      field("candidates_per_demonstration", p.candidates_per_demonstration, "beyond candidates_out, the best of each demonstration until it has this many written"),
       field("seed", p.seed, "random seed"),
   };
 }

@@ -93,6 +93,9 @@ struct PlanParams {
   AnnealingParams annealing;       // Eq. 34
   ExpertParams experts;            // Eqs. 35-36
   int candidates_out = 20;         // ranked candidates written
+  // ... and beyond them, in rank order, the best of each demonstration until
+  // it has this many written (0: none; gives the physics check other types).
+  int candidates_per_demonstration = 0;
   std::uint64_t seed = 1;
   int threads = 0;                 // 0: all hardware threads
   PlanParams();

@@ -5,6 +5,7 @@
 #include <cassert>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <thread>
 
@@ -166,6 +167,13 @@ class Optimiser {
   double score_bound(const Chain& c) const;
   void select(std::vector<Chain>& chains, std::size_t keep);
   RankedGrasp describe(const Chain& c, Worker& w) const;
+  // The name of the demonstration a chain's grasp-view pair came from ("" if unnamed).
+  const std::string& demonstration_of(const Chain& c) const {
+    static const std::string none;
+    const int grasp = model_.grasp_views[static_cast<std::size_t>(c.gv)].grasp;
+    return grasp >= 0 && grasp < static_cast<int>(model_.demonstrations.size())
+               ? model_.demonstrations[static_cast<std::size_t>(grasp)].name : none;
+  }
   const Eigen::VectorXd& approach_delta(int grasp) const { return approach_delta_[static_cast<std::size_t>(grasp)]; }
 
   const InferenceInputs& in_;
@@ -478,6 +486,7 @@ RankedGrasp Optimiser::describe(const Chain& c, Worker& w) const {
   const GraspView& gv = model_.grasp_views[static_cast<std::size_t>(c.gv)];
   g.grasp_view = c.gv;
   g.seed_link = c.seed_link;
+  g.demonstration = demonstration_of(c);
   g.X_WH = c.best_X;
   g.q = c.best_q;
   g.log_hand_config = model_.hand_configs[static_cast<std::size_t>(gv.grasp)].log_density(c.best_q);
@@ -548,12 +557,19 @@ std::vector<RankedGrasp> Optimiser::run(PlanTiming* timing, PlanStats* stats) {
   if (timing) timing->selection += seconds_since(ts);
   std::vector<RankedGrasp> out;
   std::size_t pruned = 0;
+  // The best candidates_out, then (in the same order, so ranks stay those of
+  // the likelihood) the best of each demonstration that has fewer than
+  // candidates_per_demonstration among them: a later check in physics can
+  // then try grasp types the likelihood ranks low.
+  std::map<std::string, int> per_demo;
   for (const Chain& c : chains) {
     if (c.pruned) {
       ++pruned;
       continue;
     }
-    if (static_cast<int>(out.size()) >= p_.candidates_out) continue;
+    const std::string& demo = demonstration_of(c);
+    if (static_cast<int>(out.size()) >= p_.candidates_out && per_demo[demo] >= p_.candidates_per_demonstration) continue;
+    ++per_demo[demo];
     out.push_back(describe(c, workers_[0]));
     out.back().rank = static_cast<int>(out.size());
   }

@@ -39,6 +39,7 @@ struct RankedGrasp {
   int rank = 0;
   int grasp_view = -1;         // index into GraspModel::grasp_views
   int seed_link = -1;          // the link whose query density generated it
+  std::string demonstration;   // the name of the demonstration its grasp-view pair came from
   Pose X_WH = Pose::Identity();
   Eigen::VectorXd q;
   double log_likelihood = 0.0;      // log ||L|| (Eq. 36), what the list is ranked by

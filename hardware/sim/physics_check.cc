@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.h"
@@ -13,6 +14,7 @@ namespace gengrasp::sim {
 std::vector<ParamField> physics_check_fields(PhysicsCheckParams& p) {
   ViewProxyParams& v = p.proxy;
   return {field("candidates", p.candidates, "best candidates tried on the stand-in (0: off)"),
+          field("other_demonstrations", p.other_demonstrations, "when none of the best holds, the best of each demonstration not tried, at most this many more"),
           field("require_robust", p.require_robust, "choose the first that holds through the pushes (else: lifts)"),
           field("proxy.cell", v.cell, "edge of the cubes the seen surface is cut into [m]"),
           field("proxy.overlap", v.overlap, "points a cube's piece takes from beyond it [m]"),
@@ -54,16 +56,26 @@ PhysicsCheck physics_check(const PlanResult& plan, const HandModel& hand, const 
   tp.physics.max_contacts = std::max(tp.physics.max_contacts, 1000);
   tp.physics.max_constraints = std::max(tp.physics.max_constraints, 2000);
   const QuietMujocoWarnings quiet;  // a stand-in of many pieces is unstable now and then: recorded, not printed
-  for (int k = 0; k < n; ++k) {
+  auto try_candidate = [&](int k) {
     Grasp g = grasp_from_ranked(plan.candidates[static_cast<size_t>(k)], "candidate " + std::to_string(k + 1));
     for (Pose& X : g.wrist_path) X = proxy.X_TW * X;
     const TrialOutcome out = run_trial(proxy.scene, proxy.object, proxy.settled, hand, g, seed, tp);
     check.outcomes.push_back(out);
+    check.tried.push_back(k);
     const bool held = params.require_robust ? out.robust_success : out.lift_success;
-    if (held && !check.held) {
-      check.held = true;
-      check.chosen = k;
-      if (!params.try_all) break;
+    if (held && !check.held) check.held = true, check.chosen = k;
+    return held;
+  };
+  for (int k = 0; k < n; ++k)
+    if (try_candidate(k) && !params.try_all) break;
+  if (!check.held || params.try_all) {
+    std::set<std::string> demonstrations;
+    for (int k = 0; k < n; ++k) demonstrations.insert(plan.candidates[static_cast<size_t>(k)].demonstration);
+    int more = 0;
+    for (int k = n; k < static_cast<int>(plan.candidates.size()) && more < params.other_demonstrations; ++k) {
+      if (!demonstrations.insert(plan.candidates[static_cast<size_t>(k)].demonstration).second) continue;
+      ++more;
+      if (try_candidate(k) && !params.try_all) break;
     }
   }
   // None held: rank 1. (Falling back on the first that lifted there was worse on the tuning split:
@@ -85,6 +97,8 @@ nlohmann::json physics_check_json(const PhysicsCheck& c, PhysicsCheckParams para
                       {"seconds", c.seconds}};
   for (const TrialOutcome& o : c.outcomes)
     j["tried"].push_back(o.robust_success ? "held" : o.lift_success ? "lifted, not robust" : "failed");
+  j["tried_ranks"] = nlohmann::json::array();
+  for (int k : c.tried) j["tried_ranks"].push_back(k + 1);
   if (c.outcomes.empty())
     j["summary"] = "not run (no table, or too few points for a stand-in): the likelihood's order is kept";
   else

@@ -23,6 +23,9 @@ struct PhysicsCheckParams {
   // Best candidates tried on the stand-in (0: off, rank 1 is chosen). 10 by default in plan,
   // demo and experiment; evaluate tries it only when asked (--physics-check).
   int candidates = 10;
+  // When none of those holds: the best candidate of each demonstration not yet tried, in rank
+  // order, at most this many more (the planner writes them with candidates_per_demonstration).
+  int other_demonstrations = 0;
   bool require_robust = true;  // choose the first that holds through the pushes there (else: lifts)
   bool try_all = false;        // try all `candidates` even after one held (to record them)
   bool record = false;         // keep the trials' snapshots (TrialOutcome::snapshots, for TRIAL.json)
@@ -36,7 +39,8 @@ std::vector<ParamField> physics_check_fields(PhysicsCheckParams& p);
 struct PhysicsCheck {
   int chosen = 0;                      // index into the plan's candidates
   bool held = false;                   // the chosen one held on the stand-in
-  std::vector<TrialOutcome> outcomes;  // of the candidates tried, in rank order
+  std::vector<TrialOutcome> outcomes;  // of the candidates tried, in the order tried
+  std::vector<int> tried;              // their indices into the plan's candidates
   int front_pieces = 0, back_pieces = 0;
   double proxy_mass = 0.0;             // kg, guessed
   double seconds = 0.0;                // wall time of the check

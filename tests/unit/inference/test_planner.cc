@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "../learning/learning_fixture.h"
 #include "core/common/error.h"
 #include "core/common/random.h"
@@ -212,3 +214,26 @@ TEST(Planner, OpenReachIsCheckedAsItRunsWithTheFingersOpenAtTheGraspPose) {
   EXPECT_NEAR(evaluate_grasp(in, p, 0, X_WH, q).max_penetration, 0.003, 5e-4);
 }
 
+
+TEST(Planner, CandidatesPerDemonstrationAddsTheBestOfTheOthersInRankOrder) {
+  World& w = world();
+  PlanParams p = small_params();
+  p.candidates_out = 1;
+  const PlanResult top = plan_grasps(w.model, w.learn.hand, w.test_view, p);
+  p.candidates_per_demonstration = 1;
+  const PlanResult more = plan_grasps(w.model, w.learn.hand, w.test_view, p);
+  ASSERT_EQ(top.candidates.size(), 1u);
+  ASSERT_GE(more.candidates.size(), 1u);
+  // The best is the same grasp; after it, one of each other demonstration, in likelihood order.
+  EXPECT_EQ(more.candidates[0].X_WH.matrix(), top.candidates[0].X_WH.matrix());
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < more.candidates.size(); ++i) {
+    const RankedGrasp& g = more.candidates[i];
+    EXPECT_FALSE(g.demonstration.empty());
+    EXPECT_TRUE(seen.insert(g.demonstration).second) << g.demonstration << " written twice";
+    EXPECT_EQ(g.rank, static_cast<int>(i) + 1);
+    if (i > 0) EXPECT_GE(more.candidates[i - 1].log_likelihood, g.log_likelihood);
+  }
+  // Both demonstrations of the world reach the list (each has unpruned chains on the cube).
+  EXPECT_EQ(seen.size(), w.model.demonstrations.size());
+}

@@ -350,6 +350,27 @@ TEST(PhysicsCheck, ChoosesTheFirstCandidateThatHoldsOnTheStandIn) {
   EXPECT_TRUE(physics_check(no_table, five_finger(), seen_box().camera, tp, p, 1).outcomes.empty());
 }
 
+TEST(PhysicsCheck, WhenNoneOfTheBestHoldsItTriesTheBestOfEachOtherDemonstration) {
+  PhysicsCheckParams p;
+  p.candidates = 2;
+  p.other_demonstrations = 1;
+  TrialParams tp;
+  // Ranks 1-2 (demonstration "a") miss; rank 3 would hold but is "a" again, so it is passed
+  // over for rank 4, the best of "b".
+  PlanResult plan = box_plan({-0.10, -0.10, 0.0, 0.0});
+  for (std::size_t i = 0; i < plan.candidates.size(); ++i) plan.candidates[i].demonstration = i < 3 ? "a" : "b";
+  const PhysicsCheck c = physics_check(plan, five_finger(), seen_box().camera, tp, p, 1);
+  EXPECT_TRUE(c.held);
+  EXPECT_EQ(c.chosen, 3);
+  EXPECT_EQ(c.tried, (std::vector<int>{0, 1, 3}));
+  // With other_demonstrations = 0 (the default) nothing beyond the best two is tried.
+  p.other_demonstrations = 0;
+  const PhysicsCheck top = physics_check(plan, five_finger(), seen_box().camera, tp, p, 1);
+  EXPECT_FALSE(top.held);
+  EXPECT_EQ(top.chosen, 0);
+  EXPECT_EQ(top.tried, (std::vector<int>{0, 1}));
+}
+
 TEST(PhysicsCheck, ItsParametersAreNamedFields) {
   PhysicsCheckParams p;
   apply_field_assignment(physics_check_fields(p), "proxy.density=300");
