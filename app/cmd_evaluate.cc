@@ -190,7 +190,7 @@ nlohmann::json evaluate_scene(const std::string& scene_path, const sim::Scene& s
 
 int run_evaluate(const EvaluateArgs& args) {
   EvaluateArgs a = args;
-  for (const std::string& s : a.check_sets) apply_field_assignment(sim::physics_check_fields(a.check), s);
+  for (const std::string& s : a.check_sets) apply_field_assignment(sim::physics_check_fields(a.check), s, "--check-set");
   PlanParams params;
   if (!a.config.empty()) apply_plan_json(read_json_file(a.config), params, a.config);
   for (const auto& s : a.sets) apply_plan_json(assignment_to_json(s), params, "--set " + s);

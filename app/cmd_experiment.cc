@@ -89,7 +89,7 @@ int run_experiment(const ExperimentArgs& a) {
   if (a.at_from != "robust" && a.at_from != "lift") throw InputError("--at-from", "must be robust or lift");
   o.self_requires_robust = a.at_from == "robust";
   o.check.candidates = a.physics_check;
-  for (const std::string& s : a.check_sets) apply_field_assignment(sim::physics_check_fields(o.check), s);
+  for (const std::string& s : a.check_sets) apply_field_assignment(sim::physics_check_fields(o.check), s, "--check-set");
   if (!a.config.empty()) apply_plan_json(read_json_file(a.config), o.plan, a.config);
   for (const auto& s : a.sets) apply_plan_json(assignment_to_json(s), o.plan, "--set " + s);
   const int n = run_study(o);

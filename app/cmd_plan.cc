@@ -76,7 +76,7 @@ int run_plan(const PlanArgs& a) {
   }
   const bool talk = !a.json && !a.quiet;
   sim::PhysicsCheckParams check = a.check;
-  for (const std::string& s : a.check_sets) apply_field_assignment(sim::physics_check_fields(check), s);
+  for (const std::string& s : a.check_sets) apply_field_assignment(sim::physics_check_fields(check), s, "--check-set");
 
   const GraspModel model = load_grasp_model(a.model);
   const std::string urdf = a.hand.empty() ? model.hand_urdf : a.hand;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <functional>
+#include <sstream>
 
 #include "core/common/json_input.h"
 #include "core/common/error.h"
@@ -17,6 +18,18 @@ const ParamField* find_field(const std::vector<ParamField>& fields, const std::s
   return nullptr;
 }
 
+std::string number_text(double x) {
+  std::ostringstream o;
+  o << x;
+  return o.str();
+}
+
+void check_range(const ParamField& f, double x, const std::string& source) {
+  if (x >= f.lo && x <= f.hi) return;
+  throw InputError(source, "\"" + f.path + "\" must lie in [" + number_text(f.lo) + ", " + number_text(f.hi) +
+                               "], got " + number_text(x) + (f.doc.empty() ? "" : " (" + f.doc + ")"));
+}
+
 void set_from_json(const ParamField& f, const json& v, const std::string& source) {
   const auto bad = [&](const char* want) {
     throw InputError(source, "\"" + f.path + "\" must be " + want + ", got " + v.dump());
@@ -24,11 +37,14 @@ void set_from_json(const ParamField& f, const json& v, const std::string& source
   switch (f.type) {
     case ParamField::Type::kDouble:
       if (!v.is_number() || !std::isfinite(v.get<double>())) bad("a finite number");
+      check_range(f, v.get<double>(), source);
       *static_cast<double*>(f.ptr) = v.get<double>();
       break;
     case ParamField::Type::kInt:
       if (!v.is_number_integer()) bad("an integer");
-      *static_cast<int*>(f.ptr) = v.get<int>();
+      // Compared as a double first: a value past int's range must not wrap into it.
+      check_range(f, v.get<double>(), source);
+      *static_cast<int*>(f.ptr) = static_cast<int>(v.get<double>());
       break;
     case ParamField::Type::kBool:
       if (!v.is_boolean()) bad("true or false");
@@ -88,23 +104,24 @@ void apply_fields_json(const std::vector<ParamField>& fields, const json& j,
   walk(j, "");
 }
 
-void apply_field_assignment(const std::vector<ParamField>& fields, const std::string& assignment) {
+void apply_field_assignment(const std::vector<ParamField>& fields, const std::string& assignment,
+                            const std::string& option) {
   const auto eq = assignment.find('=');
-  if (eq == std::string::npos) throw InputError("--set", "expected NAME=VALUE, got '" + assignment + "'");
+  if (eq == std::string::npos) throw InputError(option, "expected NAME=VALUE, got '" + assignment + "'");
   const std::string path = assignment.substr(0, eq), text = assignment.substr(eq + 1);
   const ParamField* f = find_field(fields, path);
-  if (!f) throw InputError("--set", "unknown parameter \"" + path + "\"");
+  if (!f) throw InputError(option, "unknown parameter \"" + path + "\"");
   json v;
   if (f->type == ParamField::Type::kString) {
     v = text;
   } else {
     try {
-      v = parse_json_input(text, "--set");
+      v = parse_json_input(text, option);
     } catch (const InputError&) {
-      throw InputError("--set", "\"" + path + "\": '" + text + "' is not a value");
+      throw InputError(option, "\"" + path + "\": '" + text + "' is not a value");
     }
   }
-  set_from_json(*f, v, "--set");
+  set_from_json(*f, v, option);
 }
 
 }  // namespace gengrasp

@@ -14,43 +14,43 @@ namespace {
 
 std::vector<ParamField> plan_fields(PlanParams& p) {
   return {
-      field("prep.voxel_size", p.prep.voxel_size, "voxel grid of the test view [m]"),
-      field("prep.unit_scale", p.prep.unit_scale, "cloud units to metres"),
+      field("prep.voxel_size", p.prep.voxel_size, "voxel grid of the test view [m]", 0.0, 0.05),
+      field("prep.unit_scale", p.prep.unit_scale, "cloud units to metres", 1e-6, 1e3),
       field("prep.remove_plane", p.prep.remove_plane, "remove the supporting plane"),
-      field("features.normal_radius", p.features.normal_radius, "normals and curvatures [m]"),
-      field("features.fpfh_radius", p.features.fpfh_radius, "FPFH neighbourhood [m]"),
-      field("distance.w_lin", p.distance.w_lin, "Eq. 18 position weight [1/m^2]"),
-      field("distance.w_ang", p.distance.w_ang, "Eq. 18 normal weight"),
-      field("distance.search_radius", p.distance.search_radius, "d_kd search radius [m]"),
-      field("query.kernels", p.query.kernels, "N_Q kernels per query density"),
-      field("query.phi", p.query.phi, "new-evaluation sharpness on d_dd / cap"),
-      field("query.divergence_kernels", p.query.divergence_kernels, "prototype kernels estimating d_dd"),
-      field("query.rejection_tries", p.query.rejection_tries, "draws of u ~ M(u | r) per v"),
-      field("query.sigma_p", p.query.sigma_p, "query kernel position bandwidth [m]"),
-      field("query.rotation_sigma", p.query.rotation_sigma, "query kernel orientation bandwidth [rad]"),
-      field("query.cutoff_position_sigmas", p.query.cutoff_position_sigmas, "query evaluation cut-off [sigma_p]"),
-      field("query.cutoff_orientation_log", p.query.cutoff_orientation_log, "query orientation cut-off [log]"),
-      field("initial_grasps", p.initial_grasps, "H^1 initial grasps"),
-      field("annealing.steps", p.annealing.steps, "K annealing steps"),
-      field("annealing.keep_fraction", p.annealing.keep_fraction, "fraction kept at selection steps"),
-      field("annealing.position_step", p.annealing.position_step, "wrist step at the start [m]"),
-      field("annealing.rotation_step", p.annealing.rotation_step, "wrist rotation step at the start [rad]"),
-      field("annealing.joint_step", p.annealing.joint_step, "joint step at the start [rad]"),
-      field("annealing.final_scale", p.annealing.final_scale, "step scale at step K"),
-      field("annealing.temperature", p.annealing.temperature, "Metropolis temperature"),
+      field("features.normal_radius", p.features.normal_radius, "normals and curvatures [m]", 0.001, 0.2),
+      field("features.fpfh_radius", p.features.fpfh_radius, "FPFH neighbourhood [m]", 0.001, 0.2),
+      field("distance.w_lin", p.distance.w_lin, "Eq. 18 position weight [1/m^2]", 0.0, 1e8),
+      field("distance.w_ang", p.distance.w_ang, "Eq. 18 normal weight", 0.0, 1e4),
+      field("distance.search_radius", p.distance.search_radius, "d_kd search radius [m]", 1e-4, 0.5),
+      field("query.kernels", p.query.kernels, "N_Q kernels per query density", 1, 100000),
+      field("query.phi", p.query.phi, "new-evaluation sharpness on d_dd / cap", 0.0, 1e4),
+      field("query.divergence_kernels", p.query.divergence_kernels, "prototype kernels estimating d_dd", 1, 10000),
+      field("query.rejection_tries", p.query.rejection_tries, "draws of u ~ M(u | r) per v", 1, 10000),
+      field("query.sigma_p", p.query.sigma_p, "query kernel position bandwidth [m]", 1e-5, 0.1),
+      field("query.rotation_sigma", p.query.rotation_sigma, "query kernel orientation bandwidth [rad]", 1e-3, 3.2),
+      field("query.cutoff_position_sigmas", p.query.cutoff_position_sigmas, "query evaluation cut-off [sigma_p]", 0.5, 100.0),
+      field("query.cutoff_orientation_log", p.query.cutoff_orientation_log, "query orientation cut-off [log]", 0.1, 1000.0),
+      field("initial_grasps", p.initial_grasps, "H^1 initial grasps", 1, 500000),
+      field("annealing.steps", p.annealing.steps, "K annealing steps", 1, 100000),
+      field("annealing.keep_fraction", p.annealing.keep_fraction, "fraction kept at selection steps", 1e-6, 1.0),
+      field("annealing.position_step", p.annealing.position_step, "wrist step at the start [m]", 0.0, 0.5),
+      field("annealing.rotation_step", p.annealing.rotation_step, "wrist rotation step at the start [rad]", 0.0, 3.2),
+      field("annealing.joint_step", p.annealing.joint_step, "joint step at the start [rad]", 0.0, 3.2),
+      field("annealing.final_scale", p.annealing.final_scale, "step scale at step K", 0.0, 10.0),
+      field("annealing.temperature", p.annealing.temperature, "Metropolis temperature", 1e-9, 1e6),
       field("annealing.early_rejection", p.annealing.early_rejection, "stop evaluating a proposal once bounds prove its rejection (same result)"),
-      field("experts.log_query_floor", p.experts.log_query_floor, "floor of log Q per link"),
-      field("experts.collision_weight", p.experts.collision_weight, "collision expert weight"),
-      field("experts.collision_scale", p.experts.collision_scale, "collision expert depth scale [m]"),
-      field("experts.path_samples", p.experts.path_samples, "wrist poses checked along the reach"),
+      field("experts.log_query_floor", p.experts.log_query_floor, "floor of log Q per link", -1e4, 0.0),
+      field("experts.collision_weight", p.experts.collision_weight, "collision expert weight", 0.0, 1e6),
+      field("experts.collision_scale", p.experts.collision_scale, "collision expert depth scale [m]", 1e-6, 1.0),
+      field("experts.path_samples", p.experts.path_samples, "wrist poses checked along the reach", 1, 1000),
       field("experts.open_reach", p.experts.open_reach, "the fingers keep the pre-shape on the reach and shape at the grasp pose (the motion checked and run)"),
-      field("experts.shape_samples", p.experts.shape_samples, "finger configurations checked while shaping at the grasp pose"),
+      field("experts.shape_samples", p.experts.shape_samples, "finger configurations checked while shaping at the grasp pose", 1, 1000),
       field("experts.check_squeeze", p.experts.check_squeeze, "the squeeze configuration is checked against the table"),
       field("experts.mirror_unseen", p.experts.mirror_unseen, "collision expert also sees the visible points mirrored to the unseen side"),
-      field("experts.table_clearance", p.experts.table_clearance, "paths closer to the table are pruned [m]"),
-      field("experts.squeeze_gamma", p.experts.squeeze_gamma, "squeeze: gamma past the grasp (Eq. 25)"),
-      field("candidates_out", p.candidates_out, "ranked candidates written"),
-      field("candidates_per_demonstration", p.candidates_per_demonstration, "beyond candidates_out, the best of each demonstration until it has this many written"),
+      field("experts.table_clearance", p.experts.table_clearance, "paths closer to the table are pruned [m]", 0.0, 0.1),
+      field("experts.squeeze_gamma", p.experts.squeeze_gamma, "squeeze: gamma past the grasp (Eq. 25)", -5.0, 5.0),
+      field("candidates_out", p.candidates_out, "ranked candidates written", 1, 10000),
+      field("candidates_per_demonstration", p.candidates_per_demonstration, "beyond candidates_out, the best of each demonstration until it has this many written", 0, 1000),
       field("seed", p.seed, "random seed"),
   };
 }
@@ -74,10 +74,13 @@ void apply_plan_json(const json& j_in, PlanParams& p, const std::string& source)
   json j = j_in;
   if (j.contains("annealing") && j["annealing"].contains("selection_steps")) {
     const json& s = j["annealing"]["selection_steps"];
-    if (!s.is_array()) throw InputError(source, "\"annealing.selection_steps\" must be an array of step numbers");
+    if (!s.is_array() || s.size() > 1000)
+      throw InputError(source, "\"annealing.selection_steps\" must be an array of at most 1000 step numbers");
     p.annealing.selection_steps.clear();
     for (const auto& v : s) {
       if (!v.is_number_integer()) throw InputError(source, "\"annealing.selection_steps\" must hold integers");
+      if (v.get<double>() < 0 || v.get<double>() > 100000)
+        throw InputError(source, "\"annealing.selection_steps\" must hold step numbers in [0, 100000], got " + v.dump());
       p.annealing.selection_steps.push_back(v.get<int>());
     }
     j["annealing"].erase("selection_steps");

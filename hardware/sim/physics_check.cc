@@ -13,20 +13,20 @@ namespace gengrasp::sim {
 
 std::vector<ParamField> physics_check_fields(PhysicsCheckParams& p) {
   ViewProxyParams& v = p.proxy;
-  return {field("candidates", p.candidates, "best candidates tried on the stand-in (0: off)"),
-          field("other_demonstrations", p.other_demonstrations, "when none of the best holds, the best of each demonstration not tried, at most this many more"),
+  return {field("candidates", p.candidates, "best candidates tried on the stand-in (0: off)", 0, 100),
+          field("other_demonstrations", p.other_demonstrations, "when none of the best holds, the best of each demonstration not tried, at most this many more", 0, 100),
           field("require_robust", p.require_robust, "choose the first that holds through the pushes (else: lifts)"),
-          field("proxy.cell", v.cell, "edge of the cubes the seen surface is cut into [m]"),
-          field("proxy.overlap", v.overlap, "points a cube's piece takes from beyond it [m]"),
-          field("proxy.shell", v.shell, "depth of each piece behind the surface, along the rays [m]"),
+          field("proxy.cell", v.cell, "edge of the cubes the seen surface is cut into [m]", 0.005, 0.2),
+          field("proxy.overlap", v.overlap, "points a cube's piece takes from beyond it [m]", 0.0, 0.05),
+          field("proxy.shell", v.shell, "depth of each piece behind the surface, along the rays [m]", 0.0, 0.1),
           field("proxy.back", v.back, "add the guessed unseen back"),
-          field("proxy.density", v.density, "of the hull of front and back, for the guessed mass [kg/m^3]"),
-          field("proxy.min_mass", v.min_mass, "lower bound of the guessed mass [kg]"),
-          field("proxy.max_mass", v.max_mass, "upper bound of the guessed mass [kg]"),
-          field("proxy.rest_height", v.rest_height, "a lowest seen point under this rests on the table [m]"),
-          field("proxy.base_band", v.base_band, "points this close to the lowest are carried down to the table [m]"),
-          field("proxy.min_piece_points", v.min_piece_points, "fewest points of a piece"),
-          field("proxy.max_pieces", v.max_pieces, "most pieces per side")};
+          field("proxy.density", v.density, "of the hull of front and back, for the guessed mass [kg/m^3]", 1.0, 20000.0),
+          field("proxy.min_mass", v.min_mass, "lower bound of the guessed mass [kg]", 0.001, 50.0),
+          field("proxy.max_mass", v.max_mass, "upper bound of the guessed mass [kg]", 0.001, 50.0),
+          field("proxy.rest_height", v.rest_height, "a lowest seen point under this rests on the table [m]", 0.0, 0.2),
+          field("proxy.base_band", v.base_band, "points this close to the lowest are carried down to the table [m]", 0.0, 0.05),
+          field("proxy.min_piece_points", v.min_piece_points, "fewest points of a piece", 4, 10000),
+          field("proxy.max_pieces", v.max_pieces, "most pieces per side", 1, 5000)};
 }
 
 PhysicsCheck physics_check(const PlanResult& plan, const HandModel& hand, const Eigen::Vector3d& p_WCamera,
