@@ -155,8 +155,8 @@ void run_trial_command(const TrialArgs& a) {
   } else {
     std::printf("%s rank %d on %s (hand %s, seed %llu)\n", a.grasps.c_str(), a.rank, a.scene.c_str(),
                 hand.name().c_str(), static_cast<unsigned long long>(seed));
-    std::printf("  lift %s (object rose %.3f m), robust %s\n", o.lift_success ? "SUCCESS" : "failure",
-                o.object_rise_m, !o.pushes_run ? "not tested (--no-pushes)" : o.robust_success ? "SUCCESS" : "failure");
+    std::printf("  lift %s (its centre of mass rose %.3f m%s), robust %s\n", o.lift_success ? "SUCCESS" : "failure",
+                o.object_rise_m, o.tipped_over ? "; it tipped over" : "", !o.pushes_run ? "not tested (--no-pushes)" : o.robust_success ? "SUCCESS" : "failure");
     std::printf("  object moved %.4f m, turned %.2f deg in the palm; pushes %.4f m, %.2f deg\n",
                 o.object_displacement_m, o.object_rotation_deg, o.push_displacement_m, o.push_rotation_deg);
     std::string links;

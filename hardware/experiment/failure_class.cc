@@ -4,7 +4,8 @@ namespace gengrasp::sim {
 
 const std::vector<std::string>& failure_classes() {
   static const std::vector<std::string> k{"moved during the reach", "hand hit the table", "closed on nothing",
-                                          "slipped on the lift",    "dropped in the pushes", "other"};
+                                          "slipped on the lift",    "dropped in the pushes", "tipped over",
+                                          "other"};
   return k;
 }
 
@@ -16,7 +17,8 @@ std::string failure_class(const TrialOutcome& o, const FailureThresholds& t) {
     if (o.hand_table_contact) return "hand hit the table";
     if (o.closed_contact_links == 0) return "closed on nothing";
     if (o.links_in_contact.empty()) return "slipped on the lift";
-    return "other";  // still touching after the hold, but not risen 10 cm (pinned, tipped, dragged)
+    if (o.tipped_over) return "tipped over";  // still touching, turned over instead of lifted
+    return "other";  // still touching after the hold, but not risen 10 cm (pinned, dragged)
   }
   return "dropped in the pushes";
 }

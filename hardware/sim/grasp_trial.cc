@@ -114,7 +114,13 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
   const TrialWorld::Contacts held = w.contacts();
   for (int l : held.object_links) out.links_in_contact.push_back(hand.link(l).name);
   std::sort(out.links_in_contact.begin(), out.links_in_contact.end());
-  out.object_rise_m = w.object_pose().translation().z() - X_WO0.translation().z();
+  // At the centre of mass: the object frame's origin rises when an object only tips about it.
+  const Pose X_WO_held = w.object_pose();
+  out.object_rise_m = (X_WO_held * object.com).z() - (X_WO0 * object.com).z();
+  const Eigen::Vector3d up_O = X_WO0.linear().transpose() * Eigen::Vector3d::UnitZ();
+  const double cos_tilt = std::clamp((X_WO_held.linear() * up_O).z(), -1.0, 1.0);
+  out.object_tilt_deg = std::acos(cos_tilt) * 180.0 / M_PI;
+  out.tipped_over = out.object_tilt_deg > params.tipped_over_deg;
   out.lift_success = out.object_rise_m >= params.lift_success_height && !held.object_links.empty();
 
   // Pushes: 10 x m newtons along each axis in turn, measured against the palm.
@@ -156,6 +162,8 @@ nlohmann::json outcome_json(const TrialOutcome& o, bool trace) {
           {"links_in_contact", o.links_in_contact},
           {"initial_penetration_m", o.initial_penetration_m},
           {"object_rise_m", o.object_rise_m},
+          {"object_tilt_deg", o.object_tilt_deg},
+          {"tipped_over", o.tipped_over},
           {"push_displacement_m", o.push_displacement_m},
           {"push_rotation_deg", o.push_rotation_deg},
           {"hand_table_contact", o.hand_table_contact},

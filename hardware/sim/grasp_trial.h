@@ -51,7 +51,8 @@ struct TrialParams {
   bool pushes_only_if_lifted = false;  // skip them when the lift failed (robust fails either way)
   double push_force_per_kg = 10.0;  // N per kg of the object's mass (10 x m N, simulation.md)
   double push_time = 1.0;           // s per direction
-  double lift_success_height = 0.10;  // m the object must have risen after the hold
+  double lift_success_height = 0.10;  // m the object's centre of mass must have risen after the hold
+  double tipped_over_deg = 60.0;      // an object whose up axis turned further has tipped over
   double max_displacement = 0.05;   // m, relative to the palm, for robust success
   double max_rotation_deg = 15.0;   // deg, relative to the palm, for robust success
   double pose_jitter = 0.0;         // m (and rad / 10): seeded perturbation of the object's pose
@@ -75,7 +76,9 @@ struct TrialOutcome {
   bool lift_success = false;
   bool robust_success = false;
   bool pushes_run = false;               // false: robustness was not tested (--no-pushes)
-  double object_rise_m = 0.0;            // height gained after the hold
+  double object_rise_m = 0.0;            // height its centre of mass gained after the hold
+  double object_tilt_deg = 0.0;          // how far its up axis turned from the start to after the hold
+  bool tipped_over = false;              // ... past TrialParams::tipped_over_deg
   double object_displacement_m = 0.0;    // relative to the palm, end of closing -> end of trial
   double object_rotation_deg = 0.0;      // likewise
   double push_displacement_m = 0.0;      // largest during the pushes, relative to the palm at their start

@@ -86,6 +86,9 @@ TEST(FailureClass, FollowsTheTrialInOrder) {
   o.links_in_contact = {"index_distal"};
   o.closed_contact_links = 3;
   EXPECT_EQ(failure_class(o), "other");
+  o.tipped_over = true;  // still touching, turned over instead of lifted
+  EXPECT_EQ(failure_class(o), "tipped over");
+  o.tipped_over = false;
   o.links_in_contact.clear();
   EXPECT_EQ(failure_class(o), "slipped on the lift");
   o.closed_contact_links = 0;

@@ -100,6 +100,8 @@ TEST(Trial, PowerGraspLiftsTheBoxAndSurvivesThePushes) {
   EXPECT_TRUE(o.lift_success);
   EXPECT_TRUE(o.robust_success);
   EXPECT_GT(o.object_rise_m, 0.15);
+  EXPECT_LT(o.object_tilt_deg, 20.0);  // lifted upright, not tipped
+  EXPECT_FALSE(o.tipped_over);
   EXPECT_LT(o.initial_penetration_m, 1e-3);
   EXPECT_FALSE(o.hand_table_contact);
   EXPECT_FALSE(o.links_in_contact.empty());
