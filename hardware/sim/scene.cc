@@ -1,5 +1,6 @@
 #include "hardware/sim/scene.h"
 
+#include <cstdlib>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -74,9 +75,35 @@ class Reader {
   std::string context_;
 };
 
+// "shared:REL" names a file of the third-party data folder beside the repository (YCB meshes,
+// scans), which a clone alone does not have: GENGRASP_SHARED_DIR when set, else the folder the
+// build was configured with. Other relative paths start at `base_dir`.
+constexpr const char* kSharedPrefix = "shared:";
+
+std::string shared_data_dir() {
+  const char* env = std::getenv("GENGRASP_SHARED_DIR");
+  if (env && *env) return env;
+#ifdef GENGRASP_DEFAULT_SHARED_DIR
+  return GENGRASP_DEFAULT_SHARED_DIR;
+#else
+  return "../shared";
+#endif
+}
+
+bool is_shared_path(const std::string& path) { return path.rfind(kSharedPrefix, 0) == 0; }
+
 std::string resolve_path(const std::string& path, const std::string& base_dir) {
+  if (is_shared_path(path))
+    return (fs::path(shared_data_dir()) / path.substr(std::char_traits<char>::length(kSharedPrefix))).lexically_normal().string();
   const fs::path p(path);
   return (p.is_absolute() ? p : fs::path(base_dir) / p).lexically_normal().string();
+}
+
+// What a missing file's message adds when the file is one of the shared folder's.
+std::string shared_hint(const std::string& path) {
+  return is_shared_path(path) ? " (" + path + ": a file of the shared data folder, " + shared_data_dir() +
+                                    "; set GENGRASP_SHARED_DIR to the folder that holds it)"
+                              : "";
 }
 
 ObjectSpec parse_object_json(const json& j, const std::string& where, const std::string& base_dir);
@@ -101,7 +128,7 @@ ObjectSpec parse_object_json(const json& j, const std::string& where, const std:
   if (r.has("mesh") == r.has("procedural")) r.fail("object", "needs exactly one of \"mesh\" and \"procedural\"");
   if (r.has("mesh")) {
     s.mesh = resolve_path(r.string("mesh"), base_dir);
-    if (!fs::is_regular_file(s.mesh)) throw InputError(where, "object mesh not found: " + s.mesh);
+    if (!fs::is_regular_file(s.mesh)) throw InputError(where, "object mesh not found: " + s.mesh + shared_hint(r.string("mesh")));
     s.name = fs::path(s.mesh).stem().string();
     if (r.has("collision")) {
       const json& c = r.raw("collision");
@@ -119,7 +146,7 @@ ObjectSpec parse_object_json(const json& j, const std::string& where, const std:
       for (const auto& f : files) {
         s.collision.push_back(resolve_path(f, base_dir));
         if (!fs::is_regular_file(s.collision.back()))
-          throw InputError(where, "object collision mesh not found: " + s.collision.back());
+          throw InputError(where, "object collision mesh not found: " + s.collision.back() + shared_hint(f));
       }
     }
   } else {

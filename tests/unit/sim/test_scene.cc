@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "core/common/error.h"
@@ -70,6 +71,23 @@ TEST(Scene, MissingFilesAreNamed) {
   expect_input_error([&] { load_scene(dir + "/missing_mesh.json"); }, {"missing_mesh.json", "gone.obj"});
   test::write_text(dir + "/missing_coll.json", R"({"object": {"mesh": "meshes/thing.obj", "collision": ["x.stl"]}})");
   expect_input_error([&] { load_scene(dir + "/missing_coll.json"); }, {"x.stl"});
+}
+
+TEST(Scene, SharedPathsResolveInTheSharedDataFolder) {
+  // "shared:REL" is REL under GENGRASP_SHARED_DIR (the YCB scenes name their meshes so, and a
+  // clone without that folder gets a message saying what to set).
+  const std::string dir = issue_form_dir();
+  const char* before = std::getenv("GENGRASP_SHARED_DIR");
+  const std::string saved = before ? before : "";
+  setenv("GENGRASP_SHARED_DIR", dir.c_str(), 1);
+  const Scene s = parse_scene(R"({"object": {"mesh": "shared:meshes/thing.obj",
+                                             "collision": "shared:meshes/thing_vhacd.stl"}})", "t.json", "/elsewhere");
+  EXPECT_EQ(s.object.mesh, std::filesystem::path(dir + "/meshes/thing.obj").lexically_normal().string());
+  ASSERT_EQ(s.object.collision.size(), 1u);
+  setenv("GENGRASP_SHARED_DIR", "/nowhere", 1);
+  expect_input_error([&] { parse_scene(R"({"object": {"mesh": "shared:meshes/thing.obj"}})", "t.json", "/tmp"); },
+                     {"t.json", "/nowhere/meshes/thing.obj", "shared data folder", "GENGRASP_SHARED_DIR"});
+  if (before) setenv("GENGRASP_SHARED_DIR", saved.c_str(), 1); else unsetenv("GENGRASP_SHARED_DIR");
 }
 
 TEST(Scene, BadJsonAndBadValues) {
