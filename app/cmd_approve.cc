@@ -26,6 +26,7 @@ struct ApproveArgs {
   std::string audit_log;      // default: audit.jsonl beside the approval
   std::vector<std::string> timing;  // KEY=VALUE edits of hardware::TrajectoryTiming
   std::string key;             // approval key (default: hardware/gate/approval_key.h)
+  std::string controller;      // the bridge controller it may run on (default: any with the hand)
   bool force = false;
   bool json = false;
 };
@@ -39,6 +40,7 @@ void run_approve(const ApproveArgs& a) {
   req.operator_name = a.operator_name;
   req.key_path = a.key;
   req.overwrite = a.force;
+  req.controller = a.controller;
   if (!a.timing.empty()) {
     nlohmann::json t = hardware::timing_to_json(req.timing);
     for (const std::string& s : a.timing) {
@@ -64,8 +66,10 @@ void run_approve(const ApproveArgs& a) {
               << record["operator"].get<std::string>() << " at " << record["approved_at"].get<std::string>() << "\n"
               << "  grasp hash " << record["grasp_hash"].get<std::string>() << ", view hash "
               << record["view"]["hash"].get<std::string>() << ", record hash "
-              << record["record_hash"].get<std::string>() << "\n"
-              << "  -> " << a.out << " (audit log " << log.path() << ")\n";
+              << record["record_hash"].get<std::string>() << "\n";
+    if (record.contains("controller"))
+      std::cout << "  only on controller '" << record["controller"].get<std::string>() << "' (execute --bridge)\n";
+    std::cout << "  -> " << a.out << " (audit log " << log.path() << ")\n";
   }
   set_exit_code(0);
 }
@@ -90,6 +94,9 @@ void register_approve_command(CLI::App& app) {
   c->add_option("--key", a->key,
                 "approval key that authenticates the record (made on first use, mode 0600; default "
                 "$GENGRASP_APPROVAL_KEY, else ~/.config/gengrasp/approval.key)");
+  c->add_option("--controller", a->controller,
+                "the one bridge controller it may run on (the id its hello gives; default: any controller "
+                "driving the hand; an approval bound to a controller does not run in simulation)");
   c->add_flag("--force", a->force, "replace an approval record already at --out");
   c->add_flag("--json", a->json, "print the record as JSON");
   c->callback([a] { run_approve(*a); });

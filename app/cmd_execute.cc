@@ -65,8 +65,9 @@ void print_sim(const nlohmann::json& o) {
 }
 
 void print_bridge(const nlohmann::json& s) {
-  std::printf("controller %s: %s (%s); acknowledged in %.1f ms, done in %.3f s, %zu points sent\n",
-              s["controller"].get<std::string>().c_str(), s["state"].get<std::string>().c_str(),
+  std::printf("controller %s ('%s'): %s (%s); acknowledged in %.1f ms, done in %.3f s, %zu points sent\n",
+              s["controller"].get<std::string>().c_str(), s.value("controller_id", std::string()).c_str(),
+              s["state"].get<std::string>().c_str(),
               s.value("message", std::string()).c_str(), 1e3 * s["ack_s"].get<double>(), s["total_s"].get<double>(),
               s["points"].get<std::size_t>());
 }
@@ -120,7 +121,8 @@ void register_execute_command(CLI::App& app) {
   c->add_flag("--allow-remote", a->allow_remote, "let --bridge connect to an address that is not loopback");
   c->add_option("--connect-timeout", a->timeouts.connect_timeout_s, "s to connect to the controller")
       ->capture_default_str();
-  c->add_option("--ack-timeout", a->timeouts.ack_timeout_s, "s for the controller's acknowledgement")
+  c->add_option("--ack-timeout", a->timeouts.ack_timeout_s,
+                "s for the controller's answer to the hello, and to the trajectory")
       ->capture_default_str();
   c->add_option("--status-timeout", a->timeouts.status_timeout_s, "s past the motion's duration for its status")
       ->capture_default_str();

@@ -45,6 +45,11 @@ FakeController::~FakeController() {
   ::close(listen_fd_);
 }
 
+std::vector<json> FakeController::hellos() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return hellos_;
+}
+
 std::vector<json> FakeController::requests() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return requests_;
@@ -58,43 +63,96 @@ void FakeController::serve() {
     if (fd < 0) continue;
     ++connections_;
     handle(fd);
+    ++handled_;
   }
 }
 
-// One connection: one request, answered as the behaviour says.
+namespace {
+
+// `line` as JSON (an empty object when it is not), and a copy with the token replaced by "***".
+json parse_message(const std::string& line, json* logged) {
+  json m;
+  try {
+    m = parse_json_input(line, "client");
+  } catch (const InputError&) {
+    m = json::object();
+  }
+  *logged = m;
+  if (logged->is_object() && logged->contains("token")) (*logged)["token"] = "***";
+  return m;
+}
+
+bool token_matches(const json& m, const std::string& token) {
+  return m.is_object() && m.contains("token") && m["token"].is_string() &&
+         constant_time_equal(m["token"].get<std::string>(), token);
+}
+
+}  // namespace
+
+// One connection: a hello, then one request, answered as the behaviour says.
 void FakeController::handle(int fd) {
   LineSocket s(fd);
   std::string line, error;
+  bool greeted = false;  // a hello was answered: lines after it are counted
   auto read = [&](std::string* out) {  // a line, or false once the client went away or we stop
     while (!stop_) {
       const LineSocket::Read r = s.read_line(out, kSlice);
-      if (r == LineSocket::Read::kLine) return true;
+      if (r == LineSocket::Read::kLine) {
+        if (greeted) ++after_hello_;
+        return true;
+      }
       if (r != LineSocket::Read::kTimeout) return false;
     }
     return false;
   };
+  auto send_raw = [&](const json& j) { s.send_all(j.dump() + "\n", 1.0, &error); };
   auto send = [&](json j) {
     j["protocol"] = params_.behaviour == FakeBehaviour::kOtherProtocol ? "ros-bridge" : kBridgeProtocol;
     j["version"] = params_.behaviour == FakeBehaviour::kOtherVersion ? kBridgeVersion + 1 : kBridgeVersion;
-    s.send_all(j.dump() + "\n", 1.0, &error);
+    send_raw(j);
   };
   auto wait_for_close = [&] {
     std::string more;
     while (read(&more))
       if (more.find("\"cancel\"") != std::string::npos) ++cancels_;
   };
+
+  // The hello: who it is and which hand it drives, once the token checks.
   if (!read(&line)) return;
-  json request;
-  try {
-    request = parse_json_input(line, "client");
-  } catch (const InputError&) {
-    request = json::object();
+  json logged;
+  const json hello = parse_message(line, &logged);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    hellos_.push_back(logged);
   }
+  if (params_.behaviour == FakeBehaviour::kSilentHello) return wait_for_close();
+  if (params_.hello_reply) {
+    send_raw(*params_.hello_reply);
+  } else {
+    const std::string problem = check_hello_request(hello);
+    const bool token_ok = token_matches(hello, params_.token);
+    if (!problem.empty() || !token_ok) {
+      ++rejected_;
+      send_raw({{"protocol", kBridgeProtocol},
+                {"version", kBridgeVersion},
+                {"type", "reject"},
+                {"reason", !problem.empty() ? problem : "wrong token"}});
+      return;
+    }
+    send_raw({{"protocol", kBridgeProtocol},
+              {"version", kBridgeVersion},
+              {"type", "hello"},
+              {"controller", params_.controller_id},
+              {"hand", params_.hand}});
+  }
+  greeted = true;
+
+  // The execute request.
+  if (!read(&line)) return;
+  const json request = parse_message(line, &logged);
   const std::string id = request.is_object() && request.contains("id") && request["id"].is_string()
                              ? request["id"].get<std::string>()
                              : "";
-  json logged = request;
-  if (logged.is_object() && logged.contains("token")) logged["token"] = "***";
   {
     std::lock_guard<std::mutex> lock(mutex_);
     requests_.push_back(logged);
@@ -112,10 +170,10 @@ void FakeController::handle(int fd) {
       break;
   }
   const std::string problem = check_execute_request(request);
-  const bool token_ok = request.is_object() && request.contains("token") && request["token"].is_string() &&
-                        constant_time_equal(request["token"].get<std::string>(), params_.token);
+  const bool token_ok = token_matches(request, params_.token);
   if (params_.behaviour == FakeBehaviour::kEchoToken) {
-    send({{"type", "reject"}, {"id", id}, {"reason", "token " + request.value("token", std::string()) + " is not ours"}});
+    const std::string sent = request.is_object() ? request.value("token", std::string()) : "";
+    send({{"type", "reject"}, {"id", id}, {"reason", "token " + sent + " is not ours"}});
     return;
   }
   if (!problem.empty() || !token_ok) {

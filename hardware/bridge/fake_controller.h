@@ -1,11 +1,16 @@
 // A stand-in for a real hand controller, for tests: listens on 127.0.0.1 on
 // an ephemeral port and answers bridge requests (protocol.h) in one of a few
 // ways. It moves nothing; it counts what it would have executed.
+//
+// Every connection starts with the hello: it checks the token (a reject,
+// "wrong token", otherwise) and answers with its id and hand. The behaviours
+// below are what it does with the execute request that follows.
 #pragma once
 
 #include <atomic>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -18,10 +23,11 @@ enum class FakeBehaviour {
   kWrongReply,     // answers JSON for another request id
   kSilent,         // never answers (never acknowledges)
   kAckThenSilent,  // acknowledges, then never sends a status
-  kOtherVersion,   // replies claiming protocol version 2
-  kOtherProtocol,  // replies of another protocol name
+  kOtherVersion,   // replies (after the hello) claiming protocol version 2
+  kOtherProtocol,  // replies (after the hello) of another protocol name
   kNumberMessage,  // a succeeded status whose message is a number
   kEchoToken,      // rejects, quoting the token it was sent in its reason
+  kSilentHello,    // never answers the hello
 };
 
 struct FakeControllerParams {
@@ -29,6 +35,11 @@ struct FakeControllerParams {
   FakeBehaviour behaviour = FakeBehaviour::kCorrect;
   std::string final_state = "succeeded";  // the status it reports
   double execute_time_s = 0.0;            // s between ack and status ("moving")
+  std::string controller_id = "fake-controller";  // the id its hello gives
+  std::string hand = "five_finger";               // the hand its hello says it drives
+  // Sent as it is, instead of the hello answer above (for malformed hellos); the token is not
+  // checked then. It goes on with the execute request should the client send one.
+  std::optional<nlohmann::json> hello_reply;
 };
 
 class FakeController {
@@ -43,10 +54,14 @@ class FakeController {
   std::string address() const { return "127.0.0.1:" + std::to_string(port_); }
 
   int connections() const { return connections_; }
+  int handled() const { return handled_; }    // connections served to their end (closed)
   int executed() const { return executed_; }  // requests acknowledged and reported done
-  int rejected() const { return rejected_; }
+  int rejected() const { return rejected_; }  // hellos and requests rejected
   int cancels() const { return cancels_; }
-  // Requests received (the token replaced by "***").
+  int lines_after_hello() const { return after_hello_; }  // lines received after answering a hello
+  // Hellos received (the token replaced by "***").
+  std::vector<nlohmann::json> hellos() const;
+  // Requests received after a hello (the token replaced by "***").
   std::vector<nlohmann::json> requests() const;
 
  private:
@@ -56,9 +71,9 @@ class FakeController {
   int listen_fd_ = -1;
   int port_ = 0;
   std::atomic<bool> stop_{false};
-  std::atomic<int> connections_{0}, executed_{0}, rejected_{0}, cancels_{0};
+  std::atomic<int> connections_{0}, handled_{0}, executed_{0}, rejected_{0}, cancels_{0}, after_hello_{0};
   mutable std::mutex mutex_;
-  std::vector<nlohmann::json> requests_;
+  std::vector<nlohmann::json> hellos_, requests_;
   std::thread thread_;
 };
 

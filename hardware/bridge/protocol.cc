@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "hardware/gate/approval.h"
+
 namespace gengrasp::hardware {
 using nlohmann::json;
 
@@ -44,6 +46,10 @@ json ros_duration(double seconds) {
 
 double ros_duration_seconds(const json& d) {
   return static_cast<double>(d["sec"].get<long long>()) + 1e-9 * static_cast<double>(d["nanosec"].get<long long>());
+}
+
+json hello_request(const std::string& token) {
+  return {{"protocol", kBridgeProtocol}, {"version", kBridgeVersion}, {"type", "hello"}, {"token", token}};
 }
 
 json execute_request(const GateTicket& ticket, const std::string& token) {
@@ -114,7 +120,8 @@ static std::string check_execute_request_unguarded(const json& m) {
   return "";
 }
 
-static std::string check_reply_unguarded(const json& r, const std::string& id) {
+// "" when `r` is an object with a string 'type' that names this protocol and version.
+static std::string check_reply_header(const json& r) {
   if (!r.is_object() || !r.contains("type") || !r["type"].is_string()) return "not a reply object with a 'type'";
   // Every reply names the protocol and version it speaks: a controller of another protocol, or
   // of a version this client does not know, is not trusted to have understood the request.
@@ -123,6 +130,34 @@ static std::string check_reply_unguarded(const json& r, const std::string& id) {
   if (!r.contains("version") || !r["version"].is_number_integer() || r["version"].get<long long>() != kBridgeVersion)
     return "a reply of protocol version " + (r.contains("version") ? r["version"].dump() : std::string("(none)")) +
            " (this client speaks " + std::to_string(kBridgeVersion) + ")";
+  return "";
+}
+
+static std::string check_hello_request_unguarded(const json& m) {
+  if (!m.is_object()) return "the hello is not a JSON object";
+  if (m.value("protocol", std::string()) != kBridgeProtocol) return "not the gengrasp-bridge protocol";
+  if (!m.contains("version") || m["version"] != kBridgeVersion) return "protocol version other than 1";
+  if (m.value("type", std::string()) != "hello") return "not a hello";
+  if (!m.contains("token") || !m["token"].is_string() || m["token"].get<std::string>().empty())
+    return "'token' is missing";
+  return "";
+}
+
+static std::string check_hello_reply_unguarded(const json& r) {
+  if (const std::string header = check_reply_header(r); !header.empty()) return header;
+  const std::string type = r["type"].get<std::string>();
+  if (type == "reject") return r.contains("reason") && r["reason"].is_string() ? "" : "a reject without a reason";
+  if (type != "hello") return "a reply of type '" + type + "' to the hello (a hello or a reject expected)";
+  if (!r.contains("controller") || !r["controller"].is_string()) return "a hello without a string 'controller'";
+  if (const std::string why = controller_id_problem(r["controller"].get<std::string>()); !why.empty())
+    return "a hello whose 'controller' " + why;
+  if (!r.contains("hand") || !r["hand"].is_string() || r["hand"].get<std::string>().empty())
+    return "a hello without a non-empty string 'hand'";
+  return "";
+}
+
+static std::string check_reply_unguarded(const json& r, const std::string& id) {
+  if (const std::string header = check_reply_header(r); !header.empty()) return header;
   if (r.value("id", std::string()) != id)
     return "a reply for another request (id " + r.value("id", std::string("?")) + ")";
   const std::string type = r["type"].get<std::string>();
@@ -144,6 +179,22 @@ std::string check_execute_request(const json& request) {
     return check_execute_request_unguarded(request);
   } catch (const json::exception& e) {
     return std::string("malformed request: ") + e.what();
+  }
+}
+
+std::string check_hello_request(const json& hello) {
+  try {
+    return check_hello_request_unguarded(hello);
+  } catch (const json::exception& e) {
+    return std::string("malformed hello: ") + e.what();
+  }
+}
+
+std::string check_hello_reply(const json& reply) {
+  try {
+    return check_hello_reply_unguarded(reply);
+  } catch (const json::exception& e) {
+    return std::string("malformed reply: ") + e.what();
   }
 }
 

@@ -1,4 +1,6 @@
 // The bridge protocol (hardware/bridge/README.md): JSON lines over TCP.
+//   client -> controller: {"type": "hello", "token"}  first, on every connection
+//   controller -> client: {"type": "hello", "controller": ID, "hand": NAME} or {"type": "reject", "reason"}
 //   client -> controller: {"type": "execute", ...}  the approved trajectory, with the shared token
 //   controller -> client: {"type": "ack"} or {"type": "reject", "reason"}
 //   controller -> client: {"type": "status", "state": "succeeded" | "failed" | "aborted"}
@@ -21,6 +23,18 @@ inline constexpr int kBridgeVersion = 1;
 // builtin_interfaces/Duration: {"sec": s, "nanosec": ns}.
 nlohmann::json ros_duration(double seconds);
 double ros_duration_seconds(const nlohmann::json& duration);
+
+// The hello the client opens every connection with: who are you, and which hand do you drive?
+nlohmann::json hello_request(const std::string& token);
+
+// "" when `hello` is a well-formed hello (protocol, version, type, a non-empty token); otherwise
+// what is wrong. For controllers.
+std::string check_hello_request(const nlohmann::json& hello);
+
+// A controller's answer to the hello: {"type": "hello", "controller": ID, "hand": NAME} (ID
+// as approval.h's controller_id_problem allows, NAME non-empty) or {"type": "reject", "reason"}.
+// "" when well formed; otherwise what is wrong.
+std::string check_hello_reply(const nlohmann::json& reply);
 
 // The execute request for a gate-checked grasp; `id` is the approval's record hash.
 nlohmann::json execute_request(const GateTicket& ticket, const std::string& token);

@@ -12,16 +12,31 @@ nlohmann::json HandDriver::execute(GateTicket ticket_in) {
   const GateTicket ticket = std::move(ticket_in);
   nlohmann::json fields = ticket.audit_fields();
   fields["driver"] = name();
-  const nlohmann::json described = describe();
-  for (const auto& [key, value] : described.items()) fields[key] = value;
+  // What the driver says about its world, as it stands after check_world (a controller's id is
+  // known once it said hello).
+  auto describe_into = [this](nlohmann::json& f) {
+    const nlohmann::json described = describe();
+    for (const auto& [key, value] : described.items()) f[key] = value;
+  };
   try {
     check_world(ticket);
   } catch (const GateRefusal& e) {
     nlohmann::json refused = fields;
+    describe_into(refused);
     refused["stage"] = "execute";
     log_refusal(ticket.audit_log(), refused, e.reason(), e.what());
     throw;
+  } catch (const DriverError& e) {
+    // The driver could not reach its world (no controller, a hello rejected or outside the
+    // protocol): nothing was started.
+    nlohmann::json failed = fields;
+    describe_into(failed);
+    failed["message"] = e.what();
+    failed["moved"] = e.moved();
+    ticket.audit_log().append("execution_failed", failed);
+    throw;
   }
+  describe_into(fields);
   nlohmann::json started = fields;
   started["duration_s"] = ticket.motion().duration;
   started["safety"] = safety_json(ticket.safety());

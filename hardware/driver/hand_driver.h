@@ -3,9 +3,10 @@
 // only a grasp that passed the approval gate: execute takes a GateTicket, which
 // only Gate::check makes, and consumes it.
 //
-// execute (not virtual) keeps the audit: it appends "execution_started" before
-// the driver moves anything, then "execution" with the driver's result, or
-// "execution_failed" with the error and whether the hand may have moved.
+// execute (not virtual) keeps the audit: check_world first (a refusal is a
+// "refusal" line), then it appends "execution_started" before the driver moves
+// anything, then "execution" with the driver's result, or "execution_failed"
+// with the error and whether the hand may have moved.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -43,12 +44,13 @@ class HandDriver {
  protected:
   virtual nlohmann::json run(const GateTicket& ticket) = 0;
   // Checks that bind the ticket to this driver's world, before anything is logged as started
-  // (the simulation: the scene is the one the view shows). Throws GateRefusal, which execute
-  // logs as a refusal.
+  // (the simulation: the scene is the one the view shows; the bridge: the controller's hello
+  // names the approved controller and hand). Throws GateRefusal, which execute logs as a
+  // refusal, or DriverError when the world cannot be reached (logged as "execution_failed").
   virtual void check_world(const GateTicket& /*ticket*/) {}
   // A few fields of the result for the audit line (default: all of it).
   virtual nlohmann::json summarise(const nlohmann::json& result) const { return result; }
-  // What the driver adds to every audit line (the scene, the controller address).
+  // What the driver adds to every audit line (the scene, the controller address and id).
   virtual nlohmann::json describe() const { return nlohmann::json::object(); }
 };
 

@@ -3,6 +3,8 @@
 #include <cstdio>
 
 #include "core/cloud/cloud_io.h"
+#include "hardware/gate/approval.h"
+#include "hardware/gate/gate_error.h"
 
 namespace gengrasp::hardware {
 
@@ -16,6 +18,12 @@ SimDriver::SimDriver(sim::Scene scene, sim::ObjectModel object, std::optional<si
     : scene_(std::move(scene)), object_(std::move(object)), settled_(std::move(settled)), params_(std::move(params)) {}
 
 void SimDriver::check_world(const GateTicket& ticket) {
+  // An approval bound to a controller was approved for that real hand, not for the simulation.
+  if (const std::string controller = approved_controller(ticket.record()); !controller.empty())
+    throw GateRefusal("controller_mismatch", ticket.approval_path(),
+                      "approved for controller '" + controller +
+                          "' only (approve --controller): it runs on that controller over the bridge, not in the "
+                          "simulation");
   if (!settled_) settled_ = sim::settle_object(scene_, object_, params_.trial.physics);
   const PointCloud view = load_cloud(ticket.view_path());
   const ViewSceneMatch m = match_view_to_scene(view, scene_, object_, settled_->X_WO, params_.view_binding);

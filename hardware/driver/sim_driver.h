@@ -38,7 +38,8 @@ class SimDriver : public HandDriver {
 
  protected:
   nlohmann::json run(const GateTicket& ticket) override;
-  // The approved view (hash-checked by the gate) must show this scene: refuses "scene_mismatch".
+  // An approval bound to a controller is refused ("controller_mismatch"); the approved view
+  // (hash-checked by the gate) must show this scene: refuses "scene_mismatch".
   void check_world(const GateTicket& ticket) override;
   nlohmann::json summarise(const nlohmann::json& result) const override;
   nlohmann::json describe() const override;

@@ -47,6 +47,11 @@ void check_record_fields(const json& r, const std::string& path) {
     timing_from_json(member(r, "timing", path, "the record"), path);
     const json& rank = member(r, "rank", path, "the record");
     if (!rank.is_number_integer() || rank.get<int>() < 1) bad("'rank' must be an integer from 1");
+    if (r.contains("controller")) {
+      if (!r["controller"].is_string()) bad("'controller' must be a string");
+      const std::string problem = controller_id_problem(r["controller"].get<std::string>());
+      if (!problem.empty()) bad("'controller' " + problem);
+    }
   } catch (const GateRefusal&) {
     throw;
   } catch (const InputError& e) {
@@ -57,6 +62,10 @@ void check_record_fields(const json& r, const std::string& path) {
 json make_record(const ApprovalRequest& req, const ApprovalKey& key) {
   if (req.operator_name.empty())
     throw GateRefusal("bad_input", req.out_path, "no operator named (give --operator or set $USER)");
+  if (!req.controller.empty()) {
+    const std::string problem = controller_id_problem(req.controller);
+    if (!problem.empty()) throw GateRefusal("bad_input", req.out_path, "--controller " + problem);
+  }
   const json grasps = read_grasps_file(req.grasps_path);
   const json content = sim::grasp_content(sim::grasps_candidate(grasps, req.rank, req.grasps_path));
   const std::string where = req.grasps_path + " (rank " + std::to_string(req.rank) + ")";
@@ -103,12 +112,29 @@ json make_record(const ApprovalRequest& req, const ApprovalKey& key) {
     const Eigen::Vector4d& t = *safety.table_plane;
     record["table"] = {{"plane", {t[0], t[1], t[2], t[3]}}};
   }
+  // Covered by record_hash and record_mac like every other field: a record edited to name
+  // another controller (or none) does not verify.
+  if (!req.controller.empty()) record["controller"] = req.controller;
   record["record_hash"] = approval_record_hash(record);
   record["record_mac"] = approval_record_mac(record, key);
   return record;
 }
 
 }  // namespace
+
+std::string controller_id_problem(const std::string& id) {
+  if (id.empty()) return "is empty (a controller id is 1 to 256 bytes)";
+  if (id.size() > 256) return "is " + std::to_string(id.size()) + " bytes long (a controller id is at most 256)";
+  for (const char c : id)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return "holds a control character";
+  return "";
+}
+
+std::string approved_controller(const json& record) {
+  return record.is_object() && record.contains("controller") && record["controller"].is_string()
+             ? record["controller"].get<std::string>()
+             : std::string();
+}
 
 std::string approval_record_hash(const json& record) {
   json r = record;
@@ -140,8 +166,9 @@ HandModel load_gate_hand(const std::string& urdf) {
 }
 
 json approve_grasp(const ApprovalRequest& req, const AuditLog& log) {
-  const json fields = {{"stage", "approve"},    {"grasps", req.grasps_path}, {"rank", req.rank},
-                       {"view", req.view_path}, {"approval", req.out_path},  {"operator", req.operator_name}};
+  json fields = {{"stage", "approve"},    {"grasps", req.grasps_path}, {"rank", req.rank},
+                 {"view", req.view_path}, {"approval", req.out_path},  {"operator", req.operator_name}};
+  if (!req.controller.empty()) fields["controller"] = req.controller;
   json record;
   json line = fields;
   try {

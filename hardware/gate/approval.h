@@ -13,6 +13,8 @@
 //   "timing": {...},                             // timed_trajectory.h: how the motion is timed
 //   "table": {"plane": [a, b, c, d]},            // only when GRASPS.json has a table (fitted or
 //                                                //   given): the gate checks the motion against it
+//   "controller": ID,                            // only with approve --controller: the one bridge
+//                                                //   controller it may run on (its hello's id)
 //   "operator": WHO, "approved_at": ISO-8601 UTC, "program": "gengrasp VERSION",
 //   "record_hash": H,                            // content_hash of all the fields but these two
 //   "record_mac": M                              // HMAC-SHA-256 of all the fields but this one
@@ -52,7 +54,16 @@ struct ApprovalRequest {
   bool check_safety = true;   // off only in tests that need an unsafe approval to refuse at the gate
   std::string key_path;       // the approval key (approval_key.h; empty: the default place)
   bool overwrite = false;     // replace an approval already at out_path (--force)
+  std::string controller;     // the bridge controller it may run on (--controller; empty: any
+                              //   whose hand is the approved hand; the simulation only when empty)
 };
+
+// "" when `id` can name a controller (1 to 256 bytes, no control characters); otherwise what is
+// wrong. The same rule holds for --controller and for the id a controller's hello gives.
+std::string controller_id_problem(const std::string& id);
+
+// The controller an approval record is bound to ("controller"), or "" when it names none.
+std::string approved_controller(const nlohmann::json& record);
 
 // Hash of a record's fields other than "record_hash" and "record_mac": the record's name in
 // audit lines and on the bridge (not a secret, not an authentication).

@@ -12,6 +12,9 @@
 //   4. the hand's URDF is the one planned for (content hash)    -> hand_changed
 //   5. joint limits, joint velocity limits along the timed trajectory, the
 //      path against the table (safety.h)                        -> joint_limit, velocity_limit, table_collision
+// The driver then binds the ticket to its world before anything moves
+// (HandDriver::check_world: the simulation's scene, the bridge controller's id
+// and hand)                                                     -> scene_mismatch, controller_mismatch, hand_mismatch
 // A refusal appends a "refusal" line to the audit log and throws GateRefusal
 // (an InputError: exit 2). A pass returns the only thing a hand driver
 // executes: a GateTicket, which no one but the gate can make.

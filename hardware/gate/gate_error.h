@@ -7,7 +7,11 @@
 // grasp to move is not the one approved: GRASPS.json gone or changed), stale_view
 // (the view given is not the approved one), hand_changed (the hand's URDF is not
 // the one planned for), joint_limit, velocity_limit, table_collision (safety.h),
-// bad_input (a file or option the approval or execution needs is wrong).
+// scene_mismatch (execute --sim: the view is not of the scene given),
+// controller_mismatch (the bridge's controller is not the one approved, or the
+// simulation runs an approval bound to a controller), hand_mismatch (the
+// controller drives another hand), bad_input (a file or option the approval or
+// execution needs is wrong).
 #pragma once
 
 #include <nlohmann/json_fwd.hpp>

@@ -2,7 +2,8 @@
 # End-to-end: `gengrasp approve` then `gengrasp execute` in simulation and over
 # the bridge (against a fake controller in Python on loopback), and everything
 # the gate must refuse: stale views, hand edits, truncated or other-version
-# approvals, unsafe motions, remote addresses, wrong tokens, a silent controller.
+# approvals, unsafe motions, remote addresses, wrong tokens, a silent controller,
+# a controller other than the approved one or driving another hand.
 # Usage: bash gate_cli.sh GENGRASP_EXE SOURCE_ROOT SHARED_DIR
 set -u
 exe=$1; src=$2
@@ -119,23 +120,31 @@ run 2 "approval file not found" execute --approval "$tmp/none.json" --sim "$tmp/
 run 2 "exactly one of --sim" execute --approval "$tmp/ok.json" --view "$tmp/view.pcd"
 
 # --- the bridge: a fake controller on loopback, on an ephemeral port.
-# controller MODE: serves one connection (ok, silent), writes its port to $tmp/port.
+# controller MODE [ID [HAND]]: serves one connection (ok, silent) as controller ID (default
+# "py-controller") driving HAND (default five_finger); writes its port to $tmp/port and what the
+# client sent after the hello to $tmp/port.after.
 controller() {
-  rm -f "$tmp/port"
-  python3 - "$1" "$tmp/port" <<'PY' &
+  rm -f "$tmp/port" "$tmp/port.after"
+  python3 - "$1" "$tmp/port" "${2:-py-controller}" "${3:-five_finger}" <<'PY' &
 import json, socket, sys
-mode, port_file = sys.argv[1], sys.argv[2]
+mode, port_file, ident, hand = sys.argv[1:5]
 s = socket.socket(); s.bind(("127.0.0.1", 0)); s.listen(1)
 open(port_file + ".tmp", "w").write(str(s.getsockname()[1]))
 import os; os.rename(port_file + ".tmp", port_file)
 s.settimeout(20)
 c, _ = s.accept(); f = c.makefile("rwb")
-req = json.loads(f.readline())
 def send(m): f.write((json.dumps({"protocol": "gengrasp-bridge", "version": 1, **m}) + "\n").encode()); f.flush()
+hello = json.loads(f.readline())
+if hello.get("type") != "hello" or hello.get("token") != "s3cret":
+    send({"type": "reject", "reason": "wrong token"}); sys.exit(0)
+send({"type": "hello", "controller": ident, "hand": hand})
+line = f.readline()
+open(port_file + ".after", "wb").write(line)
+if not line:
+    sys.exit(0)  # the client hung up after the hello (a controller it refused)
+req = json.loads(line)
 if mode == "silent":
     f.readline()  # until the client cancels or hangs up
-elif req.get("token") != "s3cret":
-    send({"type": "reject", "id": req["id"], "reason": "wrong token"})
 else:
     n = len(req["joint_trajectory"]["points"])
     ok = n == len(req["wrist_poses"]["poses"]) and len(req["joint_trajectory"]["joint_names"]) == 15
@@ -150,7 +159,7 @@ controller ok
 GENGRASP_BRIDGE_TOKEN=s3cret run 0 "succeeded" execute --approval "$tmp/ok.json" --bridge "$port" --view "$tmp/view.pcd"
 wait
 controller ok
-run 2 "refused the trajectory: wrong token" execute --approval "$tmp/ok.json" --bridge "127.0.0.1:$port" \
+run 2 "refused the hello: wrong token" execute --approval "$tmp/ok.json" --bridge "127.0.0.1:$port" \
   --view "$tmp/view.pcd" --token guess
 wait
 controller silent
@@ -161,11 +170,30 @@ python3 -c "import sys; sys.exit(0 if float(sys.argv[2]) - float(sys.argv[1]) < 
   fail "the silent controller was waited on too long"
 grep -q "the hand was not moved" "$tmp/err" || fail "the timeout does not say the hand was not moved"
 wait
+# An approval bound to controller arm-A: refused in simulation and on arm-B (nothing sent past the
+# hello), executed on arm-A.
+run 0 "only on controller 'arm-A'" approve "$tmp/grasps.json" --view "$tmp/view.pcd" -o "$tmp/arm_a.json" \
+  --operator alice --controller arm-A
+run 2 "refused (controller_mismatch)" execute --approval "$tmp/arm_a.json" --sim "$tmp/book.json" --view "$tmp/view.pcd"
+controller ok arm-B
+run 2 "says it is 'arm-B'" execute --approval "$tmp/arm_a.json" --bridge "$port" --view "$tmp/view.pcd" --token s3cret
+wait
+[ -s "$tmp/port.after" ] && fail "the client sent arm-B more than the hello"
+controller ok arm-A three_finger
+run 2 "refused (hand_mismatch)" execute --approval "$tmp/arm_a.json" --bridge "$port" --view "$tmp/view.pcd" --token s3cret
+wait
+controller ok arm-A
+run 0 "('arm-A'): succeeded" execute --approval "$tmp/arm_a.json" --bridge "$port" --view "$tmp/view.pcd" --token s3cret
+wait
+[ "$(events refusal controller_mismatch)" = 2 ] && [ "$(events refusal hand_mismatch)" = 1 ] ||
+  fail "the controller refusals are not in the audit log"
+python3 -c "import json,sys; j=[json.loads(l) for l in open(sys.argv[1])][-1]; sys.exit(0 if j['event']=='execution' and j['controller_id']=='arm-A' else 1)" \
+  "$tmp/audit.jsonl" || fail "the execution line does not name the controller arm-A"
 run 2 "--allow-remote" execute --approval "$tmp/ok.json" --bridge 192.0.2.1:7000 --view "$tmp/view.pcd" --token t
 run 2 "GENGRASP_BRIDGE_TOKEN" execute --approval "$tmp/ok.json" --bridge 7000 --view "$tmp/view.pcd"
 run 2 "port" execute --approval "$tmp/ok.json" --bridge "127.0.0.1:" --view "$tmp/view.pcd" --token t
 [ "$(events execution_failed)" = 2 ] || fail "expected 2 execution_failed lines, found $(events execution_failed)"
-[ "$(events execution)" = 2 ] || fail "expected 2 executions (sim, bridge), found $(events execution)"
+[ "$(events execution)" = 3 ] || fail "expected 3 executions (sim, bridge twice), found $(events execution)"
 grep -q "s3cret" "$tmp/audit.jsonl" && fail "the token was written to the audit log"
 
 [ "$fails" -eq 0 ] && echo "gate_cli: all checks passed"

@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <thread>
+#include <vector>
 
 #include "core/common/constant_time.h"
 #include "gate_test_util.h"
@@ -26,7 +28,8 @@ struct BridgeFixture {
   test::TempDir dir;
   std::string view = dir / "view.pcd", grasps = dir / "grasps.json", approval = dir / "approval.json";
   std::string log = dir / "audit.jsonl";
-  BridgeFixture() {
+  // `controller`: the one controller the approval may run on (approve --controller; "": any).
+  explicit BridgeFixture(const std::string& controller = "") {
     const HandModel& hand = test::five_finger();
     test::write_view(view, "bridge");
     test::write_grasps(grasps, test::five_finger_urdf(), view, {test::still_grasp(hand)}, hand);
@@ -40,6 +43,7 @@ struct BridgeFixture {
     r.timing.reach_speed = 1.0;
     r.timing.close_time = 0.05;
     r.timing.close_hold = 0.0;
+    r.controller = controller;
     approve_grasp(r, AuditLog(log));
   }
   GateTicket ticket() const { return Gate(AuditLog(log)).check(approval, view, "bridge"); }
@@ -64,6 +68,26 @@ std::string failure(BridgeDriver& d, GateTicket t, std::string* moved = nullptr)
     return e.what();
   }
   return "";
+}
+
+// Runs the driver and returns the GateRefusal it throws (fails the test when it executes).
+struct Refused {
+  std::string reason, message;
+};
+Refused refusal(BridgeDriver& d, GateTicket t) {
+  try {
+    d.execute(std::move(t));
+  } catch (const GateRefusal& e) {
+    return {e.reason(), e.what()};
+  }
+  ADD_FAILURE() << "the driver executed";
+  return {};
+}
+
+// Waits (at most 2 s) until the controller has served `n` connections to their end.
+void wait_handled(const FakeController& c, int n = 1) {
+  for (int i = 0; i < 200 && c.handled() < n; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_EQ(c.handled(), n);
 }
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
@@ -162,6 +186,11 @@ TEST(Bridge, RoundTripAgainstTheFakeController) {
   EXPECT_EQ(controller.executed(), 1);
   RecordProperty("ack_round_trip_ms", std::to_string(1e3 * status["ack_s"].get<double>()));
   EXPECT_LT(status["ack_s"].get<double>(), 0.25);
+  EXPECT_EQ(status["controller_id"], "fake-controller");
+  const auto hellos = controller.hellos();
+  ASSERT_EQ(hellos.size(), 1u);
+  EXPECT_EQ(hellos[0]["type"], "hello");
+  EXPECT_EQ(hellos[0]["token"], "***");
   const auto requests = controller.requests();
   ASSERT_EQ(requests.size(), 1u);
   EXPECT_EQ(requests[0]["token"], "***");
@@ -169,6 +198,8 @@ TEST(Bridge, RoundTripAgainstTheFakeController) {
   const auto lines = test::read_jsonl(f.log);
   ASSERT_EQ(lines.back()["event"], "execution");
   EXPECT_EQ(lines.back()["driver"], "bridge");
+  EXPECT_EQ(lines.back()["controller_id"], "fake-controller");
+  EXPECT_EQ(lines.back()["controller_hand"], "five_finger");
   EXPECT_EQ(lines.back()["result"]["state"], "succeeded");
   EXPECT_FALSE(contains(test::read_text(f.log), "s3cret"));  // the token is never logged
 }
@@ -188,7 +219,7 @@ TEST(Bridge, WrongTokenIsRejectedAndNothingMoves) {
   BridgeDriver driver(params_for(controller, "guess"));
   std::string moved;
   const std::string why = failure(driver, f.ticket(), &moved);
-  EXPECT_TRUE(contains(why, "refused the trajectory: wrong token")) << why;
+  EXPECT_TRUE(contains(why, "refused the hello: wrong token")) << why;
   EXPECT_TRUE(contains(why, "the hand was not moved")) << why;
   EXPECT_EQ(moved, "no");
   EXPECT_EQ(controller.executed(), 0);
@@ -295,4 +326,178 @@ TEST(Bridge, NoControllerListening) {
   BridgeDriver driver(p);
   const std::string why = failure(driver, f.ticket());
   EXPECT_TRUE(contains(why, "cannot connect to the controller")) << why;
+}
+
+// --- Issue 19: the controller is bound into the execution check.
+
+TEST(Protocol, HelloAndItsAnswer) {
+  const json hello = hello_request("tok");
+  EXPECT_EQ(hello["type"], "hello");
+  EXPECT_EQ(hello["protocol"], kBridgeProtocol);
+  EXPECT_EQ(hello["version"], kBridgeVersion);
+  EXPECT_EQ(check_hello_request(hello), "");
+  EXPECT_NE(check_hello_request(hello_request("")), "");
+  json not_hello = hello;
+  not_hello["type"] = "execute";
+  EXPECT_NE(check_hello_request(not_hello), "");
+
+  const json good = {{"protocol", kBridgeProtocol}, {"version", kBridgeVersion}, {"type", "hello"},
+                     {"controller", "lab-hand-2"},  {"hand", "five_finger"}};
+  EXPECT_EQ(check_hello_reply(good), "");
+  EXPECT_EQ(check_hello_reply({{"protocol", kBridgeProtocol},
+                               {"version", kBridgeVersion},
+                               {"type", "reject"},
+                               {"reason", "wrong token"}}),
+            "");
+  auto broken = [&](const std::function<void(json&)>& edit) {
+    json r = good;
+    edit(r);
+    return check_hello_reply(r);
+  };
+  EXPECT_TRUE(contains(broken([](json& r) { r.erase("controller"); }), "'controller'"));
+  EXPECT_TRUE(contains(broken([](json& r) { r["controller"] = 7; }), "'controller'"));
+  EXPECT_TRUE(contains(broken([](json& r) { r["controller"] = ""; }), "'controller' is empty"));
+  EXPECT_TRUE(contains(broken([](json& r) { r["controller"] = "a\nb"; }), "control character"));
+  EXPECT_TRUE(contains(broken([](json& r) { r["controller"] = std::string(300, 'x'); }), "300 bytes"));
+  EXPECT_TRUE(contains(broken([](json& r) { r.erase("hand"); }), "'hand'"));
+  EXPECT_TRUE(contains(broken([](json& r) { r["hand"] = ""; }), "'hand'"));
+  EXPECT_TRUE(contains(broken([](json& r) { r["protocol"] = "ros-bridge"; }), "'protocol' is not"));
+  EXPECT_TRUE(contains(broken([](json& r) { r["version"] = 2; }), "protocol version 2"));
+  EXPECT_TRUE(contains(broken([](json& r) { r.erase("version"); }), "protocol version (none)"));
+  EXPECT_TRUE(contains(broken([](json& r) { r["type"] = "ack"; }), "a reply of type 'ack' to the hello"));
+  EXPECT_TRUE(contains(broken([](json& r) { r["type"] = "reject"; }), "without a reason"));
+  EXPECT_NE(check_hello_reply(json::array()), "");
+}
+
+TEST(Bridge, AnApprovalForControllerAExecutesOnA) {
+  BridgeFixture f("A");
+  EXPECT_EQ(json::parse(test::read_text(f.approval))["controller"], "A");
+  FakeControllerParams cp;
+  cp.controller_id = "A";
+  FakeController controller(cp);
+  BridgeDriver driver(params_for(controller, cp.token));
+  const json status = driver.execute(f.ticket());
+  EXPECT_EQ(status["state"], "succeeded");
+  EXPECT_EQ(status["controller_id"], "A");
+  EXPECT_EQ(controller.executed(), 1);
+  const auto lines = test::read_jsonl(f.log);
+  EXPECT_EQ(lines.front()["event"], "approval");
+  EXPECT_EQ(lines.front()["controller"], "A");
+  EXPECT_EQ(lines.back()["event"], "execution");
+  EXPECT_EQ(lines.back()["controller_id"], "A");
+  EXPECT_EQ(test::count_events(f.log, "execution_started"), 1);
+}
+
+TEST(Bridge, AnApprovalForAIsRefusedOnBWithNothingSentPastTheHello) {
+  BridgeFixture f("A");
+  FakeControllerParams cp;
+  cp.controller_id = "B";
+  FakeController controller(cp);
+  BridgeDriver driver(params_for(controller, cp.token));
+  const Refused r = refusal(driver, f.ticket());
+  EXPECT_EQ(r.reason, "controller_mismatch");
+  EXPECT_TRUE(contains(r.message, f.approval + ": refused (controller_mismatch)")) << r.message;
+  EXPECT_TRUE(contains(r.message, "approved for controller 'A' only")) << r.message;
+  EXPECT_TRUE(contains(r.message, "says it is 'B'")) << r.message;
+  EXPECT_TRUE(contains(r.message, "the hand was not moved")) << r.message;
+  // B answered the hello and then saw the connection close: no execute request, no line at all.
+  wait_handled(controller);
+  EXPECT_EQ(controller.hellos().size(), 1u);
+  EXPECT_TRUE(controller.requests().empty());
+  EXPECT_EQ(controller.lines_after_hello(), 0);
+  EXPECT_EQ(controller.executed(), 0);
+  // A refusal in the audit log, before anything was started, naming the controller the hello gave.
+  EXPECT_EQ(test::count_events(f.log, "refusal", "controller_mismatch"), 1);
+  EXPECT_EQ(test::count_events(f.log, "execution_started"), 0);
+  const json last = test::read_jsonl(f.log).back();
+  EXPECT_EQ(last["event"], "refusal");
+  EXPECT_EQ(last["stage"], "execute");
+  EXPECT_EQ(last["controller_id"], "B");
+  EXPECT_EQ(last["controller"], controller.address());
+}
+
+TEST(Bridge, AControllerDrivingAnotherHandIsRefused) {
+  for (const std::string& approved : {std::string("A"), std::string()}) {
+    BridgeFixture f(approved);
+    FakeControllerParams cp;
+    cp.controller_id = "A";
+    cp.hand = "three_finger";
+    FakeController controller(cp);
+    BridgeDriver driver(params_for(controller, cp.token));
+    const Refused r = refusal(driver, f.ticket());
+    EXPECT_EQ(r.reason, "hand_mismatch");
+    EXPECT_TRUE(contains(r.message, "drives the hand 'three_finger', not 'five_finger'")) << r.message;
+    wait_handled(controller);
+    EXPECT_TRUE(controller.requests().empty());
+    EXPECT_EQ(controller.lines_after_hello(), 0);
+    EXPECT_EQ(test::count_events(f.log, "refusal", "hand_mismatch"), 1);
+    EXPECT_EQ(test::count_events(f.log, "execution_started"), 0);
+  }
+}
+
+TEST(Bridge, AnApprovalNamingNoControllerRunsOnAnyOfItsHandAndTheLogSaysWhich) {
+  BridgeFixture f;
+  EXPECT_FALSE(json::parse(test::read_text(f.approval)).contains("controller"));
+  FakeControllerParams cp;
+  cp.controller_id = "bench-hand-7";
+  FakeController controller(cp);
+  BridgeDriver driver(params_for(controller, cp.token));
+  EXPECT_EQ(driver.execute(f.ticket())["state"], "succeeded");
+  const auto lines = test::read_jsonl(f.log);
+  EXPECT_EQ(lines[lines.size() - 2]["event"], "execution_started");
+  EXPECT_EQ(lines[lines.size() - 2]["controller_id"], "bench-hand-7");
+  EXPECT_EQ(lines.back()["controller_id"], "bench-hand-7");
+}
+
+TEST(Bridge, MalformedHellosAreProtocolErrorsAndNothingMoves) {
+  BridgeFixture f("A");
+  const json good = {{"protocol", kBridgeProtocol}, {"version", kBridgeVersion}, {"type", "hello"},
+                     {"controller", "A"},           {"hand", "five_finger"}};
+  struct Case {
+    std::function<void(json&)> edit;
+    const char* expected;
+  };
+  const std::vector<Case> cases = {
+      {[](json& h) { h.erase("controller"); }, "a hello without a string 'controller'"},
+      {[](json& h) { h["protocol"] = "ros-bridge"; }, "'protocol' is not \"gengrasp-bridge\""},
+      {[](json& h) { h["version"] = 2; }, "protocol version 2"},
+      {[](json& h) { h.erase("hand"); }, "'hand'"},
+      {[](json& h) { h["type"] = "ack"; }, "a reply of type 'ack' to the hello"},
+  };
+  int n = 0;
+  for (const Case& c : cases) {
+    FakeControllerParams cp;
+    cp.hello_reply = good;
+    c.edit(*cp.hello_reply);
+    FakeController controller(cp);
+    BridgeDriver driver(params_for(controller, cp.token));
+    std::string moved;
+    const std::string why = failure(driver, f.ticket(), &moved);
+    EXPECT_TRUE(contains(why, "answered the hello outside the protocol")) << why;
+    EXPECT_TRUE(contains(why, c.expected)) << why;
+    EXPECT_TRUE(contains(why, "the hand was not moved")) << why;
+    EXPECT_EQ(moved, "no");
+    wait_handled(controller);
+    EXPECT_TRUE(controller.requests().empty()) << why;
+    EXPECT_EQ(test::read_jsonl(f.log).back()["event"], "execution_failed");
+    EXPECT_EQ(test::read_jsonl(f.log).back()["moved"], "no");
+    ++n;
+  }
+  EXPECT_EQ(test::count_events(f.log, "execution_failed"), n);
+  EXPECT_EQ(test::count_events(f.log, "execution_started"), 0);
+}
+
+TEST(Bridge, AControllerThatNeverAnswersTheHelloTimesOut) {
+  BridgeFixture f;
+  FakeControllerParams cp;
+  cp.behaviour = FakeBehaviour::kSilentHello;
+  FakeController controller(cp);
+  BridgeDriver driver(params_for(controller, cp.token));
+  std::string moved;
+  const std::string why = failure(driver, f.ticket(), &moved);
+  EXPECT_TRUE(contains(why, "did not answer the hello within 0.25 s")) << why;
+  EXPECT_EQ(moved, "no");
+  wait_handled(controller);
+  EXPECT_TRUE(controller.requests().empty());
+  EXPECT_EQ(test::count_events(f.log, "execution_started"), 0);
 }

@@ -97,6 +97,7 @@ TEST(Approval, RecordBindsGraspViewOperatorAndTime) {
   EXPECT_EQ(r["grasps"]["hash"], file_hash(f.grasps));
   EXPECT_EQ(r["grasp_hash"], content_hash(r["grasp"].dump()));
   EXPECT_EQ(r["hand"]["name"], "five_finger");
+  EXPECT_FALSE(r.contains("controller"));  // bound to no controller unless approve --controller
   EXPECT_EQ(r["record_hash"], approval_record_hash(r));
   EXPECT_EQ(r["record_mac"], approval_record_mac(r, load_approval_key(f.key, false)));
   EXPECT_EQ(r["record_mac"].get<std::string>().size(), 64u);
@@ -551,4 +552,60 @@ TEST(Approval, TimingsOutOfTheirRangeAreRefused) {
       EXPECT_NE(std::string(e.what()).find("timing." + key + " must be in"), std::string::npos) << e.what();
     }
   }
+}
+
+// Issue 19: the controller an approval is bound to (approve --controller) is a field of the
+// record like any other: an edit to it, or its removal, does not verify.
+TEST(Approval, ARecordEditedToChangeItsControllerFailsAuthentication) {
+  GateFixture f;
+  ApprovalRequest req = f.request();
+  req.controller = "A";
+  const json good = approve_grasp(req, AuditLog(f.log));
+  ASSERT_EQ(good["controller"], "A");
+  EXPECT_EQ(approved_controller(good), "A");
+  EXPECT_NO_THROW(f.check());
+  const std::vector<std::function<void(json&)>> forgeries = {
+      [](json& r) { r["controller"] = "B"; },  // another controller
+      [](json& r) { r.erase("controller"); },  // unbound: any controller
+  };
+  for (const auto& forge : forgeries) {
+    json r = good;
+    forge(r);
+    test::write_text(f.approval, r.dump(2));
+    EXPECT_EQ(f.refusal(), "tampered") << r.dump();
+    r["record_hash"] = approval_record_hash(r);  // re-hashed without the key
+    test::write_text(f.approval, r.dump(2));
+    EXPECT_EQ(f.refusal(), "tampered") << r.dump();
+  }
+  // Adding a controller to an unbound record does not verify either.
+  json unbound = f.approve();
+  ASSERT_FALSE(unbound.contains("controller"));
+  unbound["controller"] = "A";
+  unbound["record_hash"] = approval_record_hash(unbound);
+  test::write_text(f.approval, unbound.dump(2));
+  EXPECT_EQ(f.refusal(), "tampered");
+  // Signed with the key, a controller that is not a string is still a bad record.
+  json bad = good;
+  bad["controller"] = 42;
+  f.resign(bad);
+  test::write_text(f.approval, bad.dump(2));
+  EXPECT_EQ(f.refusal(), "bad_record");
+}
+
+TEST(Approval, AControllerIdMustBePrintableAndBounded) {
+  GateFixture f;
+  for (const std::string& id : {std::string("lab\nhand"), std::string(257, 'x'), std::string("a\x1b[31m")}) {
+    ApprovalRequest req = f.request();
+    req.controller = id;
+    try {
+      approve_grasp(req, AuditLog(f.log));
+      ADD_FAILURE() << "approved for controller id " << json(id).dump();
+    } catch (const GateRefusal& e) {
+      EXPECT_EQ(e.reason(), "bad_input");
+      EXPECT_NE(std::string(e.what()).find("--controller"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(controller_id_problem("lab-hand-2 (bench)"), "");
+  EXPECT_FALSE(std::filesystem::exists(f.approval));
+  EXPECT_EQ(test::count_events(f.log, "refusal", "bad_input"), 3);
 }

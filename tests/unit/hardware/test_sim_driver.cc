@@ -20,7 +20,7 @@ struct BookApproval {
   test::TempDir dir;
   std::string view = dir / "view.pcd", grasps = dir / "grasps.json", approval = dir / "approval.json";
   std::string scene = dir / "book.json", log = dir / "audit.jsonl";
-  void approve() const {
+  void approve(const std::string& controller = "") const {
     const HandModel& hand = test::five_finger();
     test::write_book_scene(scene);
     test::write_grasps(grasps, test::five_finger_urdf(), view, {test::book_grasp(hand)}, hand);
@@ -29,6 +29,7 @@ struct BookApproval {
     req.view_path = view;
     req.out_path = approval;
     req.operator_name = "bob";
+    req.controller = controller;
     approve_grasp(req, AuditLog(log));
   }
 };
@@ -89,4 +90,21 @@ TEST(SimDriver, AViewOfAnotherSceneIsRefusedBeforeAnythingMoves) {
   }
   EXPECT_EQ(test::count_events(log, "execution_started"), 0);
   EXPECT_EQ(test::count_events(log, "refusal", "scene_mismatch"), 1);
+}
+
+TEST(SimDriver, AnApprovalBoundToAControllerIsRefusedInSimulation) {
+  // Issue 19: approved for a real controller (approve --controller), not for the simulation.
+  BookApproval b;
+  test::write_view(b.view, "book");
+  b.approve("lab-hand");
+  SimDriver driver(b.scene);
+  try {
+    driver.execute(Gate(AuditLog(b.log)).check(b.approval, b.view, driver.name()));
+    FAIL() << "a controller's approval ran in simulation";
+  } catch (const GateRefusal& e) {
+    EXPECT_EQ(e.reason(), "controller_mismatch");
+    EXPECT_NE(std::string(e.what()).find("approved for controller 'lab-hand' only"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(test::count_events(b.log, "execution_started"), 0);
+  EXPECT_EQ(test::count_events(b.log, "refusal", "controller_mismatch"), 1);
 }
