@@ -15,6 +15,8 @@ std::vector<ParamField> physics_check_fields(PhysicsCheckParams& p) {
   ViewProxyParams& v = p.proxy;
   return {field("candidates", p.candidates, "best candidates tried on the stand-in (0: off)", 0, 100),
           field("other_demonstrations", p.other_demonstrations, "when none of the best holds, the best of each demonstration not tried, at most this many more", 0, 100),
+          field("try_all", p.try_all, "try every candidate even after one held (to record them)"),
+          field("friction", p.friction, "sliding friction of the hand and the stand-in in its trials (below 0.6: a margin)", 0.05, 2.0),
           field("require_robust", p.require_robust, "choose the first that holds through the pushes (else: lifts)"),
           field("proxy.cell", v.cell, "edge of the cubes the seen surface is cut into [m]", 0.005, 0.2),
           field("proxy.overlap", v.overlap, "points a cube's piece takes from beyond it [m]", 0.0, 0.05),
@@ -47,7 +49,9 @@ PhysicsCheck physics_check(const PlanResult& plan, const HandModel& hand, const 
   check.front_pieces = proxy.front_pieces;
   check.back_pieces = proxy.back_pieces;
   check.proxy_mass = proxy.object.mass;
+  proxy.object.friction.sliding = params.friction;
   TrialParams tp = trial;
+  tp.hand.friction = params.friction;
   tp.pushes = params.require_robust;
   tp.pushes_only_if_lifted = true;  // a stand-in left on the table need not be pushed across it
   tp.record_snapshots = params.record;

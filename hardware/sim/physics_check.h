@@ -28,6 +28,9 @@ struct PhysicsCheckParams {
   int other_demonstrations = 0;
   bool require_robust = true;  // choose the first that holds through the pushes there (else: lifts)
   bool try_all = false;        // try all `candidates` even after one held (to record them)
+  // Sliding friction of the hand and the stand-in in its trials. Below the world's 0.6 it asks
+  // for a margin: only a grasp that holds with less friction than it will have is chosen.
+  double friction = 0.6;
   bool record = false;         // keep the trials' snapshots (TrialOutcome::snapshots, for TRIAL.json)
   ViewProxyParams proxy;
 };

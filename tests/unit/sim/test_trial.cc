@@ -377,6 +377,9 @@ TEST(PhysicsCheck, ItsParametersAreNamedFields) {
   PhysicsCheckParams p;
   apply_field_assignment(physics_check_fields(p), "proxy.density=300");
   apply_field_assignment(physics_check_fields(p), "candidates=7");
+  apply_field_assignment(physics_check_fields(p), "friction=0.45");
+  EXPECT_EQ(p.friction, 0.45);
+  EXPECT_THROW(apply_field_assignment(physics_check_fields(p), "friction=5"), InputError);
   EXPECT_EQ(p.proxy.density, 300.0);
   EXPECT_EQ(p.candidates, 7);
   EXPECT_THROW(apply_field_assignment(physics_check_fields(p), "proxy.densty=300"), InputError);
