@@ -10,6 +10,7 @@
 
 #include "app/audit_path.h"
 #include "app/commands.h"
+#include "app/common_flags.h"
 #include "app/param_args.h"
 #include "hardware/gate/approval.h"
 #include "hardware/gate/audit_log.h"
@@ -29,6 +30,7 @@ struct ApproveArgs {
   std::string controller;      // the bridge controller it may run on (default: any with the hand)
   bool force = false;
   bool json = false;
+  bool quiet = false;
 };
 
 void run_approve(const ApproveArgs& a) {
@@ -61,7 +63,7 @@ void run_approve(const ApproveArgs& a) {
     j["approval"] = a.out;
     j["audit_log"] = log.path();
     std::cout << j.dump(2) << "\n";
-  } else {
+  } else if (!a.quiet) {
     std::cout << "approved rank " << a.rank << " of " << a.grasps << " for view " << a.view << " by "
               << record["operator"].get<std::string>() << " at " << record["approved_at"].get<std::string>() << "\n"
               << "  grasp hash " << record["grasp_hash"].get<std::string>() << ", view hash "
@@ -98,7 +100,8 @@ void register_approve_command(CLI::App& app) {
                 "the one bridge controller it may run on (the id its hello gives; default: any controller "
                 "driving the hand; an approval bound to a controller does not run in simulation)");
   c->add_flag("--force", a->force, "replace an approval record already at --out");
-  c->add_flag("--json", a->json, "print the record as JSON");
+  add_json_flag(c, a->json, "The approval record");
+  add_quiet_flag(c, a->quiet);
   c->callback([a] { run_approve(*a); });
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/common_flags.h"
 #include "core/cloud/cloud_io.h"
 #include "core/cloud/cloud_stats.h"
 #include "core/cloud/features.h"
@@ -56,7 +57,7 @@ struct LoadArgs {
 struct InspectArgs {
   LoadArgs load;
   bool segment = false;
-  bool json = false;
+  CommonFlags flags;  // --json, --quiet (the report is the result: printed either way)
   std::string workspace;
   std::string near;
   double voxel = ViewPrepParams{}.voxel_size;
@@ -226,7 +227,7 @@ void run_inspect(const InspectArgs& a) {
     j["object"] = segment_report(cloud, a, text);
     for (const auto& w : j["object"]["warnings"]) j["warnings"].push_back(w);
   }
-  std::cout << (a.json ? j.dump(2) + "\n" : text.str());
+  std::cout << (a.flags.json ? j.dump(2) + "\n" : text.str());
   for (const auto& w : j["warnings"]) std::cerr << "gengrasp: warning: " << w.get<std::string>() << "\n";
   set_exit_code(0);
 }
@@ -235,6 +236,7 @@ struct ConvertArgs {
   LoadArgs load;
   std::string out;
   std::string encoding = "binary";
+  CommonFlags flags;  // --json (what was written), --quiet
 };
 
 void run_convert(const ConvertArgs& a) {
@@ -245,7 +247,13 @@ void run_convert(const ConvertArgs& a) {
                : a.encoding == "binary" ? PcdEncoding::kBinary
                                         : PcdEncoding::kBinaryCompressed;
   save_pcd(a.out, cloud, o);
-  std::cout << "wrote " << a.out << " (" << cloud.size() << " points, " << a.encoding << ")\n";
+  if (a.flags.json)
+    std::cout << nlohmann::json{{"file", a.load.file}, {"out", a.out}, {"points", cloud.size()},
+                                {"width", cloud.width}, {"height", cloud.height}, {"encoding", a.encoding}}
+                     .dump(2)
+              << "\n";
+  else if (a.flags.talk())
+    std::cout << "wrote " << a.out << " (" << cloud.size() << " points, " << a.encoding << ")\n";
   set_exit_code(0);
 }
 
@@ -280,7 +288,7 @@ void register_cloud_commands(CLI::App& app) {
       ->capture_default_str();
   ins->add_option("--save-object", inspect->save_object,
                   "write the object's points with normals to this PCD");
-  ins->add_flag("--json", inspect->json, "print a JSON report");
+  add_common_flags(ins, inspect->flags, "The report", false);
   ins->callback([inspect]() { run_inspect(*inspect); });
 
   auto convert = std::make_shared<ConvertArgs>();
@@ -290,6 +298,7 @@ void register_cloud_commands(CLI::App& app) {
   conv->add_option("--encoding", convert->encoding, "PCD DATA encoding")
       ->check(CLI::IsMember({"ascii", "binary", "binary_compressed"}))
       ->capture_default_str();
+  add_common_flags(conv, convert->flags, "What was written (file, points, encoding)", false);
   conv->callback([convert]() { run_convert(*convert); });
 }
 

@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/common_flags.h"
+#include "app/progress.h"
 #include "core/cloud/cloud_io.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -49,6 +51,7 @@ struct DemoArgs {
   std::uint64_t seed = 1;
   bool teach = false;               // teach the bundled specs afresh instead of loading assets/demos/NAME/
   sim::PhysicsCheckParams check;    // --physics-check K (hardware/sim/physics_check.h)
+  CommonFlags flags;                // --json (the report), --quiet, --progress
 };
 
 double since(std::chrono::steady_clock::time_point t) {
@@ -86,7 +89,9 @@ int run_demo(const DemoArgs& a) {
   const std::string assets = assets_dir();
   fs::create_directories(a.out);
   nlohmann::json report;
-  std::cout << "gengrasp demo: the whole pipeline on the bundled defaults (outputs in " << a.out << ")\n";
+  std::ostream& info = info_stream(a.flags.talk());
+  const Progress progress("demo", show_progress(a.flags.progress, a.flags.quiet));
+  info << "gengrasp demo: the whole pipeline on the bundled defaults (outputs in " << a.out << ")\n";
 
   // 1. The bundled demonstrations (assets/demos/NAME/, taught from assets/demos/NAME.json), or
   //    taught afresh in simulation with --teach.
@@ -99,16 +104,17 @@ int run_demo(const DemoArgs& a) {
   if (a.teach) {
     demos_dir = fs::path(a.out) / "demos";
     fs::remove_all(demos_dir);
-    std::cout << "1. teaching " << specs.size() << " demonstrations in simulation\n";
+    info << "1. teaching " << specs.size() << " demonstrations in simulation\n";
     for (const auto& s : specs) {
+      progress.say("teaching " + fs::path(s).stem().string());
       const hardware::TeachResult r = hardware::teach(s, (demos_dir / fs::path(s).stem()).string());
-      std::cout << "   " << r.demo.name << ": " << r.demo.views.size() << " views, " << r.touching_links
+      info << "   " << r.demo.name << ": " << r.demo.views.size() << " views, " << r.touching_links
                 << " links touching; trial " << (r.lift_success ? "lifted" : "did not lift") << "\n";
       report["demonstrations"].push_back({{"name", r.demo.name}, {"touching_links", r.touching_links},
                                           {"lift_success", r.lift_success}});
     }
   } else {
-    std::cout << "1. the " << specs.size() << " bundled demonstrations in " << demos_dir.string()
+    info << "1. the " << specs.size() << " bundled demonstrations in " << demos_dir.string()
               << " (--teach teaches them afresh)\n";
   }
 
@@ -116,7 +122,7 @@ int run_demo(const DemoArgs& a) {
   const std::vector<Demonstration> demos = load_demonstrations(demos_dir.string());
   if (!a.teach)
     for (const Demonstration& d : demos) {
-      std::cout << "   " << d.name << ": " << d.views.size() << " views of the " << d.object_name << "\n";
+      info << "   " << d.name << ": " << d.views.size() << " views of the " << d.object_name << "\n";
       report["demonstrations"].push_back({{"name", d.name}, {"folder", d.folder}, {"views", d.views.size()}});
     }
   HandLoadOptions ho;
@@ -127,25 +133,30 @@ int run_demo(const DemoArgs& a) {
   lp.threads = a.threads;
   lp.seed = a.seed;
   const auto t_train = std::chrono::steady_clock::now();
-  const GraspModel model = learn_grasp_model(hand, demos, lp);
+  progress.say("training A4 on " + std::to_string(demos.size()) + " demonstrations");
+  const GraspModel model = learn_grasp_model(hand, demos, lp, progress.callback("  "));
+  const double train_s = since(t_train);
   const std::string model_path = (fs::path(a.out) / "model.ggm").string();
   save_grasp_model(model_path, model);
-  std::cout << "2. trained A4: " << model.contact_models.size() << " contact models -> " << model.prototypes.size()
-            << " prototypes, " << model.grasp_views.size() << " grasp-view pairs (" << since(t_train) << " s) -> "
+  info << "2. trained A4: " << model.contact_models.size() << " contact models -> " << model.prototypes.size()
+            << " prototypes, " << model.grasp_views.size() << " grasp-view pairs (" << train_s << " s) -> "
             << model_path << "\n";
   report["model"] = {{"path", model_path}, {"contact_models", model.contact_models.size()},
-                     {"prototypes", model.prototypes.size()}, {"grasp_views", model.grasp_views.size()}};
+                     {"prototypes", model.prototypes.size()}, {"grasp_views", model.grasp_views.size()},
+                     {"train_s", train_s}};
 
   // 3. One view of a novel object.
   const std::string scene_path = a.test_scene.empty() ? (fs::path(assets) / "scenes/bottle_standing.json").string()
                                                       : a.test_scene;
+  progress.say("seeing " + scene_path + " once with the simulated depth camera");
   const sim::Scene scene = sim::load_scene(scene_path);
   const sim::ObjectModel object = sim::build_object(scene.object);
   const sim::SettledObject settled = sim::settle_object(scene, object);
   const hardware::Capture cap = hardware::capture_view(scene, object, settled, 0);
   const std::string view_path = (fs::path(a.out) / "test_view.pcd").string();
   save_pcd(view_path, cap.cloud);
-  std::cout << "3. captured " << object.name << " (not taught) from one viewpoint -> " << view_path << "\n";
+  info << "3. captured " << object.name << " (not taught) from one viewpoint -> " << view_path << "\n";
+  report["view"] = {{"scene", scene_path}, {"object", object.name}, {"path", view_path}};
 
   // 4. Plan.
   PlanParams pp;
@@ -154,11 +165,13 @@ int run_demo(const DemoArgs& a) {
   pp.annealing.selection_steps = {1, std::max(2, a.steps / 10)};
   pp.threads = a.threads;
   pp.seed = a.seed;
-  PlanResult plan = plan_grasps(model, hand, cap.cloud, pp);
+  progress.say("planning (H1 " + std::to_string(pp.initial_grasps) + ", K " + std::to_string(pp.annealing.steps) + ")");
+  PlanResult plan = plan_grasps(model, hand, cap.cloud, pp, progress.callback("  "));
   nlohmann::json checked;
   if (a.check.candidates > 0 && !plan.candidates.empty()) {
     sim::TrialParams tp;  // the protocol the grasp will be judged by, with the motion the planner checked
     tp.reach_style = sim::planned_reach_style(pp.experts.open_reach);
+    progress.say("physics check: the best " + std::to_string(a.check.candidates) + " on a stand-in built from the view");
     checked = sim::check_and_rank(plan, hand, cap.cloud.viewpoint(), tp, a.check, pp.seed);
   }
   PlanSources src{fs::absolute(model_path).string(), file_hash(model_path), fs::absolute(hand.source_path()).string(),
@@ -167,13 +180,14 @@ int run_demo(const DemoArgs& a) {
   nlohmann::json grasps = grasps_to_json(plan, model, hand, pp, src);
   if (!checked.is_null()) grasps["physics_check"] = checked;
   write_file_atomic(grasps_path, grasps.dump(2) + "\n");
-  std::cout << "4. planned (H1 " << pp.initial_grasps << ", K " << pp.annealing.steps << "): query densities "
+  info << "4. planned (H1 " << pp.initial_grasps << ", K " << pp.annealing.steps << "): query densities "
             << plan.timing.query_densities << " s, generation " << plan.timing.generation << " s, optimisation "
             << plan.timing.optimisation << " s; " << plan.candidates.size() << " candidates -> " << grasps_path << "\n";
   if (!checked.is_null()) {
-    std::cout << "   physics check: " << checked["summary"].get<std::string>() << "\n";
+    info << "   physics check: " << checked["summary"].get<std::string>() << "\n";
   }
   report["plan"] = {{"candidates", plan.candidates.size()},
+                    {"grasps", grasps_path},
                     {"timing_s", {{"query_densities", plan.timing.query_densities},
                                   {"generation", plan.timing.generation},
                                   {"optimisation", plan.timing.optimisation}}}};
@@ -184,9 +198,12 @@ int run_demo(const DemoArgs& a) {
   const std::string png = (fs::path(a.out) / "candidates.png").string();
   std::string why;
   if (render_result(hand, cap.cloud, plan, png, &why)) {
-    std::cout << "5. drew the view and the best three candidates -> " << png << "\n";
+    info << "5. drew the view and the best three candidates -> " << png << "\n";
+    report["picture"] = png;
   } else {
-    std::cout << "5. no picture: " << why << "\n";
+    info << "5. no picture: " << why << "\n";
+    report["picture"] = nullptr;
+    report["no_picture"] = why;
   }
 
   // 6. Approve the best grasp explicitly (the headless --approve, operator
@@ -202,15 +219,16 @@ int run_demo(const DemoArgs& a) {
     req.operator_name = "gengrasp-demo";
     req.overwrite = true;  // each run of the demo approves its own new plan
     hardware::approve_grasp(req, audit);
+    progress.say("approving rank 1 and trying it in simulation through the gate");
     hardware::SimDriver driver(scene, object, settled);
     const nlohmann::json out = driver.execute(hardware::Gate(audit).check(approval_path, view_path, driver.name()));
-    std::cout << "6. simulated trial of the best grasp (approved by gengrasp-demo -> " << approval_path << "): "
+    info << "6. simulated trial of the best grasp (approved by gengrasp-demo -> " << approval_path << "): "
               << (out["lift_success"].get<bool>() ? "LIFTED" : "not lifted") << ", object rose "
               << out["object_rise_m"].get<double>() * 100 << " cm, robust "
               << (out["robust_success"].get<bool>() ? "yes" : "no") << "\n";
     report["trial"] = out;
   } catch (const hardware::GateRefusal& e) {
-    std::cout << "6. the approval gate refused the best grasp, nothing was tried: " << e.what() << "\n";
+    info << "6. the approval gate refused the best grasp, nothing was tried: " << e.what() << "\n";
     report["trial"] = {{"refused", e.reason()}, {"message", e.what()}};
   }
   report["approval"] = approval_path;
@@ -218,7 +236,12 @@ int run_demo(const DemoArgs& a) {
   report["total_s"] = since(t0);
   const std::string report_path = (fs::path(a.out) / "report.json").string();
   write_file_atomic(report_path, report.dump(2) + "\n");
-  std::cout << "done in " << since(t0) << " s; report -> " << report_path << "\n";
+  if (a.flags.json) {
+    nlohmann::json j = report;  // report.json, and where it is
+    j["report"] = report_path;
+    std::cout << j.dump(2) << "\n";
+  }
+  info << "done in " << since(t0) << " s; report -> " << report_path << "\n";
   return 0;
 }
 
@@ -238,6 +261,7 @@ void register_demo_command(CLI::App& app) {
                   "there (0: rank 1 by likelihood)")
       ->capture_default_str()->check(CLI::Range(0, 100));
   cmd->add_flag("--teach", a->teach, "Teach the bundled demonstrations afresh in simulation (into OUT/demos)");
+  add_common_flags(cmd, a->flags, "The demo's report (OUT/report.json: stage timings, paths, the trial)", true);
   cmd->callback([a] { set_exit_code(run_demo(*a)); });
 }
 

@@ -11,7 +11,9 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/common_flags.h"
 #include "app/param_args.h"
+#include "app/progress.h"
 #include "core/common/atomic_file.h"
 #include "core/common/trial_record.h"
 #include "core/common/error.h"
@@ -46,7 +48,10 @@ struct EvaluateArgs {
   sim::PhysicsCheckParams check;  // --physics-check K: the best K also tried on the view's stand-in
   std::vector<std::string> check_sets;  // --check-set NAME=VALUE
   std::string proxy_records;            // --proxy-records DIR: TRIAL.json of each stand-in trial
-  EvaluateArgs() { check.candidates = 0; }  // evaluate tries the likelihood's order unless asked
+  CommonFlags flags;                    // --json (the report), --quiet, --progress
+  // Evaluate tries the likelihood's order unless asked; when asked, it records every candidate's
+  // stand-in outcome (--check-set try_all=false: only until one holds, as plan does).
+  EvaluateArgs() { check.candidates = 0, check.try_all = true; }
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
@@ -97,7 +102,6 @@ nlohmann::json physics_check_json(const std::string& scene_path, const PlanResul
                                   const sim::SettledObject& settled, const sim::TrialParams& tp,
                                   const nlohmann::json& row, const EvaluateArgs& a) {
   sim::PhysicsCheckParams cp = a.check;
-  cp.try_all = true;  // record every tried candidate's stand-in outcome
   cp.record = !a.proxy_records.empty();
   const sim::PhysicsCheck c = sim::physics_check(plan, hand, cap.cloud.viewpoint(), tp, cp, scene.seed);
   if (cp.record) {
@@ -190,6 +194,11 @@ nlohmann::json evaluate_scene(const std::string& scene_path, const sim::Scene& s
 
 int run_evaluate(const EvaluateArgs& args) {
   EvaluateArgs a = args;
+  // Refused before any work: minutes of trials whose results would be shown nowhere.
+  if (a.flags.quiet && !a.flags.json && a.output.empty() && a.learn.empty())
+    throw InputError("evaluate", "--quiet with neither -o REPORT.json, --json nor --learn DIR (the results would go nowhere)");
+  std::ostream& info = info_stream(a.flags.talk());
+  const Progress progress("evaluate", show_progress(a.flags.progress, a.flags.quiet));
   for (const std::string& s : a.check_sets) apply_field_assignment(sim::physics_check_fields(a.check), s, "--check-set");
   PlanParams params;
   if (!a.config.empty()) apply_plan_json(read_json_file(a.config), params, a.config);
@@ -204,15 +213,20 @@ int run_evaluate(const EvaluateArgs& args) {
                            {"seed", a.seed}, {"tries", a.tries}, {"params", plan_params_json(params)}};
   if (a.check.candidates > 0) report["physics_check_params"] = fields_to_json(sim::physics_check_fields(a.check));
   int lifted = 0, robust = 0, lifted_any = 0, checked_lifted = 0, checked_robust = 0;
-  std::cout << std::left << std::setw(28) << "scene" << std::setw(18) << "object" << std::setw(8) << "lift"
-            << std::setw(8) << "robust" << std::setw(12) << "rise [cm]" << "first lift (rank)\n";
   // Scenes named on the command line, then every case of every test set.
   std::vector<std::pair<std::string, sim::Scene>> scenes;
   for (const std::string& s : a.scenes) scenes.emplace_back(s, sim::load_scene(s));
   for (const std::string& t : a.testsets)
     for (const sim::TestCase& c : sim::load_testset(t).cases) scenes.emplace_back(t + "#" + c.name, c.scene);
   if (scenes.empty()) throw InputError("evaluate", "needs a SCENE or a --testset");
+  const int n = static_cast<int>(scenes.size());
+  progress.say(std::to_string(n) + " case(s), the best " + std::to_string(a.tries) + " grasp(s) tried on each");
+  info << std::left << std::setw(28) << "scene" << std::setw(18) << "object" << std::setw(8) << "lift"
+       << std::setw(8) << "robust" << std::setw(12) << "rise [cm]" << "first lift (rank)\n";
+  int done = 0;
   for (const auto& [s, scene] : scenes) {
+    progress.say("case " + std::to_string(done + 1) + "/" + std::to_string(n) + ": " + scene_label(s) +
+                 ": settling, seeing, planning, trying");
     const nlohmann::json row = evaluate_scene(s, scene, model, hand, params, a);
     lifted += row["lift_success"].get<bool>();
     robust += row["robust_success"].get<bool>();
@@ -221,30 +235,36 @@ int run_evaluate(const EvaluateArgs& args) {
       checked_lifted += row["physics_check"].value("lift_success", false);
       checked_robust += row["physics_check"].value("robust_success", false);
     }
-    std::cout << std::left << std::setw(28) << scene_label(s) << std::setw(18)
-              << row["object"].get<std::string>() << std::setw(8) << (row["lift_success"].get<bool>() ? "yes" : "no")
-              << std::setw(8) << (row["robust_success"].get<bool>() ? "yes" : "no") << std::setw(12) << std::fixed
-              << std::setprecision(1) << 100.0 * row.value("object_rise_m", 0.0)
-              << (row["first_lift_rank"].is_null() ? std::string("-") : std::to_string(row["first_lift_rank"].get<int>()))
-              << "\n"
-              << std::defaultfloat;
+    ++done;
+    const std::string outcome = row["robust_success"].get<bool>() ? "robust"
+                                : row["lift_success"].get<bool>() ? "lifted"
+                                                                  : "not lifted";
+    progress.step(done, n, scene_label(s) + ": " + outcome + " | lifted " + std::to_string(lifted) + " of " +
+                               std::to_string(done) + ", robust " + std::to_string(robust));
+    info << std::left << std::setw(28) << scene_label(s) << std::setw(18) << row["object"].get<std::string>()
+         << std::setw(8) << (row["lift_success"].get<bool>() ? "yes" : "no") << std::setw(8)
+         << (row["robust_success"].get<bool>() ? "yes" : "no") << std::setw(12) << std::fixed << std::setprecision(1)
+         << 100.0 * row.value("object_rise_m", 0.0)
+         << (row["first_lift_rank"].is_null() ? std::string("-") : std::to_string(row["first_lift_rank"].get<int>()))
+         << "\n"
+         << std::defaultfloat;
     report["scenes"].push_back(row);
   }
-  const int n = static_cast<int>(scenes.size());
   report["summary"] = {{"scenes", n}, {"lifted", lifted}, {"robust", robust}, {"lifted_within_tries", lifted_any}};
   if (a.check.candidates > 0) {
     report["summary"]["checked_lifted"] = checked_lifted;
     report["summary"]["checked_robust"] = checked_robust;
   }
-  std::cout << "best grasp lifted " << lifted << " of " << n << " (robust " << robust << "); some grasp of the best "
-            << a.tries << " lifted " << lifted_any << " of " << n << "\n";
+  info << "best grasp lifted " << lifted << " of " << n << " (robust " << robust << "); some grasp of the best "
+       << a.tries << " lifted " << lifted_any << " of " << n << "\n";
   if (a.check.candidates > 0)
-    std::cout << "chosen by the physics check among the best " << a.check.candidates << ": lifted " << checked_lifted
-              << " of " << n << " (robust " << checked_robust << ")\n";
+    info << "chosen by the physics check among the best " << a.check.candidates << ": lifted " << checked_lifted
+         << " of " << n << " (robust " << checked_robust << ")\n";
   if (!a.output.empty()) {
     write_file_atomic(a.output, report.dump(2) + "\n");
-    std::cout << "report -> " << a.output << "\n";
+    info << "report -> " << a.output << "\n";
   }
+  if (a.flags.json) std::cout << report.dump(2) << "\n";  // the report -o writes
   return 0;
 }
 
@@ -275,6 +295,7 @@ void register_evaluate_command(CLI::App& app) {
   cmd->add_option("--learn", a->learn,
                   "Autonomous training: write each scene's first lifting grasp, with its view, as a demonstration "
                   "into DIR/self-SCENE/ (train on them with `gengrasp train`)");
+  add_common_flags(cmd, a->flags, "The report (as -o writes it)", true);
   cmd->callback([a] { set_exit_code(run_evaluate(*a)); });
 }
 

@@ -10,6 +10,7 @@
 
 #include "app/audit_path.h"
 #include "app/commands.h"
+#include "app/common_flags.h"
 #include "core/common/error.h"
 #include "hardware/bridge/bridge_client.h"
 #include "hardware/driver/bridge_driver.h"
@@ -33,6 +34,7 @@ struct ExecuteArgs {
   bool no_pushes = false;
   std::string key;  // approval key (default: hardware/gate/approval_key.h)
   bool json = false;
+  bool quiet = false;  // accepted as by every command: the outcome is the result, printed either way
 };
 
 // The driver, its inputs checked before the gate looks at the approval.
@@ -130,7 +132,8 @@ void register_execute_command(CLI::App& app) {
     a->seed_given = true;
   });
   c->add_flag("--no-pushes", a->no_pushes, "simulation: skip the six pushes (lift success only)");
-  c->add_flag("--json", a->json, "print the result as JSON");
+  add_json_flag(c, a->json, "The outcome");
+  add_quiet_flag(c, a->quiet);
   c->callback([a] { run_execute(*a); });
 }
 

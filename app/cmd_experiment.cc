@@ -1,7 +1,5 @@
 // `gengrasp experiment`: the paper's study in simulation as one command (app/experiment/study.h),
 // `gengrasp experiment merge` to combine shards, `gengrasp experiment report` to rewrite a report.
-#include <unistd.h>
-
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -9,9 +7,11 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/common_flags.h"
 #include "app/experiment/study.h"
 #include "app/experiment/study_report.h"
 #include "app/param_args.h"
+#include "app/progress.h"
 #include "core/common/error.h"
 #include "core/inference/grasp_io.h"
 
@@ -32,7 +32,8 @@ struct ExperimentArgs {
   std::vector<std::string> sets;
   std::uint64_t seed = 1;
   int threads = 0;
-  bool no_pictures = false, progress = false, quiet = false;
+  bool no_pictures = false;
+  CommonFlags flags;  // --json, --quiet, --progress
   std::string at_from = "robust", at_posture = "closed";
   int physics_check = sim::PhysicsCheckParams{}.candidates;
   std::vector<std::string> check_sets;
@@ -64,6 +65,20 @@ void parse_shard(const std::string& s, StudyOptions& o) {
     throw InputError("--shard", "'" + s + "': need 0 <= I < N <= 100000");
 }
 
+// What `experiment`, `experiment merge` and `experiment report` print with --json: the study
+// folder, its report's files and each test set's Table 7 rows (as report.json holds them).
+nlohmann::json summary_json(const nlohmann::json& report, const std::string& dir) {
+  nlohmann::json j = {{"out", dir},
+                      {"report_md", (fs::path(dir) / "report.md").string()},
+                      {"report_json", (fs::path(dir) / "report.json").string()},
+                      {"conditions", report.value("conditions", nlohmann::json::array())},
+                      {"testsets", nlohmann::json::object()}};
+  if (report.contains("testsets"))
+    for (const auto& [set, t] : report["testsets"].items())
+      if (t.contains("table7")) j["testsets"][set] = {{"table7", t["table7"]}};
+  return j;
+}
+
 int run_experiment(const ExperimentArgs& a) {
   StudyOptions o;
   o.testsets = a.testsets;
@@ -82,7 +97,7 @@ int run_experiment(const ExperimentArgs& a) {
   else if (a.records == "all") o.records = TrialRecords::kAll;
   else throw InputError("--records", "must be none, failures or all, not '" + a.records + "'");
   o.pictures = !a.no_pictures;
-  o.progress = !a.quiet && (a.progress || isatty(STDERR_FILENO));
+  o.progress = show_progress(a.flags.progress, a.flags.quiet);
   if (a.at_posture != "closed" && a.at_posture != "planned")
     throw InputError("--at-posture", "must be closed or planned");
   o.self_closed_posture = a.at_posture == "closed";
@@ -93,7 +108,16 @@ int run_experiment(const ExperimentArgs& a) {
   if (!a.config.empty()) apply_plan_json(read_json_file(a.config), o.plan, a.config);
   for (const auto& s : a.sets) apply_plan_json(assignment_to_json(s), o.plan, "--set " + s);
   const int n = run_study(o);
-  if (!a.quiet) {
+  if (a.flags.json) {
+    // A shard writes no report (`experiment merge` does).
+    nlohmann::json j = {{"out", a.out}, {"shard", nullptr}};
+    if (o.shards > 1)
+      j["shard"] = std::to_string(o.shard) + "/" + std::to_string(o.shards);
+    else
+      j = summary_json(read_json_file(a.out + "/report.json"), a.out);
+    j["trials"] = n;
+    std::cout << j.dump(2) << "\n";
+  } else if (a.flags.talk()) {
     std::cout << "experiment: " << n << " trials in " << a.out;
     if (o.shards > 1)
       std::cout << " (shard " << o.shard << "/" << o.shards << "; combine with `gengrasp experiment merge`)\n";
@@ -103,7 +127,12 @@ int run_experiment(const ExperimentArgs& a) {
   return 0;
 }
 
-void print_summary(const nlohmann::json& report, const std::string& dir) {
+void print_summary(const nlohmann::json& report, const std::string& dir, const CommonFlags& flags) {
+  if (flags.json) {
+    std::cout << summary_json(report, dir).dump(2) << "\n";
+    return;
+  }
+  if (!flags.talk()) return;
   for (const auto& [set, t] : report["testsets"].items()) {
     if (!t.contains("table7")) continue;
     std::cout << set << ":\n";
@@ -138,7 +167,7 @@ void register_experiment_command(CLI::App& app) {
   cmd->add_option("--seed", a->seed, "Random seed of the study")->capture_default_str();
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores); results do not depend on it")
       ->capture_default_str();
-  cmd->add_flag("--progress", a->progress, "A line per trial on stderr even when it is not a terminal");
+  add_progress_flag(cmd, a->flags.progress);
   cmd->add_option("--at-from", a->at_from,
                   "Which 10-grasp trials AT learns from: robust (held through the pushes) or lift (the paper's)")
       ->capture_default_str();
@@ -152,22 +181,27 @@ void register_experiment_command(CLI::App& app) {
       ->capture_default_str()->check(CLI::Range(0, 100));
   cmd->add_option("--check-set", a->check_sets,
                   "Override a physics-check parameter, e.g. --check-set proxy.density=300 (repeatable)");
-  cmd->add_flag("--quiet", a->quiet, "No progress and no summary");
+  add_json_flag(cmd, a->flags.json, "The study folder, its report's files and each test set's Table 7");
+  add_quiet_flag(cmd, a->flags.quiet);
 
   auto dirs = std::make_shared<std::vector<std::string>>();
   auto merged = std::make_shared<std::string>();
   auto* merge = cmd->add_subcommand("merge", "Combine shard folders into one study folder and write its report");
   merge->add_option("SHARD_DIR", *dirs, "Study folders of the shards")->required()->check(CLI::ExistingDirectory);
   merge->add_option("-o,--output", *merged, "The combined study folder")->required();
-  merge->callback([dirs, merged] {
-    print_summary(merge_study(*dirs, *merged), *merged);
+  auto merge_flags = std::make_shared<CommonFlags>();
+  add_common_flags(merge, *merge_flags, "The combined folder, its report's files and each test set's Table 7", false);
+  merge->callback([dirs, merged, merge_flags] {
+    print_summary(merge_study(*dirs, *merged), *merged, *merge_flags);
     set_exit_code(0);
   });
   auto rdir = std::make_shared<std::string>();
   auto* report = cmd->add_subcommand("report", "Write a study folder's report again from its trials");
   report->add_option("DIR", *rdir, "Study folder")->required()->check(CLI::ExistingDirectory);
-  report->callback([rdir] {
-    print_summary(write_study_report(*rdir), *rdir);
+  auto report_flags = std::make_shared<CommonFlags>();
+  add_common_flags(report, *report_flags, "The folder, its report's files and each test set's Table 7", false);
+  report->callback([rdir, report_flags] {
+    print_summary(write_study_report(*rdir), *rdir, *report_flags);
     set_exit_code(0);
   });
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/common_flags.h"
 #include "core/common/error.h"
 #include "core/common/pose.h"
 #include "core/hand/hand_model.h"
@@ -28,6 +29,7 @@ using Json = nlohmann::ordered_json;
 struct HandArgs {
   std::string urdf;
   bool json = false;
+  bool quiet = false;  // accepted as by every command: the report is the result, printed either way
   std::string wrist_link;
   std::vector<std::string> package_paths;
   std::string joints;  // fk: NAME=VALUE,...
@@ -36,7 +38,8 @@ struct HandArgs {
 
 void add_common_options(CLI::App* cmd, HandArgs& a) {
   cmd->add_option("URDF", a.urdf, "The hand's URDF file")->required();
-  cmd->add_flag("--json", a.json, "Print JSON instead of text");
+  add_json_flag(cmd, a.json, cmd->get_name() == "fk" ? "Every link's pose" : "The hand's structure");
+  add_quiet_flag(cmd, a.quiet);
   cmd->add_option("--wrist-link", a.wrist_link,
                   "Link the hand hangs from (default: the URDF's root link)");
   cmd->add_option("--package-path", a.package_paths,

@@ -8,7 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/common_flags.h"
 #include "app/param_args.h"
+#include "app/progress.h"
 #include "core/cloud/cloud_filters.h"
 #include "core/cloud/cloud_io.h"
 #include "core/cloud/cloud_stats.h"
@@ -28,8 +30,7 @@ struct PlanArgs {
   std::vector<std::string> sets;
   std::uint64_t seed = 1;
   int threads = 0;
-  bool json = false;
-  bool quiet = false;
+  CommonFlags flags;  // --json, --quiet, --progress
   sim::PhysicsCheckParams check;  // --physics-check K
   std::vector<std::string> check_sets;  // --check-set NAME=VALUE
 };
@@ -57,7 +58,7 @@ Eigen::VectorXd parse_numbers(const std::string& text, int n, const std::string&
 
 int run_plan(const PlanArgs& a) {
   // Refused before any work: a plan written nowhere is seconds of computing thrown away.
-  if (a.output.empty() && !a.json) throw InputError("plan", "give -o GRASPS.json or --json (the plan would be written nowhere)");
+  if (a.output.empty() && !a.flags.json) throw InputError("plan", "give -o GRASPS.json or --json (the plan would be written nowhere)");
   PlanParams params;
   if (!a.config.empty()) apply_plan_json(read_json_file(a.config), params, a.config);
   for (const auto& s : a.sets) apply_plan_json(assignment_to_json(s), params, "--set " + s);
@@ -74,7 +75,9 @@ int run_plan(const PlanArgs& a) {
     if (u.norm() < 1e-9) throw InputError("--up", "must not be the zero vector");
     params.prep.up = Eigen::Vector3d(u);
   }
-  const bool talk = !a.json && !a.quiet;
+  const bool talk = a.flags.talk();
+  std::ostream& info = info_stream(talk);
+  const Progress progress("plan", show_progress(a.flags.progress, a.flags.quiet));
   sim::PhysicsCheckParams check = a.check;
   for (const std::string& s : a.check_sets) apply_field_assignment(sim::physics_check_fields(check), s, "--check-set");
 
@@ -96,18 +99,18 @@ int run_plan(const PlanArgs& a) {
     std::cerr << "gengrasp: warning: " << a.cloud << ": the camera pose (VIEWPOINT or --camera) puts every "
               << "point behind the camera; normals will face away from it (is the pose inverted or in another "
               << "frame?)\n";
-  if (talk)
-    std::cout << "planning with " << a.model << " (" << describe(model.variant) << ", " << model.prototypes.size()
-              << " prototypes, " << model.grasp_views.size() << " grasp-view pairs) on " << a.cloud << "\n";
-  PlanResult r = plan_grasps(model, hand, view, params, [&](const std::string& s) {
-    if (talk) std::cout << "  " << s << "\n";
-  });
+  info << "planning with " << a.model << " (" << describe(model.variant) << ", " << model.prototypes.size()
+       << " prototypes, " << model.grasp_views.size() << " grasp-view pairs) on " << a.cloud << "\n";
+  progress.say("planning on " + std::to_string(view.size()) + " points (H1 " + std::to_string(params.initial_grasps) +
+               ", K " + std::to_string(params.annealing.steps) + ")");
+  PlanResult r = plan_grasps(model, hand, view, params, progress.callback());
   nlohmann::json checked;
   if (check.candidates > 0 && !r.candidates.empty()) {
     sim::TrialParams tp;  // the protocol the grasp will be judged by, with the motion the planner checked
     tp.reach_style = sim::planned_reach_style(params.experts.open_reach);
+    progress.say("physics check: the best " + std::to_string(check.candidates) + " on a stand-in built from the view");
     checked = sim::check_and_rank(r, hand, view.viewpoint(), tp, check, params.seed);
-    if (talk) std::cout << "  physics check: " << checked["summary"].get<std::string>() << "\n";
+    info << "  physics check: " << checked["summary"].get<std::string>() << "\n";
   }
   for (const std::string& w : r.warnings) std::cerr << "gengrasp: warning: " << a.cloud << ": " << w << "\n";
   if (!r.table) std::cerr << "gengrasp: warning: " << a.cloud << ": no table found; the gate will check the motion "
@@ -123,7 +126,7 @@ int run_plan(const PlanArgs& a) {
   nlohmann::json out = grasps_to_json(r, model, hand, params, src);
   if (!checked.is_null()) out["physics_check"] = checked;
   if (!a.output.empty()) write_file_atomic(a.output, out.dump(2) + "\n");
-  if (a.json) {
+  if (a.flags.json) {
     std::cout << out.dump(2) << "\n";
   } else if (talk) {
     const auto& t = r.timing;
@@ -167,8 +170,7 @@ void register_plan_command(CLI::App& app) {
   cmd->add_option("--seed", a->seed, "Random seed")->capture_default_str();
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str();
   cmd->add_option("-o,--output", a->output, "GRASPS.json to write");
-  cmd->add_flag("--json", a->json, "Print GRASPS.json to standard output");
-  cmd->add_flag("--quiet", a->quiet, "No progress output");
+  add_common_flags(cmd, a->flags, "GRASPS.json", true);
   cmd->add_option("--physics-check", a->check.candidates,
                   "Try the best K candidates on a stand-in built from the view (MuJoCo) and rank first the first "
                   "that holds there (0: the likelihood's order)")

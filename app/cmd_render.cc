@@ -7,9 +7,11 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "app/commands.h"
+#include "app/common_flags.h"
 #include "app/scene_kinds.h"
 #include "render/image/png_io.h"
 #include "render/osmesa/osmesa_renderer.h"
@@ -20,9 +22,10 @@ namespace {
 struct RenderOutput {
   std::string out;
   int supersample = 2;
+  CommonFlags flags;  // --json (what was written), --quiet
 };
 
-void write_picture(const BuiltScene& built, const RenderOutput& o) {
+void write_picture(const std::string& kind, const BuiltScene& built, const RenderOutput& o) {
   render::OsmesaParams params;
   params.supersample = o.supersample;
   render::OsmesaRenderer renderer(params);
@@ -33,7 +36,13 @@ void write_picture(const BuiltScene& built, const RenderOutput& o) {
     std::filesystem::create_directories(out.parent_path(), ec);
   }
   render::write_png(image, o.out);
-  std::cout << "wrote " << o.out << " (" << image.width << "x" << image.height << ")\n";
+  if (o.flags.json)
+    std::cout << nlohmann::json{{"kind", kind}, {"out", o.out}, {"width", image.width}, {"height", image.height},
+                                {"supersample", o.supersample}}
+                     .dump(2)
+              << "\n";
+  else if (o.flags.talk())
+    std::cout << "wrote " << o.out << " (" << image.width << "x" << image.height << ")\n";
 }
 
 }  // namespace
@@ -50,9 +59,10 @@ void register_render_commands(CLI::App& app) {
         cmd->add_option("--supersample", output->supersample, "Anti-aliasing: draw N x N samples per pixel (1-4)")
             ->check(CLI::Range(1, 4))
             ->capture_default_str();
+        add_common_flags(cmd, output->flags, "The picture written (file, size)", false);
       },
       [output](const std::string& kind, const SceneArgs& args) {
-        write_picture(build_scene(kind, args), *output);
+        write_picture(kind, build_scene(kind, args), *output);
         set_exit_code(0);
       });
 }

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/common_flags.h"
 #include "app/param_args.h"
 #include "core/cloud/cloud_io.h"
 #include "core/common/atomic_file.h"
@@ -30,6 +31,7 @@ struct CaptureArgs {
   int camera = 0;
   bool exact = false;
   bool json = false;
+  bool quiet = false;
 };
 
 void run_capture(const CaptureArgs& a) {
@@ -57,7 +59,7 @@ void run_capture(const CaptureArgs& a) {
                         {"at_rest", c.settled.at_rest},
                         {"wall_s", secs}};
     std::cout << j.dump(2) << "\n";
-  } else {
+  } else if (!a.quiet) {
     std::printf("wrote %s: %u x %u organised, %zu points (%.1f%% of pixels), camera %d\n", a.out.c_str(),
                 c.cloud.width, c.cloud.height, finite, 100.0 * finite / c.cloud.size(), a.camera);
     std::printf("object %s settled in %.2f s%s at p (%.4f, %.4f, %.4f) q (%.4f, %.4f, %.4f, %.4f)\n",
@@ -78,6 +80,7 @@ struct TrialArgs {
   bool seed_given = false;
   bool no_pushes = false;
   bool json = false;
+  bool quiet = false;  // accepted as by every command: the outcome is the result, printed either way
   std::string record;  // TRIAL.json to write (the trial at its named moments)
   std::string reach = "open";  // sim::ReachStyle by name
 };
@@ -186,7 +189,8 @@ void register_sim_commands(CLI::App& app) {
   c->add_option("-o,--out", cap->out, "output .pcd")->required();
   c->add_option("--camera", cap->camera, "index of the scene's camera, from 0")->capture_default_str();
   c->add_flag("--exact", cap->exact, "no sensor noise (ground-truth depth)");
-  c->add_flag("--json", cap->json, "print a JSON report");
+  add_json_flag(c, cap->json, "What was captured");
+  add_quiet_flag(c, cap->quiet);
   c->callback([cap]() { run_capture(*cap); });
 
   auto trial = std::make_shared<TrialArgs>();
@@ -205,7 +209,8 @@ void register_sim_commands(CLI::App& app) {
                  "with experts.open_reach); blended: they close while the wrist moves")
       ->capture_default_str();
   t->add_flag("--no-pushes", trial->no_pushes, "skip the six pushes (lift success only)");
-  t->add_flag("--json", trial->json, "print the outcome as JSON");
+  add_json_flag(t, trial->json, "The outcome");
+  add_quiet_flag(t, trial->quiet);
   t->add_option("--record", trial->record,
                 "write TRIAL.json: the hand's links and the object at pregrasp, grasp, closed, lifted "
                 "and pushed, with the object's mesh (for `gengrasp render trial`)");

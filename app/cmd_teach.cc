@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/common_flags.h"
 #include "core/common/error.h"
 #include "hardware/sim/physics_close.h"
 #include "hardware/teach/teach.h"
@@ -40,7 +41,7 @@ void print_physics_close(const sim::PhysicsCloseResult& c) {
 void register_teach_command(CLI::App& app) {
   struct Args {
     std::string spec, out;
-    bool no_trial = false, json = false, try_only = false, trace = false, keep = false;
+    bool no_trial = false, json = false, quiet = false, try_only = false, trace = false, keep = false;
   };
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("teach", "Teach a demonstration in simulation: close to contact in physics, capture the views");
@@ -48,7 +49,8 @@ void register_teach_command(CLI::App& app) {
   auto* out = cmd->add_option("-o,--output", a->out, "Demonstration folder to write");
   cmd->add_flag("--try", a->try_only, "Only close the hand and try the grasp in simulation; write nothing");
   cmd->add_flag("--no-trial", a->no_trial, "Do not try the taught grasp in simulation");
-  cmd->add_flag("--json", a->json, "Print the result as JSON");
+  add_json_flag(cmd, a->json, "What was taught and how its trial went");
+  add_quiet_flag(cmd, a->quiet);
   cmd->add_flag("--trace", a->trace, "With --json: include the trial's motion trace and the taught joint values");
   cmd->add_flag("--keep", a->keep, "Exit 0 even when the taught grasp does not lift in its trial (with -o it is written either way)");
   cmd->callback([a, out] {
@@ -70,7 +72,7 @@ void register_teach_command(CLI::App& app) {
       if (a->trace && r.demo.trajectory.size() >= 2) j["grasp_joints"] = r.demo.trajectory.back().joints;
       if (a->try_only) j.erase("demonstration");
       std::cout << j.dump(2) << "\n";
-    } else {
+    } else if (!a->quiet) {
       std::cout << "taught '" << r.demo.name << "': " << r.demo.views.size() << " views, " << r.touching_links
                 << " links touching at the grasp";
       if (r.trial_run) std::cout << "; trial: " << (r.lift_success ? "lifted" : "not lifted") << " (object rose "

@@ -6,7 +6,9 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/common_flags.h"
 #include "app/param_args.h"
+#include "app/progress.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/hand/hand_model.h"
@@ -25,7 +27,7 @@ struct TrainArgs {
   std::string hand;
   int threads = 0;
   std::uint64_t seed = 1;
-  bool json = false;
+  CommonFlags flags;  // --json, --quiet, --progress
 };
 
 int run_train(const TrainArgs& a) {
@@ -53,12 +55,13 @@ int run_train(const TrainArgs& a) {
   ho.wrist_link = demos.front().wrist_link;
   ho.load_visual_meshes = false;
   const HandModel hand = load_hand(urdf, ho);
-  if (!a.json)
-    std::cout << "training " << describe(params.variant) << " on " << demos.size() << " demonstration(s) from "
+  std::ostream& info = info_stream(a.flags.talk());
+  const Progress progress("train", show_progress(a.flags.progress, a.flags.quiet));
+  info << "training " << describe(params.variant) << " on " << demos.size() << " demonstration(s) from "
               << sources << " with hand '" << hand.name() << "' (" << hand.num_dof() << " dof)\n";
   LearnReport report;
-  const GraspModel model = learn_grasp_model(
-      hand, demos, params, [&](const std::string& s) { if (!a.json) std::cout << "  " << s << "\n"; }, &report);
+  progress.say(describe(params.variant) + " on " + std::to_string(demos.size()) + " demonstration(s)");
+  const GraspModel model = learn_grasp_model(hand, demos, params, progress.callback(), &report);
   save_grasp_model(a.output, model);
   if (!a.report.empty()) {
     nlohmann::json r = learn_report_json(report, model);
@@ -67,13 +70,13 @@ int run_train(const TrainArgs& a) {
     write_file_atomic(a.report, r.dump(1) + "\n");
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (a.json) {
+  if (a.flags.json) {
     nlohmann::json j = model_metadata(model);
     j["output"] = a.output;
     j["time_s"] = seconds;
     j["stage_time_s"] = learn_timing_json(model.timing);
     std::cout << j.dump(2) << "\n";
-  } else {
+  } else if (a.flags.talk()) {
     std::cout << "wrote " << a.output << ": " << model.contact_models.size() << " contact models, "
               << model.prototypes.size() << " prototypes, " << model.grasp_views.size()
               << " grasp-view pairs (" << seconds << " s)\n";
@@ -86,6 +89,7 @@ int run_train(const TrainArgs& a) {
   return 0;
 }
 
+// The report is the result: --quiet changes nothing here.
 int run_model_info(const std::string& path, bool json) {
   const GraspModel m = load_grasp_model(path);
   nlohmann::json j = model_metadata(m);
@@ -131,17 +135,17 @@ void register_learning_commands(CLI::App& app) {
   train->add_option("--hand", a->hand, "Hand URDF (default: the one the demonstrations name)");
   train->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str();
   train->add_option("--seed", a->seed, "Random seed")->capture_default_str();
-  train->add_flag("--json", a->json, "Print the model's metadata as JSON");
+  add_common_flags(train, a->flags, "The model's metadata", true);
   train->callback([a] { set_exit_code(run_train(*a)); });
 
   auto* model = app.add_subcommand("model", "Inspect grasp model files");
   model->require_subcommand(1);
   auto path = std::make_shared<std::string>();
-  auto json = std::make_shared<bool>(false);
+  auto flags = std::make_shared<CommonFlags>();
   auto* info = model->add_subcommand("info", "Variant, parameters, demonstrations, contact models, prototypes");
   info->add_option("MODEL", *path, "Model file")->required();
-  info->add_flag("--json", *json, "Print JSON");
-  info->callback([path, json] { set_exit_code(run_model_info(*path, *json)); });
+  add_common_flags(info, *flags, "The model's variant, parameters, demonstrations and prototypes", false);
+  info->callback([path, flags] { set_exit_code(run_model_info(*path, flags->json)); });
 }
 
 }  // namespace gengrasp::app

@@ -24,6 +24,7 @@
 
 #include "app/audit_path.h"
 #include "app/commands.h"
+#include "app/common_flags.h"
 #include "app/scene_kinds.h"
 #include "core/common/json_input.h"
 #include "core/common/atomic_file.h"
@@ -49,6 +50,7 @@ struct ViewOptions {
   std::string approval;
   std::string operator_name;
   std::string audit_log;
+  CommonFlags flags;  // --json (what the session did), --quiet
 };
 
 std::vector<std::string> split_keys(const std::string& text) {
@@ -72,14 +74,18 @@ std::string planned_view(const std::string& grasps) {
   }
 }
 
-// After the review: the approval through the gate, or the command that makes it.
-void report_approval(const SceneArgs& args, const ViewOptions& o, std::optional<int> rank) {
+// After the review: the approval through the gate, or the command that makes it. What it did goes
+// into `j` (--json); the text is the review's result, printed unless --json.
+void report_approval(const SceneArgs& args, const ViewOptions& o, std::optional<int> rank, nlohmann::json& j) {
+  std::ostream& out = info_stream(!o.flags.json);
+  j["approved_rank"] = rank ? nlohmann::json(*rank) : nlohmann::json(nullptr);
   if (!rank) {
-    std::cout << "no candidate approved\n";
+    out << "no candidate approved\n";
     return;
   }
   if (o.view.empty() || o.approval.empty()) {
-    std::cout << "rank " << *rank << " of " << args.grasps << " chosen (not yet approved)\n"
+    j["approval"] = nullptr;
+    out << "rank " << *rank << " of " << args.grasps << " chosen (not yet approved)\n"
               << "to write the approval record:\n  gengrasp approve " << args.grasps << " --rank " << *rank
               << " --view " << (o.view.empty() ? planned_view(args.grasps) : o.view) << " -o "
               << (o.approval.empty() ? "APPROVAL.json" : o.approval) << "\n";
@@ -95,9 +101,12 @@ void report_approval(const SceneArgs& args, const ViewOptions& o, std::optional<
     if (const char* user = std::getenv("USER")) req.operator_name = user;
   const hardware::AuditLog log(o.audit_log.empty() ? default_audit_log(o.approval) : o.audit_log);
   const nlohmann::json record = hardware::approve_grasp(req, log);
+  j["approval"] = o.approval;
+  j["record_hash"] = record.value("record_hash", std::string());
+  j["audit_log"] = log.path();
   // Said only once the gate's checks passed and the record is written.
-  std::cout << "approved rank " << *rank << " of " << args.grasps << "\n";
-  std::cout << "  -> " << o.approval << " (record hash " << record.value("record_hash", std::string("?"))
+  out << "approved rank " << *rank << " of " << args.grasps << "\n";
+  out << "  -> " << o.approval << " (record hash " << record.value("record_hash", std::string("?"))
             << ", audit log " << log.path() << ")\n";
 }
 
@@ -126,6 +135,12 @@ void run_view(const std::string& kind, const SceneArgs& args, const ViewOptions&
   }
   render::ViewerOptions vo;
   vo.title = "gengrasp view " + kind;
+  // With --json the viewer's own lines (picks, the c key's --camera) go to stderr: stdout holds the JSON.
+  struct CoutToCerr {
+    std::streambuf* saved = nullptr;
+    explicit CoutToCerr(bool on) { if (on) saved = std::cout.rdbuf(std::cerr.rdbuf()); }
+    ~CoutToCerr() { if (saved) std::cout.rdbuf(saved); }
+  } redirect(o.flags.json);
   render::Viewer viewer(vo);
   viewer.set_scene(built.scene);
   viewer.set_camera(built.camera);
@@ -144,15 +159,23 @@ void run_view(const std::string& kind, const SceneArgs& args, const ViewOptions&
   viewer.set_help_visible(o.help);
   viewer.grab();  // the first frame
   const double open_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::cout << "view " << kind << ": " << built.camera.width << "x" << built.camera.height << " window, first frame after "
+  info_stream(o.flags.talk()) << "view " << kind << ": " << built.camera.width << "x" << built.camera.height << " window, first frame after "
             << render::fixed(open_s, 2) << " s (h: help, q: quit)" << std::endl;
   for (const std::string& k : split_keys(o.keys)) viewer.press_key({k});
   viewer.run(o.exit_after);
+  nlohmann::json j = {{"kind", kind}, {"width", built.camera.width}, {"height", built.camera.height},
+                      {"first_frame_s", open_s}, {"screenshot", nullptr}};
   if (!o.screenshot.empty()) {
     render::write_png(viewer.grab(), o.screenshot);
-    std::cout << "wrote " << o.screenshot << "\n";
+    j["screenshot"] = o.screenshot;
+    info_stream(o.flags.talk()) << "wrote " << o.screenshot << "\n";
   }
-  if (review) report_approval(args, o, review->approved_rank());
+  if (review) report_approval(args, o, review->approved_rank(), j);
+  if (o.flags.json) {
+    std::cout.rdbuf(redirect.saved);  // the JSON, and only it, on stdout
+    redirect.saved = nullptr;
+    std::cout << j.dump(2) << "\n";
+  }
   set_exit_code(0);
 }
 
@@ -171,6 +194,7 @@ void register_view_command(CLI::App& app) {
         cmd->add_option("--screenshot", o->screenshot, "Write what the window shows as PNG when it closes");
         cmd->add_option("--keys", o->keys, "Press these keys (X key names, comma-separated) once the scene is shown");
         cmd->add_flag("--show-help", o->help, "Show the keys in the window from the start");
+        add_common_flags(cmd, o->flags, "What the session did (window, screenshot, the approval)", false);
         if (cmd->get_name() != "candidates") return;
         cmd->add_option("--view", o->view, "With -o: the view the approved grasp is for (see `gengrasp approve`)");
         cmd->add_option("-o,--out", o->approval, "With --view: approval record to write when a candidate is approved");

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "app/experiment/study_report.h"
+#include "app/progress.h"
 #include "core/common/json_input.h"
 #include "core/cloud/cloud_io.h"
 #include "core/common/atomic_file.h"
@@ -101,7 +102,7 @@ class Study {
       if (at_a != at_b) return at_b;
       return std::tie(a->set, a->c) < std::tie(b->set, b->c);
     });
-    const auto t0 = Clock::now();
+    const Progress progress("experiment", o_.progress);
     int done = 0, lifted = 0;
     std::pair<int, int> current{-1, -1};
     std::unique_ptr<CaseWorld> world;
@@ -113,7 +114,7 @@ class Study {
       const json r = run_or_reuse(*j, world);
       ++done;
       lifted += r.value("lift_success", false);
-      if (o_.progress) print_progress(*j, r, done, static_cast<int>(mine.size()), lifted, since(t0));
+      print_progress(progress, *j, r, done, static_cast<int>(mine.size()), lifted);
     }
     if (o_.shards == 1) write_study_report(o_.out);
     return done;
@@ -407,13 +408,13 @@ class Study {
     return fs::relative(folder, fs::absolute(o_.out)).string();
   }
 
-  void print_progress(const Job& j, const json& r, int done, int total, int lifted, double elapsed) const {
-    const double left = done > 0 ? elapsed / done * (total - done) : 0.0;
+  void print_progress(const Progress& progress, const Job& j, const json& r, int done, int total, int lifted) const {
+    if (!progress.on()) return;
     std::string what = r.value("lift_success", false) ? (r.value("robust_success", false) ? "robust" : "lifted")
                                                       : r["failure"].is_string() ? r["failure"].get<std::string>()
                                                                                  : "failed";
-    std::fprintf(stderr, "[%d/%d] %s(%s) %s: %s | lifted %d of %d | %.0f s, about %.0f s left\n", done, total,
-                 j.variant.c_str(), j.regime.c_str(), case_id(j).c_str(), what.c_str(), lifted, done, elapsed, left);
+    progress.step(done, total, j.variant + "(" + j.regime + ") " + case_id(j) + ": " + what + " | lifted " +
+                                   std::to_string(lifted) + " of " + std::to_string(done));
   }
 
   const StudyOptions& o_;

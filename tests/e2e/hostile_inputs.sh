@@ -59,7 +59,7 @@ expect2 "timing.reach_speed must be in" approve "$tmp/GRASPS.json" --view "$tmp/
 
 # Command-line mistakes exit 2 and name the mistake.
 expect2 "unknown command 'frobnicate'" frobnicate
-expect2 "not expected: x --modle" plan --model m.ggm --cloud c.pcd --modle x
+expect2 "gengrasp plan: error: unknown option '--modle'; did you mean --model?" plan --model m.ggm --cloud c.pcd --modle x
 "$exe" --help >/dev/null || fail "--help did not exit 0"
 expect2 "give -o GRASPS.json or --json" plan --model nowhere.ggm --cloud nowhere.pcd  # before reading anything
 

@@ -160,6 +160,14 @@ grep -q "rank 3 of .* chosen (not yet approved)" "$tmp/out" || fail "--keys n,n,
 grep -q "gengrasp approve $tmp/GRASPS.json --rank 3 --view $tmp/view.pcd -o APPROVAL.json" "$tmp/out" ||
   fail "no approve command printed: $(cat "$tmp/out")"
 
+# --json: stdout is one JSON document (the rank chosen, no approval written); --quiet: no lines but the result.
+"$exe" view candidates "$tmp/GRASPS.json" --exit-after 10 --keys n,a --json >"$tmp/out" 2>"$tmp/err" ||
+  fail "view candidates --json: $(cat "$tmp/err")"
+python3 -c 'import json, sys; j = json.load(sys.stdin); assert j["kind"] == "candidates" and j["approved_rank"] == 2 and j["approval"] is None, j' \
+  <"$tmp/out" || fail "view candidates --json printed: $(head -c 400 "$tmp/out")"
+"$exe" view scene-test --size 320x240 --exit-after 0 --quiet >"$tmp/out" 2>"$tmp/err" || fail "view --quiet: $(cat "$tmp/err")"
+[ -s "$tmp/out" ] && fail "view scene-test --quiet printed: $(cat "$tmp/out")"
+
 # Real key presses and a shift+click through the X server (xdotool).
 if command -v xdotool >/dev/null; then
   "$exe" view candidates "$tmp/GRASPS.json" --size 480x360 --exit-after 30 --view "$tmp/view.pcd" \
