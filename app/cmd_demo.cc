@@ -15,6 +15,7 @@
 #include "core/cloud/cloud_io.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/stopwatch.h"
 #include "core/hand/hand_model.h"
 #include "core/hand/kinematics.h"
 #include "core/inference/grasp_io.h"
@@ -53,10 +54,6 @@ struct DemoArgs {
   sim::PhysicsCheckParams check;    // --physics-check K (hardware/sim/physics_check.h)
   CommonFlags flags;                // --json (the report), --quiet, --progress
 };
-
-double since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
 
 // The test view with the best candidates drawn over it.
 bool render_result(const HandModel& hand, const PointCloud& view, const PlanResult& plan, const std::string& path,
@@ -135,7 +132,7 @@ int run_demo(const DemoArgs& a) {
   const auto t_train = std::chrono::steady_clock::now();
   progress.say("training A4 on " + std::to_string(demos.size()) + " demonstrations");
   const GraspModel model = learn_grasp_model(hand, demos, lp, progress.callback("  "));
-  const double train_s = since(t_train);
+  const double train_s = seconds_since(t_train);
   const std::string model_path = (fs::path(a.out) / "model.ggm").string();
   save_grasp_model(model_path, model);
   info << "2. trained A4: " << model.contact_models.size() << " contact models -> " << model.prototypes.size()
@@ -233,7 +230,7 @@ int run_demo(const DemoArgs& a) {
   }
   report["approval"] = approval_path;
   report["audit_log"] = audit.path();
-  report["total_s"] = since(t0);
+  report["total_s"] = seconds_since(t0);
   const std::string report_path = (fs::path(a.out) / "report.json").string();
   write_file_atomic(report_path, report.dump(2) + "\n");
   if (a.flags.json) {
@@ -241,7 +238,7 @@ int run_demo(const DemoArgs& a) {
     j["report"] = report_path;
     std::cout << j.dump(2) << "\n";
   }
-  info << "done in " << since(t0) << " s; report -> " << report_path << "\n";
+  info << "done in " << seconds_since(t0) << " s; report -> " << report_path << "\n";
   return 0;
 }
 

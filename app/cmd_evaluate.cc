@@ -15,6 +15,7 @@
 #include "app/param_args.h"
 #include "app/progress.h"
 #include "core/common/atomic_file.h"
+#include "core/common/stopwatch.h"
 #include "core/common/trial_record.h"
 #include "core/common/error.h"
 #include "core/hand/hand_model.h"
@@ -53,10 +54,6 @@ struct EvaluateArgs {
   // stand-in outcome (--check-set try_all=false: only until one holds, as plan does).
   EvaluateArgs() { check.candidates = 0, check.try_all = true; }
 };
-
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
 
 // "dir/bottle.json" -> "bottle"; "sets/paper49.json#mug1_upright" -> "mug1_upright".
 std::string scene_label(const std::string& s) {

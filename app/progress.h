@@ -11,6 +11,8 @@
 #include <functional>
 #include <string>
 
+#include "core/common/stopwatch.h"
+
 namespace gengrasp::app {
 
 // Whether progress is shown: stderr is a terminal or --progress was given, and not --quiet.
@@ -25,9 +27,7 @@ class Progress {
       : command_(std::move(command)), on_(on), t0_(std::chrono::steady_clock::now()) {}
 
   bool on() const { return on_; }
-  double elapsed_s() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-  }
+  double elapsed_s() const { return seconds_since(t0_); }
 
   // "COMMAND: TEXT".
   void say(const std::string& text) const {

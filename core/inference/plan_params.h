@@ -70,7 +70,6 @@ struct ExpertParams {
   // unseen side (unseen_side.h), so a reach through its back costs too. Off:
   // on the 11 evaluation objects it did not raise the success rate (README).
   bool mirror_unseen = false;
-  double pregrasp_distance = 0.10; // m back along the approach for the pre-grasp waypoint
   double table_clearance = 0.002;  // m: paths passing closer to the table are pruned
   // Squeeze configuration: h_c(gamma) past the grasp (Eq. 25; the paper's
   // range is |gamma| <= beta = 1): the fingers are driven this far past the

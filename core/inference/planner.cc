@@ -16,6 +16,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/random.h"
+#include "core/common/stopwatch.h"
 #include "core/density/object_view_model.h"
 #include "core/hand/collision.h"
 #include "core/hand/kinematics.h"
@@ -38,8 +39,7 @@ double log_collision_expert(double depth, const ExpertParams& p) {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+using Clock = SteadyClock;
 // CPU seconds used by this process so far (all its threads).
 double process_cpu_seconds() {
   timespec ts{};

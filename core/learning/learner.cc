@@ -14,6 +14,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/random.h"
+#include "core/common/stopwatch.h"
 #include "core/hand/hand_model.h"
 #include "core/hand/kinematics.h"
 
@@ -58,20 +59,6 @@ SurfaceFeatures register_views(const std::vector<LearnedView>& views, double vox
   }
   return out;
 }
-
-// Wall-clock seconds since construction or the last lap().
-class Stopwatch {
- public:
-  double lap() {
-    const auto now = std::chrono::steady_clock::now();
-    const double s = std::chrono::duration<double>(now - t_).count();
-    t_ = now;
-    return s;
-  }
-
- private:
-  std::chrono::steady_clock::time_point t_ = std::chrono::steady_clock::now();
-};
 
 struct Candidate {
   ContactModel model;

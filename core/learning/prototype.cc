@@ -5,15 +5,9 @@
 #include <cmath>
 
 #include "core/common/random.h"
+#include "core/common/stopwatch.h"
 
 namespace gengrasp {
-namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-}  // namespace
 
 ContactPrototype make_prototype(const std::vector<ContactModel>& models, int exemplar,
                                 const std::vector<int>& members,

@@ -232,7 +232,9 @@ TEST(Planner, CandidatesPerDemonstrationAddsTheBestOfTheOthersInRankOrder) {
     EXPECT_FALSE(g.demonstration.empty());
     EXPECT_TRUE(seen.insert(g.demonstration).second) << g.demonstration << " written twice";
     EXPECT_EQ(g.rank, static_cast<int>(i) + 1);
-    if (i > 0) EXPECT_GE(more.candidates[i - 1].log_likelihood, g.log_likelihood);
+    if (i > 0) {
+      EXPECT_GE(more.candidates[i - 1].log_likelihood, g.log_likelihood);
+    }
   }
   // Both demonstrations of the world reach the list (each has unpruned chains on the cube).
   EXPECT_EQ(seen.size(), w.model.demonstrations.size());
