@@ -170,8 +170,7 @@ nlohmann::json evaluate_scene(const std::string& scene_path, const sim::Scene& s
     if (g.grasp_view >= 0 && g.grasp_view < static_cast<int>(model.grasp_views.size())) {
       const GraspView& gv = model.grasp_views[static_cast<size_t>(g.grasp_view)];
       t["grasp_view"] = {{"grasp", gv.grasp}, {"view", gv.view}};
-      if (gv.grasp >= 0 && gv.grasp < static_cast<int>(model.demonstrations.size()))
-        t["demonstration"] = model.demonstrations[static_cast<size_t>(gv.grasp)].name;
+      if (const std::string* name = model.demonstration_name(gv.grasp)) t["demonstration"] = *name;
     }
     row["trials"].push_back(t);
     if (k == 0) {

@@ -356,8 +356,7 @@ class Study {
               {"max_penetration_m", g.max_penetration}, {"grasp_view", g.grasp_view}};
     if (g.grasp_view >= 0 && g.grasp_view < static_cast<int>(model.grasp_views.size())) {
       const GraspView& gv = model.grasp_views[static_cast<size_t>(g.grasp_view)];
-      if (gv.grasp >= 0 && gv.grasp < static_cast<int>(model.demonstrations.size()))
-        k["demonstration"] = model.demonstrations[static_cast<size_t>(gv.grasp)].name;
+      if (const std::string* name = model.demonstration_name(gv.grasp)) k["demonstration"] = *name;
     }
     return k;
   }

@@ -5,6 +5,7 @@
 #include "core/cloud/cloud_stats.h"
 #include "core/common/error.h"
 #include "core/common/param_fields.h"
+#include "core/learning/view_param_fields.h"
 
 namespace gengrasp {
 
@@ -13,15 +14,10 @@ using nlohmann::json;
 namespace {
 
 std::vector<ParamField> plan_fields(PlanParams& p) {
-  return {
-      field("prep.voxel_size", p.prep.voxel_size, "voxel grid of the test view [m]", 0.0, 0.05),
-      field("prep.unit_scale", p.prep.unit_scale, "cloud units to metres", 1e-6, 1e3),
-      field("prep.remove_plane", p.prep.remove_plane, "remove the supporting plane"),
-      field("features.normal_radius", p.features.normal_radius, "normals and curvatures [m]", 0.001, 0.2),
-      field("features.fpfh_radius", p.features.fpfh_radius, "FPFH neighbourhood [m]", 0.001, 0.2),
-      field("distance.w_lin", p.distance.w_lin, "Eq. 18 position weight [1/m^2]", 0.0, 1e8),
-      field("distance.w_ang", p.distance.w_ang, "Eq. 18 normal weight", 0.0, 1e4),
-      field("distance.search_radius", p.distance.search_radius, "d_kd search radius [m]", 1e-4, 0.5),
+  std::vector<ParamField> fields = view_prep_fields(p.prep, "the test view");
+  append_fields(fields, feature_fields(p.features));
+  append_fields(fields, model_distance_fields(p.distance));
+  append_fields(fields, {
       field("query.kernels", p.query.kernels, "N_Q kernels per query density", 1, 100000),
       field("query.phi", p.query.phi, "new-evaluation sharpness on d_dd / cap", 0.0, 1e4),
       field("query.divergence_kernels", p.query.divergence_kernels, "prototype kernels estimating d_dd", 1, 10000),
@@ -52,7 +48,8 @@ std::vector<ParamField> plan_fields(PlanParams& p) {
       field("candidates_out", p.candidates_out, "ranked candidates written", 1, 10000),
       field("candidates_per_demonstration", p.candidates_per_demonstration, "beyond candidates_out, the best of each demonstration until it has this many written", 0, 1000),
       field("seed", p.seed, "random seed"),
-  };
+  });
+  return fields;
 }
 
 json traj_point_json(const TrajectoryPoint& t, const HandModel& hand) {
@@ -116,8 +113,8 @@ json grasps_to_json(const PlanResult& result, const GraspModel& model, const Han
     for (const auto& l : g.links)
       links.push_back({{"link", hand.link(l.link).name}, {"prototype", l.prototype}, {"log_query", l.log_query}});
     const GraspView& gv = model.grasp_views[static_cast<size_t>(g.grasp_view)];
-    const std::string demo = gv.grasp < static_cast<int>(model.demonstrations.size())
-                                 ? model.demonstrations[static_cast<size_t>(gv.grasp)].name : "";
+    const std::string* name = model.demonstration_name(gv.grasp);
+    const std::string demo = name ? *name : "";
     cands.push_back({{"rank", g.rank},
                      {"log_likelihood", g.log_likelihood},
                      {"wrist", pose_to_json(g.X_WH)},

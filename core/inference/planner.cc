@@ -170,9 +170,8 @@ class Optimiser {
   // The name of the demonstration a chain's grasp-view pair came from ("" if unnamed).
   const std::string& demonstration_of(const Chain& c) const {
     static const std::string none;
-    const int grasp = model_.grasp_views[static_cast<std::size_t>(c.gv)].grasp;
-    return grasp >= 0 && grasp < static_cast<int>(model_.demonstrations.size())
-               ? model_.demonstrations[static_cast<std::size_t>(grasp)].name : none;
+    const std::string* name = model_.demonstration_name(model_.grasp_views[static_cast<std::size_t>(c.gv)].grasp);
+    return name ? *name : none;
   }
   const Eigen::VectorXd& approach_delta(int grasp) const { return approach_delta_[static_cast<std::size_t>(grasp)]; }
 

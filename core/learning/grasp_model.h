@@ -72,6 +72,12 @@ struct GraspModel {
   // Statistics of learning (candidates before selection, kept, clusters), for reports.
   int candidate_contact_models = 0;
   LearnTiming timing;  // how long learning took, by stage (not saved)
+
+  // The name of demonstration (grasp) g, or nullptr when g names none.
+  const std::string* demonstration_name(int g) const {
+    return g >= 0 && g < static_cast<int>(demonstrations.size()) ? &demonstrations[static_cast<std::size_t>(g)].name
+                                                                 : nullptr;
+  }
 };
 
 }  // namespace gengrasp

@@ -4,18 +4,17 @@
 #include "core/common/error.h"
 #include "core/common/param_fields.h"
 #include "core/learning/learner.h"
+#include "core/learning/view_param_fields.h"
 
 namespace gengrasp {
 
 namespace {
 
 std::vector<ParamField> learn_fields(LearnParams& p) {
-  return {
-      field("prep.voxel_size", p.prep.voxel_size, "voxel grid of demonstration views [m]", 0.0, 0.05),
-      field("prep.unit_scale", p.prep.unit_scale, "cloud units to metres", 1e-6, 1e3),
-      field("prep.remove_plane", p.prep.remove_plane, "remove the supporting plane (RANSAC)"),
-      field("features.normal_radius", p.features.normal_radius, "PCA normals and curvatures [m]", 0.001, 0.2),
-      field("features.fpfh_radius", p.features.fpfh_radius, "FPFH neighbourhood [m]", 0.001, 0.2),
+  std::vector<ParamField> fields = view_prep_fields(p.prep, "demonstration views");
+  append_fields(fields, feature_fields(p.features));
+  append_fields(fields, model_distance_fields(p.distance));
+  append_fields(fields, {
       field("contact.delta", p.contact.field.delta, "receptive-field cut-off, Eq. 10 [m]", 1e-4, 0.5),
       field("contact.lambda", p.contact.field.lambda, "receptive-field falloff, Eq. 10 [1/m^2]", 0.0, 1e8),
       field("contact.sigma_p", p.contact.sigma_p, "contact-model position bandwidth [m]", 1e-5, 0.1),
@@ -25,9 +24,6 @@ std::vector<ParamField> learn_fields(LearnParams& p) {
       field("contact.min_points", p.contact.min_points, "fewest features for a contact model", 1, 100000),
       field("selection.eta", p.selection.eta, "Eq. 15 threshold", 0.0, 1.0),
       field("selection.zeta", p.selection.zeta, "Eq. 16: views need more kept models than this", 0, 1000),
-      field("distance.w_lin", p.distance.w_lin, "Eq. 18 position weight [1/m^2]", 0.0, 1e8),
-      field("distance.w_ang", p.distance.w_ang, "Eq. 18 normal weight", 0.0, 1e4),
-      field("distance.search_radius", p.distance.search_radius, "nearest-neighbour radius, Eq. 20 [m]", 1e-4, 0.5),
       field("clustering.damping", p.clustering.damping, "affinity propagation damping", 0.5, 0.999),
       field("clustering.max_iterations", p.clustering.max_iterations, "affinity propagation iterations", 1, 100000),
       field("clustering.convergence_iterations", p.clustering.convergence_iterations,
@@ -40,7 +36,8 @@ std::vector<ParamField> learn_fields(LearnParams& p) {
       field("hand_config.num_kernels", p.hand_config.num_kernels, "Eq. 26 kernels", 1, 100000),
       field("hand_config.sigma", p.hand_config.sigma, "hand-configuration kernel width [rad]", 1e-6, 10.0),
       field("seed", p.seed, "random seed"),
-  };
+  });
+  return fields;
 }
 
 }  // namespace

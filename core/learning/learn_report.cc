@@ -19,8 +19,8 @@ nlohmann::json learn_report_json(const LearnReport& r, const GraspModel& model) 
     return l >= 0 && l < static_cast<int>(model.link_names.size()) ? model.link_names[static_cast<size_t>(l)] : "?";
   };
   const auto demo_name = [&](int g) {
-    return g >= 0 && g < static_cast<int>(model.demonstrations.size()) ? model.demonstrations[static_cast<size_t>(g)].name
-                                                                       : std::string("?");
+    const std::string* name = model.demonstration_name(g);
+    return name ? *name : std::string("?");
   };
   json j;
   j["models"] = json::array();

@@ -92,11 +92,21 @@ json execute_request(const GateTicket& ticket, const std::string& token) {
   return request;
 }
 
-static std::string check_execute_request_unguarded(const json& m) {
-  if (!m.is_object()) return "the request is not a JSON object";
+// "" when `m` is an object of this protocol and version whose type is `type`; `message` and
+// `kind` name it in what is wrong ("the request", "an execute request").
+static std::string check_request_header(const json& m, const char* type, const std::string& message,
+                                        const std::string& kind) {
+  if (!m.is_object()) return message + " is not a JSON object";
   if (m.value("protocol", std::string()) != kBridgeProtocol) return "not the gengrasp-bridge protocol";
   if (!m.contains("version") || m["version"] != kBridgeVersion) return "protocol version other than 1";
-  if (m.value("type", std::string()) != "execute") return "not an execute request";
+  if (m.value("type", std::string()) != type) return "not " + kind;
+  return "";
+}
+
+static std::string check_execute_request_unguarded(const json& m) {
+  if (const std::string header = check_request_header(m, "execute", "the request", "an execute request");
+      !header.empty())
+    return header;
   for (const char* key : {"id", "token", "hand"})
     if (!m.contains(key) || !m[key].is_string() || m[key].get<std::string>().empty())
       return std::string("'") + key + "' is missing";
@@ -134,10 +144,8 @@ static std::string check_reply_header(const json& r) {
 }
 
 static std::string check_hello_request_unguarded(const json& m) {
-  if (!m.is_object()) return "the hello is not a JSON object";
-  if (m.value("protocol", std::string()) != kBridgeProtocol) return "not the gengrasp-bridge protocol";
-  if (!m.contains("version") || m["version"] != kBridgeVersion) return "protocol version other than 1";
-  if (m.value("type", std::string()) != "hello") return "not a hello";
+  if (const std::string header = check_request_header(m, "hello", "the hello", "a hello"); !header.empty())
+    return header;
   if (!m.contains("token") || !m["token"].is_string() || m["token"].get<std::string>().empty())
     return "'token' is missing";
   return "";
