@@ -113,6 +113,9 @@ nlohmann::json physics_check_json(const std::string& scene_path, const PlanResul
   nlohmann::json j = {{"chosen_rank", c.chosen + 1}, {"held", c.held}, {"seconds", c.seconds},
                       {"front_pieces", c.front_pieces}, {"back_pieces", c.back_pieces}, {"mass", c.proxy_mass},
                       {"proxy", nlohmann::json::array()}};
+  const nlohmann::json record = sim::physics_check_json(c, cp);
+  j["primitive"] = record["proxy_primitive"];
+  j["primitive_fits"] = record["primitive_fits"];
   // What a candidate does on the real object: the row's trial when it was tried, else tried here
   // (so every candidate the check tried can be compared with the real outcome).
   auto real = [&](int k) {

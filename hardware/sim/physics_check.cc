@@ -28,7 +28,15 @@ std::vector<ParamField> physics_check_fields(PhysicsCheckParams& p) {
           field("proxy.rest_height", v.rest_height, "a lowest seen point under this rests on the table [m]", 0.0, 0.2),
           field("proxy.base_band", v.base_band, "points this close to the lowest are carried down to the table [m]", 0.0, 0.05),
           field("proxy.min_piece_points", v.min_piece_points, "fewest points of a piece", 4, 10000),
-          field("proxy.max_pieces", v.max_pieces, "most pieces per side", 1, 5000)};
+          field("proxy.max_pieces", v.max_pieces, "most pieces per side", 1, 5000),
+          field("proxy.primitives", v.primitives, "a fitted sphere or lying cylinder is the stand-in when it explains the points"),
+          field("proxy.fit.tolerance", v.fit.tolerance, "a point this close to the fitted surface is explained by it [m]", 0.0005, 0.02),
+          field("proxy.fit.min_inliers", v.fit.min_inliers, "fraction of the points a primitive must explain", 0.5, 1.0),
+          field("proxy.fit.min_radius", v.fit.min_radius, "smallest radius of a fitted primitive [m]", 0.001, 0.5),
+          field("proxy.fit.max_radius", v.fit.max_radius, "largest radius of a fitted primitive [m]", 0.001, 0.5),
+          field("proxy.fit.rest_tolerance", v.fit.rest_tolerance, "a primitive's lowest point is this close to the table [m]", 0.0, 0.05),
+          field("proxy.fit.min_facing", v.fit.min_facing, "fraction of the explained points that must face the camera (seen from outside)", 0.0, 1.0),
+          field("proxy.fit.horizontal_axes", v.fit.horizontal_axes, "lying-cylinder axis directions tried over half a turn", 1, 720)};
 }
 
 PhysicsCheck physics_check(const PlanResult& plan, const HandModel& hand, const Eigen::Vector3d& p_WCamera,
@@ -99,6 +107,20 @@ nlohmann::json physics_check_json(const PhysicsCheck& c, PhysicsCheckParams para
                       {"tried", nlohmann::json::array()}, {"chosen_rank", c.chosen + 1}, {"held", c.held},
                       {"proxy_mass_kg", c.proxy_mass}, {"proxy_pieces", c.front_pieces + c.back_pieces},
                       {"seconds", c.seconds}};
+  auto fit_json = [](const PrimitiveFit& f) {
+    nlohmann::json fj = {{"radius_m", f.radius}, {"rms_m", f.rms}, {"inliers", f.inliers}, {"facing", f.facing}, {"lowest_m", f.centre.z() - f.radius}};
+    if (f.kind == PrimitiveFit::Kind::kCylinder) fj["length_m"] = f.length;
+    return f.kind == PrimitiveFit::Kind::kNone ? nlohmann::json(nullptr) : fj;
+  };
+  j["primitive_fits"] = {{"sphere", fit_json(c.proxy.sphere_fit)}, {"lying_cylinder", fit_json(c.proxy.cylinder_fit)}};
+  const PrimitiveFit& f = c.proxy.primitive;
+  if (f.kind == PrimitiveFit::Kind::kNone) {
+    j["proxy_primitive"] = nullptr;
+  } else {
+    j["proxy_primitive"] = {{"kind", f.kind == PrimitiveFit::Kind::kSphere ? "sphere" : "lying cylinder"},
+                            {"radius_m", f.radius}, {"rms_m", f.rms}, {"inliers", f.inliers}, {"facing", f.facing}};
+    if (f.kind == PrimitiveFit::Kind::kCylinder) j["proxy_primitive"]["length_m"] = f.length;
+  }
   for (const TrialOutcome& o : c.outcomes)
     j["tried"].push_back(o.robust_success ? "held" : o.lift_success ? "lifted, not robust" : "failed");
   j["tried_ranks"] = nlohmann::json::array();

@@ -65,6 +65,68 @@ std::vector<Eigen::Vector3d> pushed_behind(const std::vector<Eigen::Vector3d>& p
   return out;
 }
 
+// The fitted primitive as one convex piece (a sphere of 12 x 24 vertices, a
+// 32-sided prism), its lowest point lifted or lowered onto the table.
+TriMesh primitive_piece(const PrimitiveFit& f) {
+  constexpr double kPi = 3.14159265358979323846;
+  std::vector<Eigen::Vector3d> pts;
+  if (f.kind == PrimitiveFit::Kind::kSphere) {
+    const int n_lat = 12, n_lon = 24;
+    for (int i = 0; i <= n_lat; ++i) {
+      const double th = kPi * i / n_lat;
+      for (int j = 0; j < (i == 0 || i == n_lat ? 1 : n_lon); ++j) {
+        const double ph = 2 * kPi * j / n_lon;
+        pts.push_back(f.centre + f.radius * Eigen::Vector3d(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)));
+      }
+    }
+  } else {
+    const Eigen::Vector3d u = f.axis.normalized();
+    const Eigen::Vector3d e1 = u.unitOrthogonal(), e2 = u.cross(e1);
+    for (int j = 0; j < 32; ++j) {
+      const double ph = 2 * kPi * j / 32;
+      const Eigen::Vector3d rim = f.radius * (std::cos(ph) * e1 + std::sin(ph) * e2);
+      for (double s : {-0.5, 0.5}) pts.push_back(f.centre + s * f.length * u + rim);
+    }
+  }
+  double z_lo = INFINITY;
+  for (const Eigen::Vector3d& p : pts) z_lo = std::min(z_lo, p.z());
+  for (Eigen::Vector3d& p : pts) p.z() += kTableGap - z_lo;
+  return convex_hull(pts);
+}
+
+// The object of the stand-in from its pieces: its mass from the hull of
+// `hull_points` (of the pieces when that is flat or empty) at the assumed
+// density, its inertia that solid's; the table under it; at rest where seen.
+ViewProxy finish_proxy(ViewProxy proxy, std::vector<TriMesh> pieces, int front_pieces, int back_pieces,
+                       const std::vector<Eigen::Vector3d>& hull_points, const ViewProxyParams& params) {
+  proxy.front_pieces = front_pieces;
+  proxy.back_pieces = back_pieces;
+  ObjectModel& o = proxy.object;
+  o.name = "view_proxy";
+  o.pieces = std::move(pieces);
+  for (const TriMesh& piece : o.pieces) append_mesh(o.visual, piece);
+  const TriMesh hull = hull_points.empty() ? TriMesh{} : convex_hull(hull_points);
+  MassProperties mp = hull.empty() ? MassProperties{} : mass_properties(hull);
+  if (!(mp.volume > 1e-9)) {
+    std::vector<MassProperties> parts;
+    for (const TriMesh& piece : o.pieces) parts.push_back(mass_properties(piece));
+    mp = combine(parts);
+  }
+  o.volume = mp.volume;
+  o.mass = std::clamp(params.density * mp.volume, params.min_mass, params.max_mass);
+  o.com = mp.com;
+  o.inertia = mp.inertia * (o.mass / mp.volume);
+
+  Bounds b = bounds(o.visual);
+  proxy.scene.table.size = Eigen::Vector2d(2.0, 2.0);
+  proxy.scene.table.center = b.center().head<2>();
+  proxy.scene.object.name = o.name;
+  proxy.settled.X_WO = Pose::Identity();
+  proxy.settled.at_rest = true;
+  proxy.settled.lowest_z = b.lo.z();
+  return proxy;
+}
+
 }  // namespace
 
 ViewProxy make_view_proxy(const std::vector<Eigen::Vector3d>& p_W, const Eigen::Vector4d& table,
@@ -93,6 +155,15 @@ ViewProxy make_view_proxy(const std::vector<Eigen::Vector3d>& p_W, const Eigen::
     const Eigen::Vector3d q = proxy.X_TW * p;
     if (q.allFinite() && q.z() > kTableGap) front.push_back(q);
   }
+  const Eigen::Vector3d cam = proxy.X_TW * p_WCamera;
+  if (params.primitives && !front.empty()) {
+    proxy.primitive = fit_resting_primitive(front, cam, params.fit, &proxy.sphere_fit, &proxy.cylinder_fit);
+    if (proxy.primitive.kind != PrimitiveFit::Kind::kNone) {
+      TriMesh piece = primitive_piece(proxy.primitive);
+      if (piece.empty() || !(mass_properties(piece).volume > 1e-9)) proxy.primitive = PrimitiveFit{};
+      else return finish_proxy(std::move(proxy), {std::move(piece)}, 1, 0, {}, params);
+    }
+  }
   // The view loses the object's lowest centimetre with the table's points (plane_fit's
   // threshold): an object resting on the table reaches down to it.
   double z_min = INFINITY;
@@ -102,7 +173,6 @@ ViewProxy make_view_proxy(const std::vector<Eigen::Vector3d>& p_W, const Eigen::
     for (std::size_t i = 0; i < n_seen; ++i)
       if (front[i].z() < z_min + params.base_band) front.push_back({front[i].x(), front[i].y(), kTableGap});
   }
-  const Eigen::Vector3d cam = proxy.X_TW * p_WCamera;
   const std::vector<Eigen::Vector3d> front_behind = pushed_behind(front, cam, params.shell);
   std::vector<TriMesh> pieces = surface_pieces(front, front_behind, params);
   proxy.front_pieces = static_cast<int>(pieces.size());
@@ -121,31 +191,8 @@ ViewProxy make_view_proxy(const std::vector<Eigen::Vector3d>& p_W, const Eigen::
     hull_points.insert(hull_points.end(), back.begin(), back.end());
   }
 
-  ObjectModel& o = proxy.object;
-  o.name = "view_proxy";
-  o.pieces = std::move(pieces);
-  for (const TriMesh& piece : o.pieces) append_mesh(o.visual, piece);
-  // Mass from the hull of front and back at the assumed density; inertia of that solid.
-  const TriMesh hull = convex_hull(hull_points);
-  MassProperties mp = hull.empty() ? MassProperties{} : mass_properties(hull);
-  if (!(mp.volume > 1e-9)) {
-    std::vector<MassProperties> parts;
-    for (const TriMesh& piece : o.pieces) parts.push_back(mass_properties(piece));
-    mp = combine(parts);
-  }
-  o.volume = mp.volume;
-  o.mass = std::clamp(params.density * mp.volume, params.min_mass, params.max_mass);
-  o.com = mp.com;
-  o.inertia = mp.inertia * (o.mass / mp.volume);
-
-  Bounds b = bounds(o.visual);
-  proxy.scene.table.size = Eigen::Vector2d(2.0, 2.0);
-  proxy.scene.table.center = b.center().head<2>();
-  proxy.scene.object.name = o.name;
-  proxy.settled.X_WO = Pose::Identity();
-  proxy.settled.at_rest = true;
-  proxy.settled.lowest_z = b.lo.z();
-  return proxy;
+  const int n_front = proxy.front_pieces, n_back = proxy.back_pieces;
+  return finish_proxy(std::move(proxy), std::move(pieces), n_front, n_back, hull_points, params);
 }
 
 }  // namespace gengrasp::sim

@@ -12,6 +12,11 @@
 // core/inference/unseen_side.h), in pieces made the same way. The mass is unknown from a view: the convex hull of
 // front and back at `density` (300 kg/m^3), within bounds.
 //
+// When a sphere or a lying cylinder resting on the table explains the seen
+// points (core/cloud/primitive_fit.h), that primitive, closed and smooth, is
+// the stand-in instead: patches of a lying tube's visible half leave its
+// underside open, and patches of a ball are facets that catch the fingers.
+//
 // Frame T: the table's top is z = 0 (its normal +z, towards the camera), the
 // origin under the object's centroid. The proxy's scene, object and grasps
 // live in T; X_TW takes the view's frame W there.
@@ -20,6 +25,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "core/cloud/primitive_fit.h"
 #include "core/common/pose.h"
 #include "hardware/sim/object_model.h"
 #include "hardware/sim/scene.h"
@@ -44,6 +50,8 @@ struct ViewProxyParams {
   double max_mass = 1.5;
   int min_piece_points = 4;     // a cube with fewer points makes no piece
   int max_pieces = 300;         // the largest cubes first beyond this
+  bool primitives = true;       // a fitted sphere or lying cylinder, when one explains the points
+  PrimitiveFitParams fit;
 };
 
 struct ViewProxy {
@@ -52,6 +60,8 @@ struct ViewProxy {
   SettledObject settled;   // at rest where seen (X_WO = identity in T)
   Pose X_TW = Pose::Identity();
   int front_pieces = 0, back_pieces = 0;
+  PrimitiveFit primitive;  // kind kNone: made of patches
+  PrimitiveFit sphere_fit, cylinder_fit;  // the fits tried, accepted or not (for records)
 };
 
 // `p_W` are the object's points (the planner's prepared object), `table` the

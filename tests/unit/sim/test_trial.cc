@@ -280,6 +280,39 @@ TEST(ViewProxy, IsBuiltFromTheViewAboveTheTableWithAGuessedBack) {
   EXPECT_THROW(make_view_proxy({Eigen::Vector3d(0, 0, 0.05)}, Eigen::Vector4d(0, 0, 1, 0), s.camera), InputError);
 }
 
+// A ball seen once is stood in for by its fitted sphere (one smooth piece resting on the table,
+// its mass the sphere's at the assumed density), not by facets of its seen half.
+TEST(ViewProxy, ABallSeenOnceStandsInAsItsSphere) {
+  const double r = 0.045, pi = 3.14159265358979323846;
+  const Eigen::Vector3d c(0.3, 0.1, r), camera(0.9, -0.1, 0.5);
+  std::vector<Eigen::Vector3d> p_W;
+  for (int i = 0; i < 60; ++i)
+    for (int j = 0; j < 60; ++j) {
+      const double th = pi * (i + 0.5) / 60, ph = 2 * pi * (j + 0.5) / 60;
+      const Eigen::Vector3d n(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
+      const Eigen::Vector3d x = c + r * n;
+      if (n.dot(camera - x) > 0 && x.z() > 0.01) p_W.push_back(x);
+    }
+  const Eigen::Vector4d table(0, 0, 1, 0);
+  const ViewProxy proxy = make_view_proxy(p_W, table, camera);
+  ASSERT_EQ(proxy.primitive.kind, PrimitiveFit::Kind::kSphere);
+  ASSERT_EQ(proxy.object.pieces.size(), 1u);
+  EXPECT_EQ(proxy.front_pieces, 1);
+  EXPECT_EQ(proxy.back_pieces, 0);
+  double z_lo = INFINITY, z_hi = -INFINITY;
+  for (const Eigen::Vector3d& v : proxy.object.pieces[0].vertices) z_lo = std::min(z_lo, v.z()), z_hi = std::max(z_hi, v.z());
+  EXPECT_NEAR(z_lo, 0.0, 0.001);
+  EXPECT_NEAR(z_hi, 2 * r, 0.003);
+  const ViewProxyParams defaults;
+  EXPECT_NEAR(proxy.object.mass, defaults.density * 4.0 / 3.0 * pi * r * r * r, 0.01);
+  // Without primitives: the patches of the seen half and its guessed back.
+  ViewProxyParams patches;
+  patches.primitives = false;
+  const ViewProxy patched = make_view_proxy(p_W, table, camera, patches);
+  EXPECT_EQ(patched.primitive.kind, PrimitiveFit::Kind::kNone);
+  EXPECT_GT(patched.object.pieces.size(), 4u);
+}
+
 TEST(ViewProxy, AGraspThatHoldsTheBoxHoldsItsStandInAndOneThatMissesMissesIt) {
   const SeenBox& s = seen_box();
   const ViewProxy proxy = make_view_proxy(s.p_W, s.table, s.camera);
