@@ -7,24 +7,10 @@
 set -u
 exe=$1; src=$2; shared=${GENGRASP_SHARED_DIR:-$3}  # the environment overrides the configured folder
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+. "$src/tests/e2e/lib/common.sh"
 
-run() {
-  local code=$1 needle=$2; shift 2
-  "$exe" "$@" >"$tmp/out" 2>"$tmp/err"; local rc=$?
-  [ "$rc" -eq "$code" ] || fail "gengrasp $* exited $rc, expected $code: $(head -c 600 "$tmp/err")"
-  grep -q -F -- "$needle" "$tmp/out" "$tmp/err" || fail "gengrasp $* did not say '$needle': $(head -c 300 "$tmp/out" "$tmp/err")"
-}
 
-check() {
-  python3 - "$1" "$2" <<'PY' || fail "check failed: $2"
-import json, sys
-j = json.load(open(sys.argv[1]))
-if not eval(sys.argv[2]):
-    print(json.dumps(j, indent=1)[:2000]); sys.exit(1)
-PY
-}
+check() { check_json "$1" "$2"; }
 
 set_=$src/tests/data/study/mini.json
 small=(--set initial_grasps=600 --set annealing.steps=30 --set 'annealing.selection_steps=[1,8]' --set query.kernels=1000)

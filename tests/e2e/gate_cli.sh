@@ -8,27 +8,13 @@
 set -u
 exe=$1; src=$2
 tmp=$(mktemp -d); trap 'kill $(jobs -p) 2>/dev/null; rm -rf "$tmp"' EXIT
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+. "$src/tests/e2e/lib/common.sh"
 unset GENGRASP_BRIDGE_TOKEN
 
 # run CODE NEEDLE ARGS...: exit code CODE and NEEDLE in stdout or stderr.
-run() {
-  local code=$1 needle=$2; shift 2
-  "$exe" "$@" >"$tmp/out" 2>"$tmp/err"; local rc=$?
-  [ "$rc" -eq "$code" ] || fail "gengrasp $* exited $rc, expected $code: $(head -c 400 "$tmp/err")"
-  grep -q -F -- "$needle" "$tmp/out" "$tmp/err" || fail "gengrasp $* did not say '$needle': $(head -c 400 "$tmp/out" "$tmp/err")"
-}
 
 # check EXPR: a Python expression over j, the JSON printed last.
-check() {
-  python3 - "$tmp/out" "$1" <<'PY' || fail "check failed: $1"
-import json, sys
-j = json.load(open(sys.argv[1]))
-if not eval(sys.argv[2]):
-    print(json.dumps(j, indent=1)[:1500]); sys.exit(1)
-PY
-}
+check() { check_json "$tmp/out" "$1"; }
 
 # events EVENT [REASON]: how many audit-log lines of that event (and reason).
 events() {

@@ -6,8 +6,7 @@
 set -u
 exe=$1; src=$2
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+. "$src/tests/e2e/lib/common.sh"
 export GENGRASP_APPROVAL_KEY="$tmp/key"
 cd "$tmp" || exit 1  # MuJoCo must write nothing here
 

@@ -6,26 +6,12 @@
 set -u
 exe=$1; src=$2; shared=${GENGRASP_SHARED_DIR:-$3}  # the environment overrides the configured folder
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+. "$src/tests/e2e/lib/common.sh"
 
 # run CODE NEEDLE ARGS...: exit code CODE and NEEDLE in stdout or stderr.
-run() {
-  local code=$1 needle=$2; shift 2
-  "$exe" "$@" >"$tmp/out" 2>"$tmp/err"; local rc=$?
-  [ "$rc" -eq "$code" ] || fail "gengrasp $* exited $rc, expected $code: $(head -c 400 "$tmp/err")"
-  grep -q -F -- "$needle" "$tmp/out" "$tmp/err" || fail "gengrasp $* did not say '$needle': $(head -c 300 "$tmp/out" "$tmp/err")"
-}
 
 # check FILE EXPR: a Python expression over j, the JSON in FILE.
-check() {
-  python3 - "$1" "$2" <<'PY' || fail "check failed: $2"
-import json, sys
-j = json.load(open(sys.argv[1]))
-if not eval(sys.argv[2]):
-    print(json.dumps(j, indent=1)[:1500]); sys.exit(1)
-PY
-}
+check() { check_json "$1" "$2"; }
 
 demos=$src/assets/demos
 small=(--set initial_grasps=800 --set annealing.steps=40 --set 'annealing.selection_steps=[1,8]' --set query.kernels=1500)
@@ -40,7 +26,7 @@ run 0 "wrote $tmp/view.pcd" sim capture "$src/assets/scenes/ball.json" -o "$tmp/
 run 0 "wrote" cloud convert "$tmp/view.pcd" "$tmp/ascii.pcd" --encoding ascii
 sed 's/^VIEWPOINT \([^ ]*\) \([^ ]*\) \([^ ]*\) .*/VIEWPOINT \1 \2 \3 0.70710678 0 0.70710678 0/' "$tmp/ascii.pcd" > "$tmp/away.pcd"
 run 0 "away.pcd: the camera pose (VIEWPOINT) puts every point behind" cloud inspect "$tmp/away.pcd"
-run 0 "query densities" plan --model "$tmp/m.ggm" --cloud "$tmp/view.pcd" "${small[@]}" -o "$tmp/grasps.json"
+run 0 "query densities" plan --model "$tmp/m.ggm" --cloud "$tmp/view.pcd" "${small[@]}" --physics-check 0 -o "$tmp/grasps.json"
 check "$tmp/grasps.json" "len(j['candidates']) > 0 and j['candidates'][0]['rank'] == 1 and [t['label'] for t in j['candidates'][0]['trajectory']] == ['pregrasp', 'grasp', 'squeeze']"
 # The physics check: the best three tried on a stand-in built from the view; the first that held
 # there is rank 1, the other candidates follow in the likelihood's order.

@@ -10,14 +10,7 @@ exe=$1; src=$2; shared=${GENGRASP_SHARED_DIR:-$3}  # the environment overrides t
 scan="$shared/assets/scans/milk_cartoon_all_small_clorox.pcd"
 if [ ! -f "$scan" ]; then echo "skip: needs $scan (third-party data, not here)"; exit 77; fi
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
-run() {
-  local code=$1 needle=$2; shift 2
-  "$exe" "$@" >"$tmp/out" 2>"$tmp/err"; local rc=$?
-  [ "$rc" -eq "$code" ] || fail "gengrasp $* exited $rc, expected $code: $(head -c 400 "$tmp/err")"
-  grep -q -F -- "$needle" "$tmp/out" "$tmp/err" || fail "gengrasp $* did not say '$needle': $(head -c 300 "$tmp/out" "$tmp/err")"
-}
+. "$src/tests/e2e/lib/common.sh"
 small=(--set initial_grasps=600 --set annealing.steps=30 --set 'annealing.selection_steps=[1,8]' --set query.kernels=1000)
 hand="$src/assets/hands/five_finger/five_finger.urdf"
 

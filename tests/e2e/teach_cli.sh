@@ -5,14 +5,7 @@
 set -u
 exe=$1; src=$2
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
-run() {
-  local code=$1 needle=$2; shift 2
-  "$exe" "$@" >"$tmp/out" 2>"$tmp/err"; local rc=$?
-  [ "$rc" -eq "$code" ] || fail "gengrasp $* exited $rc, expected $code: $(head -c 400 "$tmp/err")"
-  grep -q -F -- "$needle" "$tmp/out" "$tmp/err" || fail "gengrasp $* did not say '$needle': $(head -c 300 "$tmp/out" "$tmp/err")"
-}
+. "$src/tests/e2e/lib/common.sh"
 # A copy of a bundled spec with its relative paths made absolute, edited by a Python expression on s.
 spec() {
   python3 - "$src/assets/demos/power-box.json" "$1" "$2" <<'PY'
