@@ -11,38 +11,44 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kMinPoints = 10;
 constexpr int kRefineSteps = 6;
 
-// Least-squares circle through 2-D points: the algebraic (Kasa) fit, then
-// Gauss-Newton on the geometric distance (the algebraic fit is biased on the
-// half arc one view sees). False for a degenerate fit.
-bool fit_circle(const std::vector<Eigen::Vector2d>& q, Eigen::Vector2d& c, double& r) {
-  Eigen::Matrix3d AtA = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d Atb = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector2d& x : q) {
-    const Eigen::Vector3d a(2 * x.x(), 2 * x.y(), 1.0);
+// Least-squares circle (D = 2) or sphere (D = 3) through the points: the
+// algebraic (Kasa) fit |x|^2 = 2 c.x + k, then Gauss-Newton on the geometric
+// distance (the algebraic fit is biased on the half one view sees). False for
+// a degenerate fit.
+template <int D>
+bool fit_round(const std::vector<Eigen::Matrix<double, D, 1>>& q, Eigen::Matrix<double, D, 1>& c, double& r) {
+  using Row = Eigen::Matrix<double, D + 1, 1>;
+  using Normal = Eigen::Matrix<double, D + 1, D + 1>;
+  Normal AtA = Normal::Zero();
+  Row Atb = Row::Zero();
+  for (const auto& x : q) {
+    Row a;
+    a << 2 * x, 1.0;
     AtA += a * a.transpose();
     Atb += a * x.squaredNorm();
   }
-  const Eigen::Vector3d s = AtA.ldlt().solve(Atb);
+  const Row s = AtA.ldlt().solve(Atb);
   if (!s.allFinite()) return false;
-  c = s.head<2>();
-  const double r2 = s[2] + c.squaredNorm();
+  c = s.template head<D>();
+  const double r2 = s[D] + c.squaredNorm();
   if (!(r2 > 0)) return false;
   r = std::sqrt(r2);
   for (int it = 0; it < kRefineSteps; ++it) {
-    Eigen::Matrix3d JtJ = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d Jte = Eigen::Vector3d::Zero();
-    for (const Eigen::Vector2d& x : q) {
-      const Eigen::Vector2d d = x - c;
+    Normal JtJ = Normal::Zero();
+    Row Jte = Row::Zero();
+    for (const auto& x : q) {
+      const Eigen::Matrix<double, D, 1> d = x - c;
       const double n = d.norm();
       if (n < 1e-12) continue;
-      const Eigen::Vector3d J(-d.x() / n, -d.y() / n, -1.0);
+      Row J;
+      J << -d / n, -1.0;
       JtJ += J * J.transpose();
       Jte += J * (n - r);
     }
-    const Eigen::Vector3d step = JtJ.ldlt().solve(-Jte);
+    const Row step = JtJ.ldlt().solve(-Jte);
     if (!step.allFinite()) break;
-    c += step.head<2>();
-    r += step[2];
+    c += step.template head<D>();
+    r += step[D];
   }
   return std::isfinite(r) && r > 0 && c.allFinite();
 }
@@ -51,38 +57,9 @@ bool fit_circle(const std::vector<Eigen::Vector2d>& q, Eigen::Vector2d& c, doubl
 
 PrimitiveFit fit_sphere(const std::vector<Eigen::Vector3d>& p, const PrimitiveFitParams& params) {
   PrimitiveFit f;
-  if (static_cast<int>(p.size()) < kMinPoints) return f;
-  Eigen::Matrix4d AtA = Eigen::Matrix4d::Zero();
-  Eigen::Vector4d Atb = Eigen::Vector4d::Zero();
-  for (const Eigen::Vector3d& x : p) {
-    const Eigen::Vector4d a(2 * x.x(), 2 * x.y(), 2 * x.z(), 1.0);
-    AtA += a * a.transpose();
-    Atb += a * x.squaredNorm();
-  }
-  const Eigen::Vector4d s = AtA.ldlt().solve(Atb);
-  if (!s.allFinite()) return f;
-  Eigen::Vector3d c = s.head<3>();
-  const double r2 = s[3] + c.squaredNorm();
-  if (!(r2 > 0)) return f;
-  double r = std::sqrt(r2);
-  for (int it = 0; it < kRefineSteps; ++it) {
-    Eigen::Matrix4d JtJ = Eigen::Matrix4d::Zero();
-    Eigen::Vector4d Jte = Eigen::Vector4d::Zero();
-    for (const Eigen::Vector3d& x : p) {
-      const Eigen::Vector3d d = x - c;
-      const double n = d.norm();
-      if (n < 1e-12) continue;
-      Eigen::Vector4d J;
-      J << -d / n, -1.0;
-      JtJ += J * J.transpose();
-      Jte += J * (n - r);
-    }
-    const Eigen::Vector4d step = JtJ.ldlt().solve(-Jte);
-    if (!step.allFinite()) break;
-    c += step.head<3>();
-    r += step[3];
-  }
-  if (!(std::isfinite(r) && r > 0 && c.allFinite())) return f;
+  Eigen::Vector3d c;
+  double r = 0.0;
+  if (static_cast<int>(p.size()) < kMinPoints || !fit_round<3>(p, c, r)) return f;
   f.kind = PrimitiveFit::Kind::kSphere;
   f.centre = c;
   f.radius = r;
@@ -117,7 +94,7 @@ PrimitiveFit fit_resting_cylinder(const std::vector<Eigen::Vector3d>& p, const P
     }
     Eigen::Vector2d c;
     double r = 0.0;
-    if (!fit_circle(q, c, r)) continue;
+    if (!fit_round<2>(q, c, r)) continue;
     // Radial distance for the curved surface; points on an end face (within
     // the tolerance of an end, inside the circle) are explained too.
     double sq = 0.0;

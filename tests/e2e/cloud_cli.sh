@@ -2,33 +2,19 @@
 # End-to-end: `gengrasp cloud inspect | convert` on the real scan and on bad inputs.
 # Usage: cloud_cli.sh GENGRASP_EXE SOURCE_ROOT SHARED_DIR
 set -u
-exe=$1; shared=${GENGRASP_SHARED_DIR:-$3}  # the environment overrides the configured folder
+exe=$1; src=$2; shared=${GENGRASP_SHARED_DIR:-$3}  # the environment overrides the configured folder
 scan="$shared/assets/scans/milk_cartoon_all_small_clorox.pcd"
 ws="-0.6,-0.5,0.4,0.6,0.3,1.2"
 # The checks of the real scan (third-party data) run only where it is; the rest always.
 have_scan=0; [ -f "$scan" ] && have_scan=1
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+. "$src/tests/e2e/lib/common.sh"
 
-# expect CODE NEEDLE -- ARGS...: exit code CODE and NEEDLE in stdout+stderr.
-expect() {
-  local code=$1 needle=$2; shift 3
-  "$exe" "$@" >"$tmp/out" 2>"$tmp/err"; local rc=$?
-  [ "$rc" -eq "$code" ] || fail "gengrasp $* exited $rc, expected $code: $(head -c 400 "$tmp/err")"
-  grep -q -F -- "$needle" "$tmp/out" "$tmp/err" || fail "gengrasp $* did not say '$needle': $(head -c 400 "$tmp/err")"
-}
+# expect CODE NEEDLE -- ARGS...: exit code CODE and NEEDLE in stdout+stderr (lib/common.sh's run).
+expect() { local code=$1 needle=$2; shift 3; run "$code" "$needle" "$@"; }
 
 # check PYTHON_EXPR: evaluated with j = the JSON in $tmp/out.
-check() {
-  python3 - "$tmp/out" "$1" <<'PY' || fail "check failed: $1"
-import json, sys
-j = json.load(open(sys.argv[1]))
-ok = eval(sys.argv[2])
-if not ok:
-    print(json.dumps(j, indent=1)[:1500]); sys.exit(1)
-PY
-}
+check() { check_json "$tmp/out" "$1"; }
 
 if [ "$have_scan" -eq 1 ]; then
 # The real scan: organised, NaNs, extent in metres.
