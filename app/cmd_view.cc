@@ -4,10 +4,13 @@
 // picking, h help, q quit.
 //
 // `view candidates GRASPS.json` is the operator's review: n / p step through
-// the candidates, a approves the one shown and closes the window. With --view
-// VIEW.pcd and -o APPROVAL.json the approval record is written through the
-// approval gate (hardware/gate/approval.h, as `gengrasp approve` does);
-// without them the chosen rank and the `gengrasp approve` command are printed.
+// the candidates, b shows why the shown one ranks where it does, m plays its
+// motion, a then y approves it and closes the window. With --view VIEW.pcd and
+// -o APPROVAL.json the approval record is written through the approval gate
+// when y is pressed (hardware/gate/approval.h, as `gengrasp approve` does; an
+// existing record only with --force); a refusal is shown and the window stays
+// open. Without them the chosen rank and the `gengrasp approve` command are
+// printed.
 //
 // For tests and screenshots: --exit-after SECONDS closes the window by itself,
 // --screenshot PATH writes what the window shows when it closes, --keys K,K,...
@@ -50,6 +53,7 @@ struct ViewOptions {
   std::string approval;
   std::string operator_name;
   std::string audit_log;
+  bool force = false;  // replace an approval record already at -o
   CommonFlags flags;  // --json (what the session did), --quiet
 };
 
@@ -74,40 +78,60 @@ std::string planned_view(const std::string& grasps) {
   }
 }
 
-// After the review: the approval through the gate, or the command that makes it. What it did goes
-// into `j` (--json); the text is the review's result, printed unless --json.
-void report_approval(const SceneArgs& args, const ViewOptions& o, std::optional<int> rank, nlohmann::json& j) {
+// The approval through the gate, run when the operator confirms in the window (a, then y):
+// the gate's checks first, the record written, and only then "approved". A refusal is shown in
+// the window, which stays open; it is also in the audit log.
+render::Approver gate_approver(const SceneArgs& args, const ViewOptions& o, nlohmann::json* record_out) {
+  return [&args, &o, record_out](int rank) -> render::ApprovalOutcome {
+    hardware::ApprovalRequest req;
+    req.grasps_path = args.grasps;
+    req.rank = rank;
+    req.view_path = o.view;
+    req.out_path = o.approval;
+    req.operator_name = o.operator_name;
+    req.overwrite = o.force;
+    if (req.operator_name.empty())
+      if (const char* user = std::getenv("USER")) req.operator_name = user;
+    const hardware::AuditLog log(o.audit_log.empty() ? default_audit_log(o.approval) : o.audit_log);
+    try {
+      *record_out = hardware::approve_grasp(req, log);
+      (*record_out)["audit_log_path"] = log.path();
+      return {true, "approved rank " + std::to_string(rank) + " -> " + o.approval};
+    } catch (const InputError& e) {
+      std::cerr << e.what() << "\n";
+      return {false, e.what()};
+    }
+  };
+}
+
+// After the review: what was approved (the record already written), or the rank chosen and the
+// command that approves it. What it did goes into `j` (--json); the text is printed unless --json.
+void report_approval(const SceneArgs& args, const ViewOptions& o, const render::CandidateReview& review,
+                     const nlohmann::json& record, nlohmann::json& j) {
   std::ostream& out = info_stream(!o.flags.json);
+  const std::optional<int> rank = review.approved_rank();
   j["approved_rank"] = rank ? nlohmann::json(*rank) : nlohmann::json(nullptr);
+  j["approval"] = nullptr;
+  if (!review.approval_message().empty()) j["message"] = review.approval_message();
   if (!rank) {
-    out << "no candidate approved\n";
+    out << "no candidate approved" << (review.approval_message().empty() ? "" : " (" + review.approval_message() + ")")
+        << "\n";
     return;
   }
-  if (o.view.empty() || o.approval.empty()) {
-    j["approval"] = nullptr;
+  if (record.is_null()) {
     out << "rank " << *rank << " of " << args.grasps << " chosen (not yet approved)\n"
-              << "to write the approval record:\n  gengrasp approve " << args.grasps << " --rank " << *rank
-              << " --view " << (o.view.empty() ? planned_view(args.grasps) : o.view) << " -o "
-              << (o.approval.empty() ? "APPROVAL.json" : o.approval) << "\n";
+        << "to write the approval record:\n  gengrasp approve " << args.grasps << " --rank " << *rank << " --view "
+        << (o.view.empty() ? planned_view(args.grasps) : o.view) << " -o "
+        << (o.approval.empty() ? "APPROVAL.json" : o.approval) << "\n";
     return;
   }
-  hardware::ApprovalRequest req;
-  req.grasps_path = args.grasps;
-  req.rank = *rank;
-  req.view_path = o.view;
-  req.out_path = o.approval;
-  req.operator_name = o.operator_name;
-  if (req.operator_name.empty())
-    if (const char* user = std::getenv("USER")) req.operator_name = user;
-  const hardware::AuditLog log(o.audit_log.empty() ? default_audit_log(o.approval) : o.audit_log);
-  const nlohmann::json record = hardware::approve_grasp(req, log);
   j["approval"] = o.approval;
   j["record_hash"] = record.value("record_hash", std::string());
-  j["audit_log"] = log.path();
+  j["audit_log"] = record.value("audit_log_path", std::string());
   // Said only once the gate's checks passed and the record is written.
   out << "approved rank " << *rank << " of " << args.grasps << "\n";
-  out << "  -> " << o.approval << " (record hash " << record.value("record_hash", std::string("?"))
-            << ", audit log " << log.path() << ")\n";
+  out << "  -> " << o.approval << " (record hash " << record.value("record_hash", std::string("?")) << ", audit log "
+      << record.value("audit_log_path", std::string("?")) << ")\n";
 }
 
 // Shows the review's current candidate, keeping the layers the operator hid.
@@ -145,13 +169,20 @@ void run_view(const std::string& kind, const SceneArgs& args, const ViewOptions&
   viewer.set_scene(built.scene);
   viewer.set_camera(built.camera);
   viewer.set_legend(built.legend);
+  nlohmann::json record;  // the approval record, once written
   if (review) {
+    if (!o.view.empty() && !o.approval.empty()) review->set_approver(gate_approver(args, o, &record));
     viewer.set_status(review->status());
     viewer.set_extra_help(render::CandidateReview::keys());
     viewer.set_key_handler([&review](const render::KeyEvent& e, render::Viewer& v) {
       const render::KeyAction a = review->handle(e);
       if (a != render::KeyAction::kIgnored) show_candidate(v, *review);
       return a;
+    });
+    viewer.set_tick_handler([&review](double dt, render::Viewer& v) {
+      if (!review->tick(dt)) return false;
+      show_candidate(v, *review);
+      return true;
     });
   } else {
     viewer.set_status("h: help, q: quit, shift+click: pick");
@@ -170,13 +201,14 @@ void run_view(const std::string& kind, const SceneArgs& args, const ViewOptions&
     j["screenshot"] = o.screenshot;
     info_stream(o.flags.talk()) << "wrote " << o.screenshot << "\n";
   }
-  if (review) report_approval(args, o, review->approved_rank(), j);
+  if (review) report_approval(args, o, *review, record, j);
   if (o.flags.json) {
     std::cout.rdbuf(redirect.saved);  // the JSON, and only it, on stdout
     redirect.saved = nullptr;
     std::cout << j.dump(2) << "\n";
   }
-  set_exit_code(0);
+  // A refused approval (and none approved after it) exits 2, as `gengrasp approve` does.
+  set_exit_code(review && !review->approved_rank() && review->refused() ? 2 : 0);
 }
 
 }  // namespace
@@ -184,7 +216,7 @@ void run_view(const std::string& kind, const SceneArgs& args, const ViewOptions&
 void register_view_command(CLI::App& app) {
   auto* view_cmd = app.add_subcommand(
       "view", "Open a scene in an interactive window (VTK): the kinds of `render`, keys 1-9, h, q; "
-              "`view candidates` to review and approve grasps (n, p, a)");
+              "`view candidates` to review and approve grasps (n, p, b, m, a then y)");
   view_cmd->require_subcommand(1);
   auto o = std::make_shared<ViewOptions>();
   add_scene_kinds(
@@ -200,6 +232,7 @@ void register_view_command(CLI::App& app) {
         cmd->add_option("-o,--out", o->approval, "With --view: approval record to write when a candidate is approved");
         cmd->add_option("--operator", o->operator_name, "Who approves (default: $USER)");
         cmd->add_option("--audit-log", o->audit_log, "Audit log (default: audit.jsonl beside the approval)");
+        cmd->add_flag("--force", o->force, "Replace an approval record already at -o");
       },
       [o](const std::string& kind, const SceneArgs& args) { run_view(kind, args, *o); });
 }

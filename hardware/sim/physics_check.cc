@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.h"
+#include "core/common/random.h"
 #include "hardware/sim/grasp.h"
 #include "hardware/sim/mujoco_handle.h"
 
@@ -15,6 +16,8 @@ std::vector<ParamField> physics_check_fields(PhysicsCheckParams& p) {
   ViewProxyParams& v = p.proxy;
   return {field("candidates", p.candidates, "best candidates tried on the stand-in (0: off)", 0, 100),
           field("other_demonstrations", p.other_demonstrations, "when none of the best holds, the best of each demonstration not tried, at most this many more", 0, 100),
+          field("jitter_trials", p.jitter_trials, "tries of a candidate that held, with the stand-in moved by `jitter`; chosen only if it held in all", 0, 20),
+          field("jitter", p.jitter, "how far the stand-in is moved in those tries [m in x and y, rad / 10 about z]", 0.0, 0.05),
           field("try_all", p.try_all, "try every candidate even after one held (to record them)"),
           field("friction", p.friction, "sliding friction of the hand and the stand-in in its trials (below 0.6: a margin)", 0.05, 2.0),
           field("require_robust", p.require_robust, "choose the first that holds through the pushes (else: lifts)"),
@@ -68,13 +71,22 @@ PhysicsCheck physics_check(const PlanResult& plan, const HandModel& hand, const 
   tp.physics.max_contacts = std::max(tp.physics.max_contacts, 1000);
   tp.physics.max_constraints = std::max(tp.physics.max_constraints, 2000);
   const QuietMujocoWarnings quiet;  // a stand-in of many pieces is unstable now and then: recorded, not printed
+  int first_held = -1;  // the first that held unmoved, chosen when none held moved too
   auto try_candidate = [&](int k) {
     Grasp g = grasp_from_ranked(plan.candidates[static_cast<size_t>(k)], "candidate " + std::to_string(k + 1));
     for (Pose& X : g.wrist_path) X = proxy.X_TW * X;
     const TrialOutcome out = run_trial(proxy.scene, proxy.object, proxy.settled, hand, g, seed, tp);
     check.outcomes.push_back(out);
     check.tried.push_back(k);
-    const bool held = params.require_robust ? out.robust_success : out.lift_success;
+    auto held_in = [&](const TrialOutcome& o) { return params.require_robust ? o.robust_success : o.lift_success; };
+    bool held = held_in(out);
+    if (held && first_held < 0) first_held = k;
+    TrialParams moved = tp;
+    moved.pose_jitter = params.jitter;
+    for (int j = 0; held && j < params.jitter_trials; ++j) {
+      held = held_in(run_trial(proxy.scene, proxy.object, proxy.settled, hand, g, Rng::stream(seed, 0x51e7 + static_cast<std::uint64_t>(j)).next(), moved));
+      ++check.jitter_runs;
+    }
     if (held && !check.held) check.held = true, check.chosen = k;
     return held;
   };
@@ -90,6 +102,7 @@ PhysicsCheck physics_check(const PlanResult& plan, const HandModel& hand, const 
       if (try_candidate(k) && !params.try_all) break;
     }
   }
+  if (!check.held && first_held >= 0) check.held = true, check.chosen = first_held;
   // None held: rank 1. (Falling back on the first that lifted there was worse on the tuning split:
   // 35 lifts of 48 against 38.)
   check.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -105,7 +118,7 @@ void put_chosen_first(PlanResult& plan, int chosen) {
 nlohmann::json physics_check_json(const PhysicsCheck& c, PhysicsCheckParams params) {
   nlohmann::json j = {{"candidates", params.candidates}, {"params", fields_to_json(physics_check_fields(params))},
                       {"tried", nlohmann::json::array()}, {"chosen_rank", c.chosen + 1}, {"held", c.held},
-                      {"proxy_mass_kg", c.proxy_mass}, {"proxy_pieces", c.front_pieces + c.back_pieces},
+                      {"proxy_mass_kg", c.proxy_mass}, {"jitter_runs", c.jitter_runs}, {"proxy_pieces", c.front_pieces + c.back_pieces},
                       {"seconds", c.seconds}};
   auto fit_json = [](const PrimitiveFit& f) {
     nlohmann::json fj = {{"radius_m", f.radius}, {"rms_m", f.rms}, {"inliers", f.inliers}, {"facing", f.facing}, {"lowest_m", f.centre.z() - f.radius}};

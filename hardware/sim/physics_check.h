@@ -28,6 +28,11 @@ struct PhysicsCheckParams {
   int other_demonstrations = 0;
   bool require_robust = true;  // choose the first that holds through the pushes there (else: lifts)
   bool try_all = false;        // try all `candidates` even after one held (to record them)
+  // A margin for the stand-in's errors of shape and place: a candidate that held is tried again
+  // this many times with the stand-in moved by `jitter` (m in x and y, rad / 10 about z, seeded),
+  // and is chosen only if it held every time; when none does, the first that held unmoved.
+  int jitter_trials = 0;
+  double jitter = 0.005;
   // Sliding friction of the hand and the stand-in in its trials. Below the world's 0.6 it asks
   // for a margin: only a grasp that holds with less friction than it will have is chosen.
   double friction = 0.6;
@@ -44,6 +49,7 @@ struct PhysicsCheck {
   bool held = false;                   // the chosen one held on the stand-in
   std::vector<TrialOutcome> outcomes;  // of the candidates tried, in the order tried
   std::vector<int> tried;              // their indices into the plan's candidates
+  int jitter_runs = 0;                 // extra trials with the stand-in moved (jitter_trials)
   int front_pieces = 0, back_pieces = 0;
   double proxy_mass = 0.0;             // kg, guessed
   double seconds = 0.0;                // wall time of the check

@@ -15,11 +15,39 @@
 
 namespace gengrasp::render {
 
+// A point of the reach-to-grasp motion ("pregrasp", "grasp", "squeeze").
+struct CandidateWaypoint {
+  std::string label;
+  Pose X_WH = Pose::Identity();
+  Eigen::VectorXd q;  // in the hand's q order
+};
+
+// One link's query term of Eq. 36: the prototype whose query density scored it.
+struct CandidateLinkTerm {
+  std::string link;
+  int prototype = -1;
+  double log_query = 0.0;
+};
+
+// Why a candidate ranks where it does (GRASPS.json "experts"): log L_W, log L_C, log L_Q of
+// Eq. 36 (Kopicki 2019), the exponent normalising L_Q, and the deepest penetration found.
+struct CandidateExperts {
+  double collision = 0.0, hand_config = 0.0, query = 0.0, query_exponent = 1.0;
+  double max_penetration_m = 0.0;
+};
+
 struct Candidate {
   int rank = 0;
   double log_likelihood = 0.0;
   Pose X_WH = Pose::Identity();
   Eigen::VectorXd q;  // in the hand's q order
+  // What older or hand-written files may leave out (then not shown).
+  std::optional<CandidateExperts> experts;
+  std::string demonstration;  // the grasp-view pair it came from: demonstration, view, grasp
+  int view = -1, grasp = -1;
+  std::string seed_link;
+  std::vector<CandidateLinkTerm> links;
+  std::vector<CandidateWaypoint> trajectory;  // pregrasp -> grasp -> squeeze
 };
 
 struct CandidateInputs {

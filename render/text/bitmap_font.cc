@@ -81,17 +81,17 @@ constexpr std::array<const char*, 95> kGlyphs{{
     "....# ....# .##.# #..## #...# #...# .####",  // d
     "..... ..... .###. #...# ##### #.... .###.",  // e
     "..##. .#..# .#... ###.. .#... .#... .#...",  // f
-    "..... .#### #...# #...# .#### ....# .###.",  // g
+    "..... ..... .#### #...# #...# #...# .####",  // g (descends: kDescents)
     "#.... #.... #.##. ##..# #...# #...# #...#",  // h
     "..#.. ..... .##.. ..#.. ..#.. ..#.. .###.",  // i
-    "...#. ..... ..##. ...#. ...#. #..#. .##..",  // j
+    "...#. ..... ..##. ...#. ...#. ...#. ...#.",  // j (descends: kDescents)
     "#.... #.... #..#. #.#.. ##... #.#.. #..#.",  // k
     ".##.. ..#.. ..#.. ..#.. ..#.. ..#.. .###.",  // l
     "..... ..... ##.#. #.#.# #.#.# #...# #...#",  // m
     "..... ..... #.##. ##..# #...# #...# #...#",  // n
     "..... ..... .###. #...# #...# #...# .###.",  // o
-    "..... ..... ####. #...# ####. #.... #....",  // p
-    "..... ..... .##.# #..## .#### ....# ....#",  // q
+    "..... ..... ####. #...# #...# #...# ####.",  // p (descends: kDescents)
+    "..... ..... .#### #...# #...# #...# .####",  // q (descends: kDescents)
     "..... ..... #.##. ##..# #.... #.... #....",  // r
     "..... ..... .###. #.... .###. ....# ####.",  // s
     ".#... .#... ###.. .#... .#... .#..# ..##.",  // t
@@ -99,7 +99,7 @@ constexpr std::array<const char*, 95> kGlyphs{{
     "..... ..... #...# #...# #...# .#.#. ..#..",  // v
     "..... ..... #...# #...# #.#.# #.#.# .#.#.",  // w
     "..... ..... #...# .#.#. ..#.. .#.#. #...#",  // x
-    "..... ..... #...# #...# .#### ....# .###.",  // y
+    "..... ..... #...# #...# #...# #...# .####",  // y (descends: kDescents)
     "..... ..... ##### ...#. ..#.. .#... #####",  // z
     "...#. ..#.. ..#.. .#... ..#.. ..#.. ...#.",  // {
     "..#.. ..#.. ..#.. ..#.. ..#.. ..#.. ..#..",  // |
@@ -107,10 +107,30 @@ constexpr std::array<const char*, 95> kGlyphs{{
     "..... ..... .#... #.#.# ...#. ..... .....",  // ~
 }};
 
+// The two rows below the baseline of the letters that descend (with them, g no longer reads
+// as 9, nor q, p, y as other letters).
+static_assert(kGlyphDescent == 2, "kDescents holds two rows per letter");
+struct Descent {
+  char c;
+  const char* rows;
+};
+constexpr std::array<Descent, 5> kDescents{{
+    {'g', "....# .###."},
+    {'j', "#..#. .##.."},
+    {'p', "#.... #...."},
+    {'q', "....# ....#"},
+    {'y', "....# .###."},
+}};
+
 }  // namespace
 
 bool glyph_pixel(char c, int col, int row) {
-  if (col < 0 || col >= kGlyphWidth || row < 0 || row >= kGlyphHeight) return false;
+  if (col < 0 || col >= kGlyphWidth || row < 0 || row >= kGlyphHeight + kGlyphDescent) return false;
+  if (row >= kGlyphHeight) {
+    for (const Descent& d : kDescents)
+      if (d.c == c) return d.rows[(row - kGlyphHeight) * (kGlyphWidth + 1) + col] == '#';
+    return false;
+  }
   const auto u = static_cast<unsigned char>(c);
   const char* g = (u >= 32 && u <= 126) ? kGlyphs[u - 32] : kGlyphs['?' - 32];
   return g[row * (kGlyphWidth + 1) + col] == '#';
@@ -119,7 +139,7 @@ bool glyph_pixel(char c, int col, int row) {
 std::vector<TextCell> layout_text(const std::string& text) {
   std::vector<TextCell> cells;
   for (std::size_t i = 0; i < text.size(); ++i)
-    for (int row = 0; row < kGlyphHeight; ++row)
+    for (int row = 0; row < kGlyphHeight + kGlyphDescent; ++row)
       for (int col = 0; col < kGlyphWidth; ++col)
         if (glyph_pixel(text[i], col, row))
           cells.push_back({static_cast<int>(i) * kGlyphAdvance + col, kGlyphHeight - 1 - row});

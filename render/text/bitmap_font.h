@@ -8,14 +8,16 @@
 namespace gengrasp::render {
 
 inline constexpr int kGlyphWidth = 5;    // font units
-inline constexpr int kGlyphHeight = 7;   // font units (capital letters fill it)
+inline constexpr int kGlyphHeight = 7;   // font units above the baseline (capital letters fill it)
+inline constexpr int kGlyphDescent = 2;  // font units below it (g, j, p, q, y)
 inline constexpr int kGlyphAdvance = 6;  // font units from one character to the next
 
-// True when the font pixel (col from the left, row from the top) of `c` is set.
+// True when the font pixel (col from the left, row from the top; rows kGlyphHeight and on are
+// below the baseline) of `c` is set.
 bool glyph_pixel(char c, int col, int row);
 
 // One lit font pixel of a laid-out string: column from the left edge of the
-// string, row from its bottom (y up), both in font units.
+// string, row from its baseline (y up; negative for descenders), both in font units.
 struct TextCell {
   int x = 0;
   int y = 0;

@@ -80,6 +80,7 @@ struct Viewer::Impl {
   bool help_visible = false;
   KeyHandler key_handler;
   PickHandler pick_handler;
+  TickHandler tick_handler;
   bool quit = false;
   bool window_closed = false;
 
@@ -203,6 +204,8 @@ void Viewer::set_key_handler(KeyHandler handler) { impl_->key_handler = std::mov
 
 void Viewer::set_pick_handler(PickHandler handler) { impl_->pick_handler = std::move(handler); }
 
+void Viewer::set_tick_handler(TickHandler handler) { impl_->tick_handler = std::move(handler); }
+
 void Viewer::press_key(const KeyEvent& key) { impl_->on_key(key); }
 
 std::optional<PickEvent> Viewer::pick_at(int x, int y) {
@@ -217,9 +220,16 @@ void Viewer::run(double seconds) {
   using clock = std::chrono::steady_clock;
   impl_->backend->render();
   const auto start = clock::now();
+  auto last_tick = start;
   while (!impl_->quit && !impl_->window_closed) {
-    const double elapsed = std::chrono::duration<double>(clock::now() - start).count();
+    const auto now = clock::now();
+    const double elapsed = std::chrono::duration<double>(now - start).count();
     if (seconds >= 0 && elapsed >= seconds) break;
+    if (impl_->tick_handler) {
+      const double dt = std::chrono::duration<double>(now - last_tick).count();
+      last_tick = now;
+      if (impl_->tick_handler(dt, *this)) impl_->backend->render();
+    }
     impl_->window_closed = !impl_->backend->process_events(20);
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }

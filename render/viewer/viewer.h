@@ -43,6 +43,9 @@ class Viewer;
 // Sees every key before the viewer's own bindings.
 using KeyHandler = std::function<KeyAction(const KeyEvent&, Viewer&)>;
 using PickHandler = std::function<void(const PickEvent&, Viewer&)>;
+// Called about every 20 ms of the event loop with the seconds since the last call (an
+// animation); returns true when it changed the scene, which is then drawn.
+using TickHandler = std::function<bool(double dt, Viewer&)>;
 
 class Viewer {
  public:
@@ -71,6 +74,7 @@ class Viewer {
 
   void set_key_handler(KeyHandler handler);
   void set_pick_handler(PickHandler handler);
+  void set_tick_handler(TickHandler handler);
 
   // A key, through the same bindings as a key pressed in the window.
   void press_key(const KeyEvent& key);

@@ -152,21 +152,49 @@ json.dump({'format': 'gengrasp-grasps', 'version': 1, 'candidates': cands,
           open(root + '/GRASPS.json', 'w'), indent=1)
 PY
 
-# Keys in a file (no window needed to press them): n, n, a approves rank 3.
-"$exe" view candidates "$tmp/GRASPS.json" --exit-after 10 --keys n,n,a >"$tmp/out" 2>&1 ||
+# Keys in a file (no window needed to press them): n, n, a asks, y confirms rank 3.
+"$exe" view candidates "$tmp/GRASPS.json" --exit-after 10 --keys n,n,a,y >"$tmp/out" 2>&1 ||
   fail "view candidates --keys: $(cat "$tmp/out")"
-grep -q "rank 3 of .* chosen (not yet approved)" "$tmp/out" || fail "--keys n,n,a did not choose rank 3: $(cat "$tmp/out")"
+grep -q "rank 3 of .* chosen (not yet approved)" "$tmp/out" || fail "--keys n,n,a,y did not choose rank 3: $(cat "$tmp/out")"
 ! grep -q "^approved" "$tmp/out" || fail "said approved with no record written: $(cat "$tmp/out")"
 grep -q "gengrasp approve $tmp/GRASPS.json --rank 3 --view $tmp/view.pcd -o APPROVAL.json" "$tmp/out" ||
   fail "no approve command printed: $(cat "$tmp/out")"
+# a then another key cancels: nothing chosen.
+"$exe" view candidates "$tmp/GRASPS.json" --exit-after 2 --keys a,n >"$tmp/out" 2>&1 ||
+  fail "view candidates --keys a,n: $(cat "$tmp/out")"
+grep -q "no candidate approved (approval cancelled)" "$tmp/out" || fail "--keys a,n did not cancel: $(cat "$tmp/out")"
 
 # --json: stdout is one JSON document (the rank chosen, no approval written); --quiet: no lines but the result.
-"$exe" view candidates "$tmp/GRASPS.json" --exit-after 10 --keys n,a --json >"$tmp/out" 2>"$tmp/err" ||
+"$exe" view candidates "$tmp/GRASPS.json" --exit-after 10 --keys n,a,y --json >"$tmp/out" 2>"$tmp/err" ||
   fail "view candidates --json: $(cat "$tmp/err")"
 python3 -c 'import json, sys; j = json.load(sys.stdin); assert j["kind"] == "candidates" and j["approved_rank"] == 2 and j["approval"] is None, j' \
   <"$tmp/out" || fail "view candidates --json printed: $(head -c 400 "$tmp/out")"
 "$exe" view scene-test --size 320x240 --exit-after 0 --quiet >"$tmp/out" 2>"$tmp/err" || fail "view --quiet: $(cat "$tmp/err")"
 [ -s "$tmp/out" ] && fail "view scene-test --quiet printed: $(cat "$tmp/out")"
+
+# Through the gate (--view, -o): "approved" only once the record is written; an existing record
+# is kept unless --force; a refused approval (another view than the one planned on) says no
+# "approved", writes nothing, and is in the audit log.
+gate() { "$exe" view candidates "$tmp/GRASPS.json" --exit-after 3 --operator e2e "$@" >"$tmp/out" 2>&1; }
+gate --keys a,y --view "$tmp/view.pcd" -o "$tmp/keys_approval.json" || fail "view candidates a,y through the gate: $(cat "$tmp/out")"
+grep -q "^approved rank 1 of" "$tmp/out" && grep -q '"rank": *1' "$tmp/keys_approval.json" 2>/dev/null ||
+  fail "a,y did not approve rank 1 through the gate: $(cat "$tmp/out")"
+gate --keys n,a,y --view "$tmp/view.pcd" -o "$tmp/keys_approval.json"
+! grep -q "^approved" "$tmp/out" && grep -q "no candidate approved" "$tmp/out" && grep -q '"rank": *1' "$tmp/keys_approval.json" ||
+  fail "an existing approval was replaced without --force: $(cat "$tmp/out")"
+gate --keys n,a,y --view "$tmp/view.pcd" -o "$tmp/keys_approval.json" --force
+grep -q "^approved rank 2 of" "$tmp/out" && grep -q '"rank": *2' "$tmp/keys_approval.json" ||
+  fail "--force did not replace the approval: $(cat "$tmp/out")"
+cp "$tmp/view.pcd" "$tmp/other_view.pcd"; echo "0.3 0.3 0.3" >>"$tmp/other_view.pcd"
+gate --keys a,y --view "$tmp/other_view.pcd" -o "$tmp/refused.json"; rc=$?
+[ $rc -eq 2 ] || fail "a refused approval exited $rc (expected 2)"
+! grep -q "^approved" "$tmp/out" && [ ! -e "$tmp/refused.json" ] && grep -q "refused" "$tmp/out" ||
+  fail "a refused approval said approved or wrote a record: $(cat "$tmp/out")"
+grep -q '"refusal"' "$tmp/audit.jsonl" 2>/dev/null || fail "the refusal is not in the audit log ($tmp/audit.jsonl)"
+# b and m are the review's keys: the breakdown off and the motion on, still one approval.
+"$exe" view candidates "$tmp/GRASPS.json" --exit-after 3 --keys b,m,a,y --json >"$tmp/out" 2>"$tmp/err"
+python3 -c 'import json, sys; j = json.load(open(sys.argv[1])); assert j["approved_rank"] == 1, j' "$tmp/out" ||
+  fail "b, m, a, y: $(head -c 400 "$tmp/out")"
 
 # Real key presses and a shift+click through the X server (xdotool).
 if command -v xdotool >/dev/null; then
@@ -181,7 +209,9 @@ if command -v xdotool >/dev/null; then
     xdotool mousemove --window "$wid" 240 180 && sleep 0.3
     xdotool keydown shift click 1 keyup shift && sleep 1
     xdotool key --window "$wid" n && sleep 0.5
-    xdotool key --window "$wid" a
+    xdotool key --window "$wid" m && sleep 1.2   # the motion plays, in the window's own loop
+    xdotool key --window "$wid" a && sleep 0.3
+    xdotool key --window "$wid" y
   fi
   wait $view_pid; rc=$?
   [ $rc -eq 0 ] || fail "view candidates with xdotool keys exited $rc: $(cat "$tmp/out")"

@@ -17,6 +17,7 @@
 #include <set>
 #include <tuple>
 
+#include "../golden_image.h"
 #include "../learning/learning_fixture.h"
 #include "core/cloud/cloud_io.h"
 #include "core/common/atomic_file.h"
@@ -103,34 +104,8 @@ Files& files() {
   return f;
 }
 
-fs::path golden_path(const std::string& name) {
-  return fs::path(GENGRASP_SOURCE_DIR) / "screenshots" / (name + ".png");
-}
-
-Image render_picture(const Picture& pic, int width, int height) {
-  unsetenv("DISPLAY");
-  const Camera camera = frame_picture(pic, width, height);
-  OsmesaRenderer renderer;
-  return renderer.render(scene_with_legend(pic, camera), camera);
-}
-
-void expect_matches_golden(const Image& image, const std::string& name) {
-  const char* env = std::getenv("GENGRASP_UPDATE_GOLDENS");
-  if (env && std::string(env) == "1") {
-    write_png(image, golden_path(name).string());
-    std::cout << "updated golden " << golden_path(name) << "\n";
-    return;
-  }
-  ASSERT_TRUE(fs::exists(golden_path(name))) << golden_path(name) << " is missing; create it with GENGRASP_UPDATE_GOLDENS=1";
-  const fs::path dir = fs::current_path() / "render_snapshots";
-  fs::create_directories(dir);
-  const fs::path actual = dir / (name + ".actual.png"), diff = dir / (name + ".diff.png");
-  fs::remove(diff);
-  write_png(image, actual.string());
-  const ImageCompareResult r = compare_images(actual.string(), golden_path(name).string(), {}, diff.string());
-  if (r.passed) fs::remove(actual);
-  EXPECT_TRUE(r.passed) << r.message << "\n(actual and diff in " << dir << ")";
-}
+using gengrasp::testing::expect_matches_golden;
+using gengrasp::testing::render_picture;
 
 std::size_t count_points(const Node& node) {
   std::size_t n = 0;

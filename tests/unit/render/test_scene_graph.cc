@@ -199,7 +199,7 @@ TEST(BitmapFont, GlyphsAreDistinctAndLaidOutLeftToRight) {
   std::vector<std::string> seen;
   for (char c = 33; c < 127; ++c) {
     std::string bits;
-    for (int r = 0; r < kGlyphHeight; ++r)
+    for (int r = 0; r < kGlyphHeight + kGlyphDescent; ++r)
       for (int col = 0; col < kGlyphWidth; ++col) bits += glyph_pixel(c, col, r) ? '#' : '.';
     EXPECT_NE(bits.find('#'), std::string::npos) << c;
     for (const auto& s : seen) EXPECT_NE(s, bits) << c;
@@ -207,6 +207,12 @@ TEST(BitmapFont, GlyphsAreDistinctAndLaidOutLeftToRight) {
   }
   EXPECT_TRUE(layout_text(" ").empty());
   EXPECT_EQ(text_width("ab"), 11);
+  // g, j, p, q and y reach below the baseline (so g does not read as 9); nothing else does.
+  for (char c = 33; c < 127; ++c) {
+    int below = 0;
+    for (const TextCell& cell : layout_text(std::string(1, c))) below += cell.y < 0;
+    EXPECT_EQ(below > 0, std::string("gjpqy").find(c) != std::string::npos) << c;
+  }
   for (const TextCell& cell : layout_text("I")) EXPECT_LT(cell.x, kGlyphWidth);
   for (const TextCell& cell : layout_text(".I")) EXPECT_TRUE(cell.x < 5 || cell.x >= 6);
   // A non-ASCII byte draws as '?'.

@@ -1,10 +1,12 @@
 // What the viewer does with keys and picks, without a window: numbered layers,
-// the help, the node nearest a pick, and the candidate review (n / p / a).
+// the help, the node nearest a pick, and the candidate review (n / p, b, m, a / y).
 #include <gtest/gtest.h>
 
+#include "../golden_image.h"
 #include "../learning/learning_fixture.h"
 #include "core/common/error.h"
 #include "render/builders/test_scenes.h"
+#include "render/builders/candidate_motion.h"
 #include "render/viewer/candidate_review.h"
 #include "render/viewer/viewer_controls.h"
 
@@ -80,10 +82,124 @@ TEST(CandidateReview, StepsWrapAroundAndApproveTheShownRank) {
   EXPECT_EQ(review.current().rank, 3);
   EXPECT_EQ(review.handle({"x"}), KeyAction::kIgnored);
   EXPECT_FALSE(review.approved_rank());
-  EXPECT_EQ(review.handle({"a"}), KeyAction::kQuit);
+  EXPECT_NE(review.status().find("candidate 3 of 3: rank 3"), std::string::npos) << review.status();
+  // a asks, y confirms; without an approver the rank is only chosen.
+  EXPECT_EQ(review.handle({"a"}), KeyAction::kHandled);
+  EXPECT_TRUE(review.awaiting_confirmation());
+  EXPECT_NE(review.status().find("approve rank 3 of GRASPS.json? y"), std::string::npos) << review.status();
+  EXPECT_FALSE(review.approved_rank());
+  EXPECT_EQ(review.handle({"y"}), KeyAction::kQuit);
   ASSERT_TRUE(review.approved_rank());
   EXPECT_EQ(*review.approved_rank(), 3);
-  EXPECT_NE(review.status().find("candidate 3 of 3: rank 3"), std::string::npos) << review.status();
+}
+
+TEST(CandidateReview, AnyOtherKeyCancelsTheApprovalAsked) {
+  CandidateReview review(review_inputs(3));
+  EXPECT_EQ(review.handle({"a"}), KeyAction::kHandled);
+  EXPECT_EQ(review.handle({"n"}), KeyAction::kHandled);  // cancels, does not step
+  EXPECT_FALSE(review.awaiting_confirmation());
+  EXPECT_EQ(review.current().rank, 1);
+  EXPECT_FALSE(review.approved_rank());
+  EXPECT_NE(review.status().find("approval cancelled"), std::string::npos) << review.status();
+  EXPECT_EQ(review.handle({"y"}), KeyAction::kIgnored);  // y without a question does nothing
+  EXPECT_FALSE(review.approved_rank());
+}
+
+TEST(CandidateReview, TheApproverDecidesAndARefusalKeepsTheWindowOpen) {
+  CandidateReview review(review_inputs(3));
+  std::vector<int> asked;
+  bool allow = false;
+  review.set_approver([&](int rank) {
+    asked.push_back(rank);
+    return allow ? ApprovalOutcome{true, "approved rank " + std::to_string(rank)}
+                 : ApprovalOutcome{false, "GRASPS.json: refused (unsafe): the hand enters the table"};
+  });
+  review.next();
+  review.handle({"a"});
+  EXPECT_EQ(review.handle({"y"}), KeyAction::kHandled);  // refused: stays open
+  EXPECT_FALSE(review.approved_rank());
+  EXPECT_NE(review.status().find("refused (unsafe)"), std::string::npos) << review.status();
+  EXPECT_EQ(review.status().find("[approved"), std::string::npos) << review.status();
+  allow = true;
+  review.handle({"a"});
+  EXPECT_EQ(review.handle({"Return"}), KeyAction::kQuit);
+  EXPECT_EQ(asked, (std::vector<int>{2, 2}));
+  ASSERT_TRUE(review.approved_rank());
+  EXPECT_EQ(*review.approved_rank(), 2);
+}
+
+TEST(CandidateReview, TheBreakdownGivesTheExpertsLinksOriginAndContacts) {
+  CandidateInputs in = review_inputs(2);
+  Candidate& c = in.candidates[0];
+  c.experts = CandidateExperts{-1.25, 4.5, 12.75, 2.0, 0.0031};
+  c.demonstration = "pinch";
+  c.view = 2;
+  c.grasp = 1;
+  c.seed_link = in.hand.links()[static_cast<std::size_t>(in.hand.contact_links().front())].name;
+  for (int l : in.hand.contact_links())
+    c.links.push_back({in.hand.links()[static_cast<std::size_t>(l)].name, 7, 3.5});
+  CandidateReview review(in);
+  const std::vector<std::string> lines = review.breakdown_lines();
+  ASSERT_GE(lines.size(), 3u + c.links.size());
+  EXPECT_EQ(lines[0], "log L -3.50: query 12.75 (exponent 2.00), hand config 4.50, collision -1.25");
+  EXPECT_EQ(lines[1], "deepest penetration 3.1 mm");
+  EXPECT_EQ(lines[2], "from pinch, view 2, grasp 1; generated from " + c.seed_link);
+  EXPECT_EQ(lines[3].rfind("  " + c.links[0].link + ": log query 3.50, prototype 7", 0), 0u) << lines[3];
+  // The legend carries the breakdown, b hides it (and the contact points with it).
+  const Picture with = review.picture();
+  auto has_line = [](const Picture& p, const std::string& text) {
+    for (const LegendLine& l : p.legend)
+      if (l.text == text) return true;
+    return false;
+  };
+  EXPECT_TRUE(has_line(with, lines[0]));
+  EXPECT_EQ(review.handle({"b"}), KeyAction::kHandled);
+  const Picture without = review.picture();
+  EXPECT_FALSE(has_line(without, lines[0]));
+  EXPECT_EQ(without.scene.root.find("contacts"), nullptr);
+  // The second candidate has no reasons in the file: said so, nothing invented.
+  review.handle({"b"});
+  review.next();
+  EXPECT_EQ(review.breakdown_lines(), (std::vector<std::string>{"no expert terms in the file"}));
+}
+
+TEST(CandidateReview, TheMotionPlaysReachThenShapeThenSqueezeAndLoops) {
+  CandidateInputs in = review_inputs(1);
+  Candidate& c = in.candidates[0];
+  const Eigen::VectorXd open = Eigen::VectorXd::Constant(in.hand.num_dof(), 0.0);
+  const Eigen::VectorXd shut = Eigen::VectorXd::Constant(in.hand.num_dof(), 0.02);
+  Pose X_pre = c.X_WH;
+  X_pre.translation().z() += 0.15;  // 15 cm above: 1 s at 0.15 m/s
+  c.trajectory = {{"pregrasp", X_pre, open}, {"grasp", c.X_WH, c.q}, {"squeeze", c.X_WH, shut}};
+  const MotionTiming timing;
+  EXPECT_NEAR(motion_duration(c, timing), 1.0 + 0.4 + 0.6, 1e-9);
+  const MotionPose half = pose_along_motion(c, 0.5, timing);
+  EXPECT_EQ(half.phase, "reach");
+  EXPECT_NEAR(half.X_WH.translation().z(), c.X_WH.translation().z() + 0.075, 1e-9);
+  EXPECT_TRUE(half.q.isApprox(open));  // the fingers keep the pre-shape on the reach
+  const MotionPose shaping = pose_along_motion(c, 1.2, timing);
+  EXPECT_EQ(shaping.phase, "shape");
+  EXPECT_TRUE(shaping.X_WH.isApprox(c.X_WH));
+  EXPECT_TRUE(shaping.q.isApprox(0.5 * (open + c.q)));
+  const MotionPose end = pose_along_motion(c, 5.0, timing);  // clamped
+  EXPECT_EQ(end.phase, "squeeze");
+  EXPECT_TRUE(end.q.isApprox(shut));
+
+  CandidateReview review(in);
+  EXPECT_FALSE(review.tick(0.1));  // off: nothing moves
+  EXPECT_EQ(review.handle({"m"}), KeyAction::kHandled);
+  EXPECT_TRUE(review.tick(0.5));
+  EXPECT_NEAR(review.motion_time(), 0.5, 1e-12);
+  const Node* shown = review.picture().scene.root.find("shown");
+  ASSERT_NE(shown, nullptr);
+  // The hand is drawn where the motion has it (7.5 cm above the grasp).
+  ASSERT_EQ(shown->children.at(0).children.size(), 1u);
+  const Node* hand = &shown->children[0].children[0];  // the hand node, at the wrist
+  EXPECT_NEAR(hand->X_PN.translation().z(), c.X_WH.translation().z() + 0.075, 1e-9);
+  EXPECT_TRUE(review.tick(2.5));  // past the end and the pause (2 + 0.8 s): it plays again
+  EXPECT_NEAR(review.motion_time(), 3.0 - 2.8, 1e-9);
+  review.handle({"m"});
+  EXPECT_FALSE(review.tick(0.1));
 }
 
 TEST(CandidateReview, ShowsOneCandidateOpaqueAndTheOthersAsGhosts) {
@@ -104,4 +220,29 @@ TEST(CandidateReview, ShowsOneCandidateOpaqueAndTheOthersAsGhosts) {
 
 TEST(CandidateReview, RefusesAFileWithoutCandidates) {
   EXPECT_THROW(CandidateReview(review_inputs(0)), InputError);
+}
+
+// The review's picture as the window shows it, rendered headless: the breakdown panel (legend
+// lines and contact points) and the shown hand half-way along its reach.
+TEST(CandidateReview, TheBreakdownAndTheMotionMatchTheGolden) {
+  CandidateInputs in = review_inputs(3);
+  Candidate& c = in.candidates[0];
+  c.experts = CandidateExperts{-1.25, 4.5, 12.75, 2.0, 0.0031};
+  c.demonstration = "pinch";
+  c.view = 2;
+  c.grasp = 1;
+  for (int l : in.hand.contact_links())
+    c.links.push_back({in.hand.links()[static_cast<std::size_t>(l)].name, 7, 3.5});
+  Pose X_pre = c.X_WH;
+  X_pre.translation().z() += 0.15;
+  c.trajectory = {{"pregrasp", X_pre, Eigen::VectorXd::Zero(in.hand.num_dof())},
+                  {"grasp", c.X_WH, c.q},
+                  {"squeeze", c.X_WH, 2 * c.q}};
+  CandidateReview review(in);
+  gengrasp::testing::expect_matches_golden(gengrasp::testing::render_picture(review.picture(), 480, 360),
+                                           "view_candidates_breakdown");
+  review.handle({"m"});
+  review.tick(0.5);
+  gengrasp::testing::expect_matches_golden(gengrasp::testing::render_picture(review.picture(), 480, 360),
+                                           "view_candidates_motion");
 }
