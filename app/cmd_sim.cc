@@ -82,6 +82,7 @@ struct TrialArgs {
   bool json = false;
   bool quiet = false;  // accepted as by every command: the outcome is the result, printed either way
   std::string record;  // TRIAL.json to write (the trial at its named moments)
+  double frame_period = 0.05;  // s between the frames recorded with it (0: moments only)
   std::string reach = "open";  // sim::ReachStyle by name
 };
 
@@ -139,6 +140,7 @@ void run_trial_command(const TrialArgs& a) {
   params.reach_style = sim::parse_reach_style(a.reach, "--reach");
   params.pushes = !a.no_pushes;
   params.record_snapshots = !a.record.empty();
+  params.frame_period = a.frame_period;  // frames for `view trial`'s player
   const std::uint64_t seed = a.seed_given ? a.seed : scene.seed;
   const sim::TrialOutcome o = sim::run_trial(scene, object, settled, hand, grasp, seed, params);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -169,7 +171,7 @@ void run_trial_command(const TrialArgs& a) {
                 o.initial_penetration_m, o.hand_table_contact ? "yes" : "no", o.wrist_error_m);
     std::printf("  %.2f s simulated in %.2f s\n", o.simulated_time_s, secs);
     if (!a.record.empty())
-      std::printf("  recorded %zu moments in %s\n", o.snapshots.size(), a.record.c_str());
+      std::printf("  recorded %zu moments and %zu frames in %s\n", o.snapshots.size(), o.frames.size(), a.record.c_str());
   }
   for (const auto& w : o.warnings) std::cerr << "gengrasp: warning: " << w << "\n";
   set_exit_code(0);
@@ -213,7 +215,13 @@ void register_sim_commands(CLI::App& app) {
   add_quiet_flag(t, trial->quiet);
   t->add_option("--record", trial->record,
                 "write TRIAL.json: the hand's links and the object at pregrasp, grasp, closed, lifted "
-                "and pushed, with the object's mesh (for `gengrasp render trial`)");
+                "and pushed, with the object's mesh (for `gengrasp render trial`), and frames of the whole trial "
+                "(--frame-period)");
+  t->add_option("--frame-period", trial->frame_period,
+                "with --record: also every link, the object and the contact forces this often, in simulated "
+                "seconds, for `gengrasp view trial`'s player (0: the moments only)")
+      ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
   t->callback([trial]() { run_trial_command(*trial); });
 }
 

@@ -35,7 +35,9 @@
 #include "hardware/gate/approval.h"
 #include "hardware/gate/audit_log.h"
 #include "render/image/png_io.h"
+#include "render/builders/trial_builder.h"
 #include "render/viewer/candidate_review.h"
+#include "render/viewer/trial_player.h"
 #include "render/viewer/viewer.h"
 
 namespace gengrasp::app {
@@ -148,12 +150,22 @@ void run_view(const std::string& kind, const SceneArgs& args, const ViewOptions&
   std::string why;
   if (!render::display_available(&why)) throw std::runtime_error("gengrasp view needs a window: " + why);
   std::optional<render::CandidateReview> review;
+  std::optional<render::TrialPlayer> player;
   BuiltScene built;
   if (kind == "candidates") {
     render::ReviewStyle style;
     style.max_others = args.count;  // --count: the translucent candidates besides the one shown
     review.emplace(render::load_candidate_inputs(args.grasps), style);
     built = from_picture(review->picture(), args);
+  } else if (kind == "trial" && args.moments.empty()) {
+    // A trial recorded with frames plays; one with its moments only is drawn as `render trial` draws it.
+    render::TrialInputs in = render::load_trial_inputs(args.trial, args.hand);
+    if (!in.record.frames.empty()) {
+      player.emplace(std::move(in));
+      built = from_picture(player->picture(), args);
+    } else {
+      built = build_scene(kind, args);
+    }
   } else {
     built = build_scene(kind, args);
   }
@@ -184,6 +196,27 @@ void run_view(const std::string& kind, const SceneArgs& args, const ViewOptions&
       show_candidate(v, *review);
       return true;
     });
+  } else if (player) {
+    viewer.set_status(player->status());
+    viewer.set_extra_help(render::TrialPlayer::keys());
+    auto show_frame = [&player](render::Viewer& v) {
+      render::Picture pic = player->picture();
+      pic.scene.hidden_layers = v.scene().hidden_layers;
+      v.set_scene(pic.scene);
+      v.set_legend(pic.legend);
+      v.set_status(player->status());
+    };
+    viewer.set_key_handler([&player, show_frame](const render::KeyEvent& e, render::Viewer& v) {
+      const render::KeyAction a = player->handle(e);
+      if (a != render::KeyAction::kIgnored) show_frame(v);
+      return a;
+    });
+    viewer.set_tick_handler([&player, show_frame](double dt, render::Viewer& v) {
+      const bool was_playing = player->playing();
+      if (!player->tick(dt) && was_playing == player->playing()) return false;
+      show_frame(v);
+      return true;
+    });
   } else {
     viewer.set_status("h: help, q: quit, shift+click: pick");
   }
@@ -202,6 +235,11 @@ void run_view(const std::string& kind, const SceneArgs& args, const ViewOptions&
     info_stream(o.flags.talk()) << "wrote " << o.screenshot << "\n";
   }
   if (review) report_approval(args, o, *review, record, j);
+  if (player) {
+    j["frame"] = player->frame();
+    j["frames"] = player->frame_count();
+    j["time_s"] = player->time();
+  }
   if (o.flags.json) {
     std::cout.rdbuf(redirect.saved);  // the JSON, and only it, on stdout
     redirect.saved = nullptr;

@@ -17,6 +17,9 @@ namespace fs = std::filesystem;
 
 constexpr const char* kFormat = "gengrasp-trial";
 constexpr int kVersion = 1;
+constexpr std::size_t kMaxLinks = 1000;     // a hand has tens
+constexpr std::size_t kMaxForces = 10000;   // contact points of one moment
+constexpr std::size_t kMaxFrames = 100000;  // 83 minutes at 20 frames per second
 
 // Micrometres are plenty for a picture and keep the file short.
 double micro(double v) { return std::round(v * 1e6) / 1e6; }
@@ -75,9 +78,47 @@ TrialSnapshot parse_snapshot(const json& s, const std::string& at) {
   if (s.contains("contacts")) snap.hand_object_contacts = static_cast<int>(number(s["contacts"], at + ".contacts"));
   const json& links = member(s, "links", at);
   if (!links.is_object()) throw InputError(at + ".links: must map link names to poses");
+  if (links.size() > kMaxLinks) throw InputError(at + ".links: more than " + std::to_string(kMaxLinks) + " links");
   for (auto it = links.begin(); it != links.end(); ++it)
     snap.links.emplace_back(it.key(), pose_from_json(it.value(), at + ".links." + it.key()));
+  if (s.contains("forces")) {
+    const json& f = s["forces"];
+    if (!f.is_array() || f.size() > kMaxForces)
+      throw InputError(at + ".forces: must be an array of at most " + std::to_string(kMaxForces) + " contacts");
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const Eigen::Matrix<double, 6, 1> v = vector_of<6>(f[i], at + ".forces[" + std::to_string(i) + "]");
+      snap.forces.push_back({v.head<3>(), v.tail<3>()});
+    }
+  }
   return snap;
+}
+
+// A pose to micrometres and 1e-6 of a quaternion (a frame of playback needs no more).
+json short_pose_json(const Pose& X) {
+  json j = pose_to_json(X);
+  for (const char* key : {"p", "q"})
+    for (json& v : j[key]) v = micro(v.get<double>());
+  return j;
+}
+
+json snapshot_to_json(const TrialSnapshot& s, bool short_poses) {
+  auto pose = [&](const Pose& X) { return short_poses ? short_pose_json(X) : pose_to_json(X); };
+  json links = json::object();
+  for (const auto& [name, X_WL] : s.links) links[name] = pose(X_WL);
+  json j = {{"moment", s.moment},
+            {"t", micro(s.time)},
+            {"wrist", pose(s.X_W_wrist)},
+            {"object", pose(s.X_WO)},
+            {"contacts", s.hand_object_contacts},
+            {"links", links}};
+  if (!s.forces.empty()) {
+    json forces = json::array();
+    for (const ContactForce& c : s.forces)
+      forces.push_back({micro(c.p_W.x()), micro(c.p_W.y()), micro(c.p_W.z()), micro(c.f_W.x()), micro(c.f_W.y()),
+                        micro(c.f_W.z())});
+    j["forces"] = forces;
+  }
+  return j;
 }
 
 }  // namespace
@@ -87,17 +128,8 @@ json trial_record_to_json(const TrialRecord& r) {
   for (const auto& v : r.object_vertices) vertices.push_back({micro(v.x()), micro(v.y()), micro(v.z())});
   for (const auto& f : r.object_faces) faces.push_back({f.x(), f.y(), f.z()});
   json snapshots = json::array();
-  for (const TrialSnapshot& s : r.snapshots) {
-    json links = json::object();
-    for (const auto& [name, X_WL] : s.links) links[name] = pose_to_json(X_WL);
-    snapshots.push_back({{"moment", s.moment},
-                         {"t", s.time},
-                         {"wrist", pose_to_json(s.X_W_wrist)},
-                         {"object", pose_to_json(s.X_WO)},
-                         {"contacts", s.hand_object_contacts},
-                         {"links", links}});
-  }
-  return {{"format", kFormat},
+  for (const TrialSnapshot& s : r.snapshots) snapshots.push_back(snapshot_to_json(s, false));
+  json out = {{"format", kFormat},
           {"version", kVersion},
           {"hand", {{"name", r.hand_name}, {"urdf", r.hand_urdf}}},
           {"object", {{"name", r.object_name}, {"vertices", vertices}, {"faces", faces}}},
@@ -106,6 +138,12 @@ json trial_record_to_json(const TrialRecord& r) {
             {"center", {r.table_center.x(), r.table_center.y()}},
             {"thickness", r.table_thickness}}},
           {"snapshots", snapshots}};
+  if (!r.frames.empty()) {
+    json frames = json::array();
+    for (const TrialSnapshot& s : r.frames) frames.push_back(snapshot_to_json(s, true));
+    out["frames"] = frames;
+  }
+  return out;
 }
 
 static TrialRecord parse_trial_record_walk(const std::string& text, const std::string& where, const std::string& base_dir) {
@@ -142,6 +180,16 @@ static TrialRecord parse_trial_record_walk(const std::string& text, const std::s
   if (!snaps.is_array() || snaps.empty()) throw InputError(where + ": snapshots must be a non-empty array");
   for (std::size_t i = 0; i < snaps.size(); ++i)
     r.snapshots.push_back(parse_snapshot(snaps[i], where + ": snapshots[" + std::to_string(i) + "]"));
+  if (j.contains("frames")) {
+    const json& frames = j["frames"];
+    if (!frames.is_array() || frames.size() > kMaxFrames)
+      throw InputError(where + ": frames must be an array of at most " + std::to_string(kMaxFrames) + " frames");
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      r.frames.push_back(parse_snapshot(frames[i], where + ": frames[" + std::to_string(i) + "]"));
+      if (i > 0 && r.frames[i].time < r.frames[i - 1].time)
+        throw InputError(where + ": frames[" + std::to_string(i) + "].t: frames must be in time order");
+    }
+  }
   return r;
 }
 

@@ -13,11 +13,16 @@
 //     "table": {"size": [sx, sy], "center": [cx, cy], "thickness": t},  // top at z = 0
 //     "outcome": {"lift_success": false, "robust_success": false, "object_rise_m": 0.0, ...},
 //     "snapshots": [{"moment": "pregrasp", "t": 0.0, "wrist": POSE, "object": POSE,
-//                    "contacts": 0, "links": {"palm": POSE, ...}}, ...]  // X_WL per link
+//                    "contacts": 0, "links": {"palm": POSE, ...},   // X_WL per link
+//                    "forces": [[px, py, pz, fx, fy, fz], ...]}, ...],  // optional
+//     "frames": [SNAPSHOT, ...]   // optional: the whole trial for playback, "moment" the phase
 //   }
 // Moments, in order: pregrasp (placed, at rest), grasp (end of the reach),
 // closed (end of closing and gripping), lifted (end of the hold), pushed
-// (after the six pushes, when they ran).
+// (after the six pushes, when they ran). Frames are taken every frame period
+// of simulated time; their "forces" are, per hand link touching the object, the
+// force it applies to the object (N, world frame) averaged over the period and
+// the force-weighted mean of its contact points.
 #pragma once
 
 #include <Eigen/Core>
@@ -30,6 +35,12 @@
 
 namespace gengrasp {
 
+// A hand-object contact (a link's, in frames) and the force the hand applies to the object there.
+struct ContactForce {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // m
+  Eigen::Vector3d f_W = Eigen::Vector3d::Zero();  // N
+};
+
 struct TrialSnapshot {
   std::string moment;                 // pregrasp, grasp, closed, lifted, pushed
   double time = 0.0;                  // s of simulated time
@@ -37,6 +48,7 @@ struct TrialSnapshot {
   Pose X_WO = Pose::Identity();       // object
   int hand_object_contacts = 0;       // contact points between hand and object
   std::vector<std::pair<std::string, Pose>> links;  // X_WL of every hand link (read back sorted by name)
+  std::vector<ContactForce> forces;   // when recorded
 };
 
 struct TrialRecord {
@@ -54,6 +66,7 @@ struct TrialRecord {
   bool robust_success = false;
   double object_rise_m = 0.0;
   std::vector<TrialSnapshot> snapshots;
+  std::vector<TrialSnapshot> frames;  // the whole trial, in time order (empty when not recorded)
 };
 
 // The record as TRIAL.json (without "outcome": the writer adds the full one).

@@ -46,6 +46,26 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
   w.place(grasp.wrist_path.front(), grasp.pregrasp, X_WO0);
   out.initial_penetration_m = w.contacts().deepest;
   const int trace_every = params.trace_period > 0 ? std::max(1, static_cast<int>(std::lround(params.trace_period / w.dt()))) : 0;
+  // Frames on the frame period's clock (each at the first step at or past its time).
+  const bool record_frames = params.record_snapshots && params.frame_period > 0;
+  double next_frame = 0.0;
+  // Each link's contact force on the object, averaged over the steps since the last frame
+  // (instant by instant soft contacts chatter), at its force-weighted mean point.
+  const std::size_t n_links = static_cast<std::size_t>(hand.num_links());
+  std::vector<Eigen::Vector3d> force_sum(record_frames ? n_links : 0, Eigen::Vector3d::Zero());
+  std::vector<Eigen::Vector3d> point_sum(force_sum.size(), Eigen::Vector3d::Zero());
+  std::vector<double> weight_sum(force_sum.size(), 0.0);
+  int steps_since_frame = 0;
+  auto record_frame = [&](const char* phase) {
+    TrialSnapshot frame = w.snapshot(phase);
+    for (std::size_t l = 0; l < n_links; ++l) {
+      if (weight_sum[l] > 0)
+        frame.forces.push_back({point_sum[l] / weight_sum[l], force_sum[l] / std::max(1, steps_since_frame)});
+      force_sum[l].setZero(), point_sum[l].setZero(), weight_sum[l] = 0.0;
+    }
+    steps_since_frame = 0;
+    out.frames.push_back(std::move(frame));
+  };
   long step_count = 0;
   bool watch_table = true;  // hand-table contacts count until the lift starts
   auto run_for = [&](const char* phase, double seconds, const std::function<void(double)>& each) {
@@ -58,6 +78,19 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
       each(static_cast<double>(i) / steps);
       w.step();
       ++step_count;
+      if (record_frames) {
+        for (const TrialWorld::LinkForce& c : w.object_contact_forces()) {
+          const auto l = static_cast<std::size_t>(c.link);
+          force_sum[l] += c.force.f_W;
+          point_sum[l] += c.force.f_W.norm() * c.force.p_W;
+          weight_sum[l] += c.force.f_W.norm();
+        }
+        ++steps_since_frame;
+      }
+      if (record_frames && w.time() + 1e-9 >= next_frame) {
+        record_frame(phase);
+        next_frame += params.frame_period * std::max(1.0, std::floor((w.time() - next_frame) / params.frame_period) + 1);
+      }
       const bool record = trace_every > 0 && step_count % trace_every == 0;
       if (!watch_table && !record) continue;
       const TrialWorld::Contacts c = w.contacts();
@@ -199,6 +232,7 @@ TrialRecord make_trial_record(const TrialOutcome& o, const Scene& scene, const O
   r.robust_success = o.robust_success;
   r.object_rise_m = o.object_rise_m;
   r.snapshots = o.snapshots;
+  r.frames = o.frames;
   return r;
 }
 

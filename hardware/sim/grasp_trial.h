@@ -58,6 +58,7 @@ struct TrialParams {
   double pose_jitter = 0.0;         // m (and rad / 10): seeded perturbation of the object's pose
   double trace_period = 0.1;        // s between recorded samples of the motion (0: none)
   bool record_snapshots = false;    // keep every link's pose at the named moments (TrialOutcome::snapshots)
+  double frame_period = 0.0;        // s: with record_snapshots, also every link's pose this often (frames; 0: none)
   double max_phase_time = 120.0;    // s of simulated time per phase at most (InputError beyond)
   PhysicsOptions physics;
   HandMjcfOptions hand;
@@ -98,6 +99,7 @@ struct TrialOutcome {
   // With params.record_snapshots: the hand's links and the object at pregrasp,
   // grasp, closed, lifted and (with pushes) pushed (core/common/trial_record.h).
   std::vector<TrialSnapshot> snapshots;
+  std::vector<TrialSnapshot> frames;     // with params.frame_period too: the whole trial, "moment" the phase
 };
 
 // Runs one trial. `settled` is the object's pose on the table (settle.h).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <set>
 #include <nlohmann/json.hpp>
 
@@ -39,7 +40,13 @@ std::vector<ParamField> physics_check_fields(PhysicsCheckParams& p) {
           field("proxy.fit.max_radius", v.fit.max_radius, "largest radius of a fitted primitive [m]", 0.001, 0.5),
           field("proxy.fit.rest_tolerance", v.fit.rest_tolerance, "a primitive's lowest point is this close to the table [m]", 0.0, 0.05),
           field("proxy.fit.min_facing", v.fit.min_facing, "fraction of the explained points that must face the camera (seen from outside)", 0.0, 1.0),
-          field("proxy.fit.horizontal_axes", v.fit.horizontal_axes, "lying-cylinder axis directions tried over half a turn", 1, 720)};
+          field("proxy.fit.horizontal_axes", v.fit.horizontal_axes, "lying-cylinder axis directions tried over half a turn", 1, 720),
+          field("proxy.fit.standing_cylinders", v.fit.standing_cylinders, "a standing cylinder (can, tin, tub) may be the stand-in"),
+          field("proxy.fit.boxes", v.fit.boxes, "a box standing on the table (carton, block) may be the stand-in"),
+          field("proxy.fit.stand_height", v.fit.stand_height, "a standing cylinder's or box's lowest seen point is at most this high [m]", 0.0, 0.1),
+          field("proxy.fit.min_box_side", v.fit.min_box_side, "shortest side of a fitted box [m]", 0.001, 0.5),
+          field("proxy.fit.max_box_side", v.fit.max_box_side, "longest side of a fitted box [m]", 0.01, 2.0),
+          field("proxy.fit.box_yaws", v.fit.box_yaws, "box orientations tried over a quarter turn", 1, 360)};
 }
 
 PhysicsCheck physics_check(const PlanResult& plan, const HandModel& hand, const Eigen::Vector3d& p_WCamera,
@@ -120,20 +127,29 @@ nlohmann::json physics_check_json(const PhysicsCheck& c, PhysicsCheckParams para
                       {"tried", nlohmann::json::array()}, {"chosen_rank", c.chosen + 1}, {"held", c.held},
                       {"proxy_mass_kg", c.proxy_mass}, {"jitter_runs", c.jitter_runs}, {"proxy_pieces", c.front_pieces + c.back_pieces},
                       {"seconds", c.seconds}};
-  auto fit_json = [](const PrimitiveFit& f) {
-    nlohmann::json fj = {{"radius_m", f.radius}, {"rms_m", f.rms}, {"inliers", f.inliers}, {"facing", f.facing}, {"lowest_m", f.centre.z() - f.radius}};
+  auto fit_json = [](const PrimitiveFit& f, bool with_kind) {
+    if (f.kind == PrimitiveFit::Kind::kNone) return nlohmann::json(nullptr);
+    nlohmann::json fj = {{"rms_m", f.rms}, {"inliers", f.inliers}, {"facing", f.facing}};
+    const bool standing = f.kind == PrimitiveFit::Kind::kCylinder && std::abs(f.axis.z()) > 0.99;
+    if (with_kind)
+      fj["kind"] = f.kind == PrimitiveFit::Kind::kSphere ? "sphere"
+                   : f.kind == PrimitiveFit::Kind::kBox  ? "box"
+                   : standing                            ? "standing cylinder"
+                                                         : "lying cylinder";
+    if (f.kind == PrimitiveFit::Kind::kBox) {
+      fj["size_m"] = {f.size.x(), f.size.y(), f.size.z()};
+      return fj;
+    }
+    fj["radius_m"] = f.radius;
     if (f.kind == PrimitiveFit::Kind::kCylinder) fj["length_m"] = f.length;
-    return f.kind == PrimitiveFit::Kind::kNone ? nlohmann::json(nullptr) : fj;
+    if (!with_kind && !standing) fj["lowest_m"] = f.centre.z() - f.radius;
+    return fj;
   };
-  j["primitive_fits"] = {{"sphere", fit_json(c.proxy.sphere_fit)}, {"lying_cylinder", fit_json(c.proxy.cylinder_fit)}};
-  const PrimitiveFit& f = c.proxy.primitive;
-  if (f.kind == PrimitiveFit::Kind::kNone) {
-    j["proxy_primitive"] = nullptr;
-  } else {
-    j["proxy_primitive"] = {{"kind", f.kind == PrimitiveFit::Kind::kSphere ? "sphere" : "lying cylinder"},
-                            {"radius_m", f.radius}, {"rms_m", f.rms}, {"inliers", f.inliers}, {"facing", f.facing}};
-    if (f.kind == PrimitiveFit::Kind::kCylinder) j["proxy_primitive"]["length_m"] = f.length;
-  }
+  j["primitive_fits"] = {{"sphere", fit_json(c.proxy.sphere_fit, false)},
+                         {"lying_cylinder", fit_json(c.proxy.cylinder_fit, false)}};
+  if (params.proxy.fit.standing_cylinders) j["primitive_fits"]["standing_cylinder"] = fit_json(c.proxy.standing_fit, false);
+  if (params.proxy.fit.boxes) j["primitive_fits"]["box"] = fit_json(c.proxy.box_fit, false);
+  j["proxy_primitive"] = fit_json(c.proxy.primitive, true);
   for (const TrialOutcome& o : c.outcomes)
     j["tried"].push_back(o.robust_success ? "held" : o.lift_success ? "lifted, not robust" : "failed");
   j["tried_ranks"] = nlohmann::json::array();

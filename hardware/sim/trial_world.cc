@@ -123,4 +123,22 @@ TrialWorld::Contacts TrialWorld::contacts() const {
   return c;
 }
 
+std::vector<TrialWorld::LinkForce> TrialWorld::object_contact_forces() const {
+  // mj_contactForce gives the force in the contact frame (rows of `frame`, the first the normal
+  // from geom1 to geom2), the force on geom2.
+  std::vector<LinkForce> out;
+  for (int i = 0; i < w_.d->ncon; ++i) {
+    const mjContact& k = w_.d->contact[i];
+    const int b1 = w_.m->geom_bodyid[k.geom1], b2 = w_.m->geom_bodyid[k.geom2];
+    const int link = b2 == object_body_ ? link_of_body_[b1] : b1 == object_body_ ? link_of_body_[b2] : -1;
+    if (link < 0) continue;
+    mjtNum f[6];
+    mj_contactForce(w_.m, w_.d, i, f);
+    Eigen::Vector3d f_W = Eigen::Vector3d::Zero();
+    for (int r = 0; r < 3; ++r) f_W += f[r] * Eigen::Vector3d(k.frame[3 * r], k.frame[3 * r + 1], k.frame[3 * r + 2]);
+    out.push_back({link, {Eigen::Vector3d(k.pos[0], k.pos[1], k.pos[2]), b2 == object_body_ ? f_W : -f_W}});
+  }
+  return out;
+}
+
 }  // namespace gengrasp::sim

@@ -62,6 +62,14 @@ class TrialWorld {
   // component; 0 for links not touching it).
   std::vector<double> object_normal_forces() const;
 
+  // The hand-object contacts now: the hand link, the point and the force the hand applies
+  // to the object there (world frame, N).
+  struct LinkForce {
+    int link = -1;
+    ContactForce force;
+  };
+  std::vector<LinkForce> object_contact_forces() const;
+
   // Every link's pose in the world, with the object's, at this moment.
   TrialSnapshot snapshot(const std::string& moment) const;
 

@@ -66,7 +66,7 @@ std::vector<Eigen::Vector3d> pushed_behind(const std::vector<Eigen::Vector3d>& p
 }
 
 // The fitted primitive as one convex piece (a sphere of 12 x 24 vertices, a
-// 32-sided prism), its lowest point lifted or lowered onto the table.
+// 32-sided prism, a box), its lowest point lifted or lowered onto the table.
 TriMesh primitive_piece(const PrimitiveFit& f) {
   constexpr double kPi = 3.14159265358979323846;
   std::vector<Eigen::Vector3d> pts;
@@ -79,6 +79,11 @@ TriMesh primitive_piece(const PrimitiveFit& f) {
         pts.push_back(f.centre + f.radius * Eigen::Vector3d(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)));
       }
     }
+  } else if (f.kind == PrimitiveFit::Kind::kBox) {
+    const Eigen::Vector3d u = f.axis.normalized(), v = Eigen::Vector3d::UnitZ().cross(u);
+    for (double a : {-0.5, 0.5})
+      for (double b : {-0.5, 0.5})
+        for (double c : {-0.5, 0.5}) pts.push_back(f.centre + a * f.size.x() * u + b * f.size.y() * v + c * f.size.z() * Eigen::Vector3d::UnitZ());
   } else {
     const Eigen::Vector3d u = f.axis.normalized();
     const Eigen::Vector3d e1 = u.unitOrthogonal(), e2 = u.cross(e1);
@@ -157,7 +162,8 @@ ViewProxy make_view_proxy(const std::vector<Eigen::Vector3d>& p_W, const Eigen::
   }
   const Eigen::Vector3d cam = proxy.X_TW * p_WCamera;
   if (params.primitives && !front.empty()) {
-    proxy.primitive = fit_resting_primitive(front, cam, params.fit, &proxy.sphere_fit, &proxy.cylinder_fit);
+    proxy.primitive = fit_resting_primitive(front, cam, params.fit, &proxy.sphere_fit, &proxy.cylinder_fit,
+                                            &proxy.standing_fit, &proxy.box_fit);
     if (proxy.primitive.kind != PrimitiveFit::Kind::kNone) {
       TriMesh piece = primitive_piece(proxy.primitive);
       if (piece.empty() || !(mass_properties(piece).volume > 1e-9)) proxy.primitive = PrimitiveFit{};

@@ -62,6 +62,7 @@ struct ViewProxy {
   int front_pieces = 0, back_pieces = 0;
   PrimitiveFit primitive;  // kind kNone: made of patches
   PrimitiveFit sphere_fit, cylinder_fit;  // the fits tried, accepted or not (for records)
+  PrimitiveFit standing_fit, box_fit;     // (tried when ViewProxyParams::fit asks for them)
 };
 
 // `p_W` are the object's points (the planner's prepared object), `table` the

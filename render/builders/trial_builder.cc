@@ -7,6 +7,7 @@
 
 #include "core/common/error.h"
 #include "render/scene/draw_list.h"
+#include "render/scene/point_set.h"
 #include "render/scene/primitives.h"
 #include "render/scene/text_label.h"
 
@@ -71,14 +72,14 @@ std::vector<const TrialSnapshot*> chosen_moments(const TrialRecord& r, const Tri
 }
 
 // The hand's links at their recorded poses (world), under a node "hand".
-Node hand_at(const TrialInputs& in, const TrialSnapshot& s, const TrialStyle& style) {
+Node hand_at(const TrialInputs& in, const TrialSnapshot& s, const Color& color) {
   Node hand("hand", Pose::Identity(), "hand");
   for (const auto& [name, X_WL] : s.links) {
     const int l = in.hand.link_index(name);
     if (l < 0)
       throw InputError(in.record.path, "link '" + name + "' of the " + s.moment + " snapshot is not a link of hand '" +
                                            in.hand.name() + "' (give the trial's hand with --hand)");
-    hand.add_child(make_link_node(in.hand, l, X_WL, style.hand_color, 1.0f, name));
+    hand.add_child(make_link_node(in.hand, l, X_WL, color, 1.0f, name));
   }
   return hand;
 }
@@ -130,7 +131,7 @@ Picture make_trial_picture(const TrialInputs& in, const TrialStyle& style) {
   for (const TrialSnapshot* s : moments) {
     Node content("content", X_PW);
     content.add_child(Node("object", s->X_WO, "object")).add(object);
-    content.add_child(hand_at(in, *s, style));
+    content.add_child(hand_at(in, *s, style.hand_color));
     Scene probe;
     probe.root.add_child(content);
     box.extend(scene_bounds(probe));
@@ -177,6 +178,63 @@ Picture make_trial_picture(const TrialInputs& in, const TrialStyle& style) {
   pic.legend.push_back({outcome_text(r), r.lift_success ? colors::kGreen : colors::kRed});
   // Room above the panels for their three label lines.
   pic.focus.extend(Eigen::Vector3d(pic.focus.center().x(), pic.focus.center().y(), box.max().z() + 0.12 * box.sizes().z()));
+  return pic;
+}
+
+Picture make_trial_frame_picture(const TrialInputs& in, std::size_t frame, const TrialFrameStyle& style) {
+  const TrialRecord& r = in.record;
+  if (frame >= r.frames.size())
+    throw InputError(r.path, "has " + std::to_string(r.frames.size()) + " frames, not a frame " + std::to_string(frame));
+  const TrialSnapshot& f = r.frames[frame];
+  // Framed on the whole trial: every frame's object and links (their origins), and the table patch.
+  const Eigen::Vector3d start = r.frames.front().X_WO.translation();
+  Eigen::AlignedBox3d box;
+  for (const TrialSnapshot& s : r.frames) {
+    box.extend(s.X_WO.translation());
+    for (const auto& link : s.links) box.extend(link.second.translation());
+  }
+  const double radius = std::max(0.1, 0.6 * std::max(box.sizes().x(), box.sizes().y()));
+  const double thickness = std::min(std::max(r.table_thickness, 0.005), 0.02);
+  Picture pic;
+  pic.fit.view_direction =
+      Eigen::AngleAxisd(-style.yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()) * Eigen::Vector3d(0.0, -1.0, 0.5);
+  pic.fit.up = Eigen::Vector3d::UnitZ();
+  pic.fit.vertical_fov_deg = 30.0;
+  pic.fit.margin = 1.1;
+  pic.scene.root
+      .add_child(Node("table", make_pose(Eigen::Vector3d(start.x(), start.y(), -0.5 * thickness), Eigen::Quaterniond::Identity()),
+                      "table"))
+      .add(make_cylinder(radius, thickness, style.table_color, Tessellation{48, 2}));
+  pic.scene.root.add_child(Node("object", f.X_WO, "object")).add(object_mesh(r, style.object_color));
+  pic.scene.root.add_child(hand_at(in, f, style.hand_color));
+  Node& forces = pic.scene.root.add_child(Node("forces", Pose::Identity(), "forces"));
+  PointSet points;
+  points.color = style.force_color;
+  points.size = 6.0f;
+  double total = 0.0;
+  for (const ContactForce& c : f.forces) {
+    total += c.f_W.norm();
+    points.positions.push_back(c.p_W.cast<float>());
+    if (c.f_W.norm() < style.min_force) continue;
+    // Ending at the contact, pointing the way the hand pushes: outside the object, in view.
+    Arrow a;
+    a.tail = c.p_W - style.metres_per_newton * c.f_W;
+    a.head = c.p_W;
+    a.color = style.force_color;
+    a.shaft_radius = 0.0012;
+    forces.add(a);
+  }
+  if (!points.positions.empty()) forces.add(points);
+  pic.focus = box;
+  pic.focus.extend(Eigen::Vector3d(start.x() - radius, start.y() - radius, 0.0));
+  pic.focus.extend(Eigen::Vector3d(start.x() + radius, start.y() + radius, box.max().z()));
+  const std::string object_name = r.object_name.empty() ? "the object" : r.object_name;
+  const std::string hand_name = in.hand.name().empty() ? "the hand" : in.hand.name();
+  pic.legend.push_back(
+      {"Trial of " + hand_name + " on " + object_name + " (" + fs::path(r.path).filename().string() + ")"});
+  pic.legend.push_back({outcome_text(r), r.lift_success ? colors::kGreen : colors::kRed});
+  pic.legend.push_back({"t = " + fixed(f.time, 2) + " s of " + fixed(r.frames.back().time, 2) + ", " + f.moment + ", " +
+                        std::to_string(f.forces.size()) + " contacts, " + fixed(total, 1) + " N on the object"});
   return pic;
 }
 

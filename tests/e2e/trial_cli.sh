@@ -34,7 +34,20 @@ assert t['outcome']['lift_success'] and len(t['object']['faces']) >= 12
 urdf = os.path.join(os.path.dirname(sys.argv[1]), t['hand']['urdf'])
 assert os.path.exists(urdf), urdf
 assert out['record'] == sys.argv[1] and out['lift_success']
+# Frames for the player: every 0.05 s by default, the phases named, the hand's forces on the object.
+f = t['frames']
+assert abs(len(f) * 0.05 - out['simulated_time_s']) < 0.2, len(f)
+assert [x['t'] for x in f] == sorted(x['t'] for x in f)
+assert {'reach', 'close', 'lift', 'hold'} <= {x['moment'] for x in f}, {x['moment'] for x in f}
+hold = [x for x in f if x['moment'] == 'hold']
+up = sum(sum(c[5] for c in x.get('forces', [])) for x in hold) / len(hold)
+assert abs(up - 0.2 * 9.81) < 0.3 * 0.2 * 9.81, up  # the grip holds the 0.2 kg box up
 PY
+"$exe" sim trial "$tmp/book.json" "$tmp/grasp.json" --json --no-pushes --record "$tmp/moments.json" --frame-period 0 >/dev/null 2>&1 ||
+  fail "sim trial --frame-period 0"
+python3 -c "import json, sys; sys.exit('frames' in json.load(open('$tmp/moments.json')))" || fail "--frame-period 0 recorded frames"
+expect_exit() { local want=$1; shift; "$exe" "$@" >/dev/null 2>&1; [ $? -eq "$want" ] || fail "gengrasp $*: not exit $want"; }
+expect_exit 2 sim trial "$tmp/book.json" "$tmp/grasp.json" --record "$tmp/x.json" --frame-period -1
 
 # Without --record: the same outcome keys as before, no record.
 "$exe" sim trial "$tmp/book.json" "$tmp/grasp.json" --json --no-pushes >"$tmp/plain.json" 2>/dev/null

@@ -1,4 +1,4 @@
-// Spheres and lying cylinders fitted to the half of an object one view shows
+// Spheres, cylinders and boxes fitted to the part of an object one view shows
 // (core/cloud/primitive_fit.h): the physics check's stand-in uses them.
 #include <gtest/gtest.h>
 
@@ -108,4 +108,70 @@ TEST(PrimitiveFit, BoxesTroughsAndFloatingBallsAreNotPrimitives) {
   EXPECT_NEAR(sphere.radius, 0.04, 0.002);  // a sphere, but not resting on the table
 
   EXPECT_EQ(fit_resting_primitive({}, kCamera).kind, PrimitiveFit::Kind::kNone);
+}
+
+// Standing cans and cartons, when asked for: the wall and top one view shows of a can is its
+// cylinder (bottom on the table, top where the points end), the faces of a carton its box.
+TEST(PrimitiveFit, StandingCansAndBoxesWhenAskedFor) {
+  Rng rng(4);
+  PrimitiveFitParams params;
+  params.standing_cylinders = true;
+  params.boxes = true;
+  const double r = 0.035, h = 0.12;
+  const Eigen::Vector3d axis_at(0.01, 0.02, 0.0);
+  std::vector<Eigen::Vector3d> can = seen(
+      [&](double a, double b) -> Eigen::Vector3d {
+        return axis_at + Eigen::Vector3d(r * std::cos(2 * kPi * a), r * std::sin(2 * kPi * a), h * b);
+      },
+      [&](double a, double) -> Eigen::Vector3d { return {std::cos(2 * kPi * a), std::sin(2 * kPi * a), 0.0}; }, rng);
+  for (int i = 0; i < 20; ++i)  // the top face, seen from above
+    for (int j = 0; j < 20; ++j) {
+      const Eigen::Vector3d x = axis_at + Eigen::Vector3d(-r + 2 * r * (i + 0.5) / 20, -r + 2 * r * (j + 0.5) / 20, h);
+      if ((x - axis_at).head<2>().norm() < r - 0.002) can.push_back(x);
+    }
+  PrimitiveFit standing, box;
+  const PrimitiveFit f = fit_resting_primitive(can, kCamera, params, nullptr, nullptr, &standing, &box);
+  ASSERT_EQ(f.kind, PrimitiveFit::Kind::kCylinder);
+  EXPECT_GT(std::abs(f.axis.z()), 0.99);
+  EXPECT_NEAR(f.radius, r, 0.002);
+  EXPECT_NEAR(f.length, h, 0.004);
+  EXPECT_NEAR((f.centre.head<2>() - axis_at.head<2>()).norm(), 0.0, 0.002);
+  EXPECT_EQ(box.kind, PrimitiveFit::Kind::kBox);  // tried, but a can's wall is not flat
+  EXPECT_LT(box.inliers, params.min_inliers);
+  // Not asked for: patches, as before.
+  EXPECT_EQ(fit_resting_primitive(can, kCamera).kind, PrimitiveFit::Kind::kNone);
+
+  // A carton turned 0.5 rad: its two faces towards the camera and its top.
+  const double yaw = 0.5, sx = 0.09, sy = 0.06, sz = 0.2;
+  const Eigen::Vector3d u(std::cos(yaw), std::sin(yaw), 0), v(-std::sin(yaw), std::cos(yaw), 0);
+  std::vector<Eigen::Vector3d> carton;
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 40; ++j) {
+      const double a = (i + 0.5) / 40 - 0.5, b = (j + 0.5) / 40;
+      const Eigen::Vector3d faces[3] = {0.5 * sx * u + a * sy * v + Eigen::Vector3d(0, 0, 0.01 + b * (sz - 0.01)),
+                                        -0.5 * sy * v + a * sx * u + Eigen::Vector3d(0, 0, 0.01 + b * (sz - 0.01)),
+                                        a * sx * u + (b - 0.5) * sy * v + Eigen::Vector3d(0, 0, sz)};
+      const Eigen::Vector3d normals[3] = {u, -v, Eigen::Vector3d::UnitZ()};
+      for (int k = 0; k < 3; ++k)
+        if (normals[k].dot(kCamera - faces[k]) > 0)
+          carton.push_back(faces[k] + 0.0005 * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()));
+    }
+  const PrimitiveFit c = fit_resting_primitive(carton, kCamera, params);
+  ASSERT_EQ(c.kind, PrimitiveFit::Kind::kBox);
+  const bool along_u = std::abs(c.axis.dot(u)) > std::cos(0.05);
+  EXPECT_TRUE(along_u || std::abs(c.axis.dot(v)) > std::cos(0.05));  // within the 2 deg yaw grid
+  EXPECT_NEAR(along_u ? c.size.x() : c.size.y(), sx, 0.006);
+  EXPECT_NEAR(along_u ? c.size.y() : c.size.x(), sy, 0.006);
+  EXPECT_NEAR(c.size.z(), sz, 0.003);
+  EXPECT_GT(c.inliers, 0.9);
+
+  // The inside of an upright bowl or cup faces away from the camera: no standing cylinder.
+  std::vector<Eigen::Vector3d> inside;
+  for (int i = 0; i < 60; ++i)
+    for (int j = 0; j < 30; ++j) {
+      const double th = 2 * kPi * (i + 0.5) / 60;
+      const Eigen::Vector3d x(r * std::cos(th), r * std::sin(th), 0.02 + 0.08 * (j + 0.5) / 30);
+      if (Eigen::Vector3d(-std::cos(th), -std::sin(th), 0).dot(kCamera - x) > 0) inside.push_back(x);
+    }
+  EXPECT_EQ(fit_resting_primitive(inside, kCamera, params).kind, PrimitiveFit::Kind::kNone);
 }

@@ -58,6 +58,34 @@ TEST(TrialRecord, RoundTripsThroughJson) {
   EXPECT_EQ(find_snapshot(r, "closed"), &r.snapshots[1]);
 }
 
+TEST(TrialRecord, FramesAndForcesRoundTripAndAreChecked) {
+  TrialRecord rec = small_record();
+  for (int i = 0; i < 3; ++i) {
+    TrialSnapshot s = rec.snapshots[0];
+    s.moment = i < 2 ? "reach" : "hold";
+    s.time = 0.05 * i;
+    s.forces = {{Eigen::Vector3d(0.01, 0.02, 0.03), Eigen::Vector3d(0.5, -0.25, 2.0)}};
+    rec.frames.push_back(s);
+  }
+  const nlohmann::json good = trial_record_to_json(rec);
+  const TrialRecord r = parse_trial_record(good.dump(), "T.json", "/base");
+  ASSERT_EQ(r.frames.size(), 3u);
+  EXPECT_EQ(r.frames[2].moment, "hold");
+  ASSERT_EQ(r.frames[1].forces.size(), 1u);
+  EXPECT_TRUE(r.frames[1].forces[0].f_W.isApprox(Eigen::Vector3d(0.5, -0.25, 2.0)));
+  EXPECT_TRUE(r.frames[1].forces[0].p_W.isApprox(Eigen::Vector3d(0.01, 0.02, 0.03)));
+  nlohmann::json j = good;
+  j["frames"][2]["t"] = 0.0;
+  EXPECT_NE(message_of(j.dump()).find("frames[2].t: frames must be in time order"), std::string::npos) << message_of(j.dump());
+  j = good;
+  j["frames"][1]["forces"][0] = {1, 2, 3};
+  EXPECT_NE(message_of(j.dump()).find("frames[1].forces[0]"), std::string::npos) << message_of(j.dump());
+  // A record without frames (older, or moments only) still reads.
+  j = good;
+  j.erase("frames");
+  EXPECT_TRUE(parse_trial_record(j.dump(), "T.json", "/base").frames.empty());
+}
+
 TEST(TrialRecord, MalformedFilesNameTheFieldAndTheFile) {
   const nlohmann::json good = trial_record_to_json(small_record());
   EXPECT_NE(message_of("{").find("T.json: not valid JSON"), std::string::npos);

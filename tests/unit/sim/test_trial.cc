@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -206,6 +208,52 @@ TEST(Trial, RecordsTheHandAndObjectAtItsMomentsForTrialJson) {
   EXPECT_NEAR(back.object_vertices[0].x(), r.object_vertices[0].x(), 1e-6);
   ASSERT_NE(find_snapshot(back, "closed"), nullptr);
   EXPECT_EQ(find_snapshot(back, "pushed"), nullptr);
+}
+
+// Frames for playback (`view trial`): every frame_period of simulated time, each phase named,
+// and the contact forces the hand applies: while the object hangs still in the grip, they hold
+// up its weight.
+TEST(Trial, RecordsFramesWithTheContactForcesThatHoldTheObjectUp) {
+  Fixture& f = fixture();
+  const Grasp g = parse_grasp(box_grasp_json(0), "g.json", five_finger());
+  TrialParams p;
+  p.pushes = false;
+  p.record_snapshots = true;
+  p.frame_period = 0.05;
+  const TrialOutcome o = run_trial(f.scene, f.object, f.settled, five_finger(), g, 1, p);
+  ASSERT_TRUE(o.lift_success);
+  ASSERT_GT(o.frames.size(), 50u);
+  EXPECT_NEAR(o.frames.size() * 0.05, o.simulated_time_s, 0.1);
+  std::set<std::string> phases;
+  for (std::size_t i = 0; i < o.frames.size(); ++i) {
+    phases.insert(o.frames[i].moment);
+    // On the period's clock, to within a time step (4 ms).
+    EXPECT_NEAR(o.frames[i].time, 0.05 * static_cast<double>(i), 0.0041) << i;
+  }
+  for (const char* phase : {"pregrasp", "reach", "hold"}) EXPECT_TRUE(phases.count(phase)) << phase;
+  // While it hangs in the grip (the hold after the lift) the hand's forces on the object, averaged
+  // over the frames, hold up its weight. (Each frame's are averaged over its period: instant by
+  // instant MuJoCo's soft contacts chatter, by far less than a millimetre.)
+  Eigen::Vector3d total = Eigen::Vector3d::Zero();
+  int held = 0;
+  for (const TrialSnapshot& s : o.frames) {
+    if (s.moment != "hold") continue;
+    ++held;
+    for (const ContactForce& c : s.forces) total += c.f_W;
+  }
+  ASSERT_GE(held, 10);
+  total /= held;
+  const double weight = f.object.mass * 9.81;
+  EXPECT_NEAR(total.z(), weight, 0.15 * weight);
+  EXPECT_LT(total.head<2>().norm(), 0.25 * weight);
+  // Frames go into TRIAL.json and back; without frame_period there are none.
+  const TrialRecord back = parse_trial_record(
+      trial_record_to_json(make_trial_record(o, f.scene, f.object, five_finger(), "hand.urdf")).dump(), "t.json", "/d");
+  ASSERT_EQ(back.frames.size(), o.frames.size());
+  EXPECT_EQ(back.frames.back().moment, o.frames.back().moment);
+  EXPECT_EQ(back.frames[10].forces.size(), o.frames[10].forces.size());
+  p.frame_period = 0.0;
+  EXPECT_TRUE(run_trial(f.scene, f.object, f.settled, five_finger(), g, 1, p).frames.empty());
 }
 
 TEST(Trial, AMotionOfHoursIsRefusedNotRun) {

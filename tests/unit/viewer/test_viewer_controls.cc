@@ -5,9 +5,11 @@
 #include "../golden_image.h"
 #include "../learning/learning_fixture.h"
 #include "core/common/error.h"
+#include "core/hand/kinematics.h"
 #include "render/builders/test_scenes.h"
 #include "render/builders/candidate_motion.h"
 #include "render/viewer/candidate_review.h"
+#include "render/viewer/trial_player.h"
 #include "render/viewer/viewer_controls.h"
 
 using namespace gengrasp;
@@ -245,4 +247,98 @@ TEST(CandidateReview, TheBreakdownAndTheMotionMatchTheGolden) {
   review.tick(0.5);
   gengrasp::testing::expect_matches_golden(gengrasp::testing::render_picture(review.picture(), 480, 360),
                                            "view_candidates_motion");
+}
+
+namespace {
+
+// A trial of the gripper: 21 frames 0.1 s apart, the object rising from frame 10.
+TrialInputs player_inputs() {
+  TrialInputs in;
+  in.hand = load_hand(gengrasp::testing::gripper_urdf_path());
+  TrialRecord& r = in.record;
+  r.path = "/tmp/TRIAL.json";
+  r.object_name = "cube";
+  const double h = 0.03;
+  for (int i = 0; i < 8; ++i) r.object_vertices.push_back({(i & 1 ? h : -h), (i & 2 ? h : -h), (i & 4 ? 2 * h : 0.0)});
+  r.object_faces = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                    {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  HandWorkspace ws = make_workspace(in.hand);
+  for (int i = 0; i <= 20; ++i) {
+    TrialSnapshot s;
+    s.moment = i < 10 ? "reach" : "lift";
+    s.time = 0.1 * i;
+    const double rise = i < 10 ? 0.0 : 0.01 * (i - 10);
+    s.X_WO = make_pose(0, 0, rise, 1, 0, 0, 0);
+    s.X_W_wrist = make_pose(0, 0, 0.12 + rise, 1, 0, 0, 0);
+    forward_kinematics(in.hand, s.X_W_wrist, Eigen::VectorXd::Constant(in.hand.num_dof(), 0.01), ws);
+    for (int l = 0; l < in.hand.num_links(); ++l) s.links.emplace_back(in.hand.link(l).name, ws.X_WL[l]);
+    if (i >= 10) s.forces = {{Eigen::Vector3d(h, 0, h + rise), Eigen::Vector3d(-3, 0, 2)}, {Eigen::Vector3d(-h, 0, h + rise), Eigen::Vector3d(3, 0, 2)}};
+    r.snapshots.push_back(s);  // (the moments are not what the player shows)
+    r.frames.push_back(s);
+  }
+  return in;
+}
+
+}  // namespace
+
+TEST(TrialPlayer, PlaysStepsSeeksAndStopsAtTheEnd) {
+  TrialPlayer player(player_inputs());
+  EXPECT_EQ(player.frame_count(), 21u);
+  EXPECT_FALSE(player.playing());
+  EXPECT_FALSE(player.tick(0.5));  // paused: nothing moves
+  EXPECT_EQ(player.handle({"space"}), KeyAction::kHandled);
+  EXPECT_TRUE(player.playing());
+  EXPECT_TRUE(player.tick(0.35));
+  EXPECT_EQ(player.frame(), 3u);  // the last frame at or before 0.35 s
+  player.handle({"bracketright"});  // twice as fast
+  EXPECT_TRUE(player.tick(0.1));
+  EXPECT_EQ(player.frame(), 5u);
+  EXPECT_TRUE(player.tick(10.0));  // past the end: stops on the last frame
+  EXPECT_EQ(player.frame(), 20u);
+  EXPECT_FALSE(player.playing());
+  player.handle({"Home"});
+  EXPECT_EQ(player.frame(), 0u);
+  player.handle({"Right"});
+  player.handle({"period"});
+  EXPECT_EQ(player.frame(), 2u);
+  player.handle({"Left"});
+  EXPECT_EQ(player.frame(), 1u);
+  player.handle({"Next"});  // PageDown: a second on
+  EXPECT_EQ(player.frame(), 11u);
+  EXPECT_NEAR(player.time(), 1.1, 1e-9);
+  player.handle({"Prior"});
+  EXPECT_EQ(player.frame(), 1u);
+  player.handle({"End"});
+  EXPECT_EQ(player.frame(), 20u);
+  EXPECT_EQ(player.handle({"x"}), KeyAction::kIgnored);
+  EXPECT_EQ(player.status(), "frame 21 of 21: lift at 2.00 s");
+  const std::string bar = player.slider();
+  EXPECT_EQ(bar.rfind("|", 0), 0u);
+  EXPECT_NE(bar.find(">| 2.00 / 2.00 s"), std::string::npos) << bar;
+  EXPECT_NE(bar.find("paused"), std::string::npos) << bar;
+}
+
+TEST(TrialPlayer, DrawsTheFrameWithItsContactForcesAndRefusesARecordWithoutFrames) {
+  TrialPlayer player(player_inputs());
+  player.seek(1.5);
+  const Picture pic = player.picture();
+  const Node* forces = pic.scene.root.find("forces");
+  ASSERT_NE(forces, nullptr);
+  int arrows = 0;
+  for (const Geometry& g : forces->geometry) arrows += std::holds_alternative<Arrow>(g);
+  EXPECT_EQ(arrows, 2);
+  const Node* object = pic.scene.root.find("object");
+  ASSERT_NE(object, nullptr);
+  EXPECT_NEAR(object->X_PN.translation().z(), 0.05, 1e-9);  // frame 15: risen 5 cm
+  bool said = false;
+  for (const LegendLine& l : pic.legend) said = said || l.text == "t = 1.50 s of 2.00, lift, 2 contacts, 7.2 N on the object";
+  EXPECT_TRUE(said);
+  // The camera stays still: every frame is framed alike.
+  player.seek(0.0);
+  EXPECT_TRUE(player.picture().focus.isApprox(pic.focus));
+  gengrasp::testing::expect_matches_golden(gengrasp::testing::render_picture(pic, 800, 600), "view_trial_player");
+
+  TrialInputs none = player_inputs();
+  none.record.frames.clear();
+  EXPECT_THROW(TrialPlayer{std::move(none)}, InputError);
 }
