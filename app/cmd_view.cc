@@ -28,6 +28,7 @@
 #include "app/audit_path.h"
 #include "app/commands.h"
 #include "app/common_flags.h"
+#include "app/execute_approved.h"
 #include "app/scene_kinds.h"
 #include "core/common/json_input.h"
 #include "core/common/atomic_file.h"
@@ -56,6 +57,7 @@ struct ViewOptions {
   std::string operator_name;
   std::string audit_log;
   bool force = false;  // replace an approval record already at -o
+  ExecuteTarget execute;  // x: where the approved grasp runs (--sim SCENE or --bridge)
   CommonFlags flags;  // --json (what the session did), --quiet
 };
 
@@ -182,8 +184,29 @@ void run_view(const std::string& kind, const SceneArgs& args, const ViewOptions&
   viewer.set_camera(built.camera);
   viewer.set_legend(built.legend);
   nlohmann::json record;  // the approval record, once written
+  nlohmann::json j_exec = nlohmann::json::array();  // what x ran, in order
   if (review) {
     if (!o.view.empty() && !o.approval.empty()) review->set_approver(gate_approver(args, o, &record));
+    if (!o.execute.sim_scene.empty() || !o.execute.bridge.empty())
+      review->set_executor([&o, &j_exec](int rank) -> render::ApprovalOutcome {
+        // Through the gate, as `gengrasp execute` runs it: the record just written, the view.
+        try {
+          ExecuteTarget t = o.execute;
+          if (t.audit_log.empty()) t.audit_log = o.audit_log;
+          const ExecuteResult r = execute_approved(o.approval, o.view, t);
+          std::string text = describe_execution(r);
+          info_stream(!o.flags.json) << "executed rank " << rank << ": " << text;
+          j_exec.push_back(r.result);
+          while (!text.empty() && text.back() == '\n') text.pop_back();
+          for (char& c : text)
+            if (c == '\n') c = ';';
+          return {r.done, text};
+        } catch (const InputError& e) {
+          std::cerr << e.what() << "\n";
+          j_exec.push_back({{"refused", e.what()}});
+          return {false, e.what()};
+        }
+      });
     viewer.set_status(review->status());
     viewer.set_extra_help(render::CandidateReview::keys());
     viewer.set_key_handler([&review](const render::KeyEvent& e, render::Viewer& v) {
@@ -234,7 +257,10 @@ void run_view(const std::string& kind, const SceneArgs& args, const ViewOptions&
     j["screenshot"] = o.screenshot;
     info_stream(o.flags.talk()) << "wrote " << o.screenshot << "\n";
   }
-  if (review) report_approval(args, o, *review, record, j);
+  if (review) {
+    report_approval(args, o, *review, record, j);
+    j["executions"] = j_exec;
+  }
   if (player) {
     j["frame"] = player->frame();
     j["frames"] = player->frame_count();
@@ -246,7 +272,13 @@ void run_view(const std::string& kind, const SceneArgs& args, const ViewOptions&
     std::cout << j.dump(2) << "\n";
   }
   // A refused approval (and none approved after it) exits 2, as `gengrasp approve` does.
-  set_exit_code(review && !review->approved_rank() && review->refused() ? 2 : 0);
+  // An execution (x) that did not lift, or was refused, exits 1, as `gengrasp execute` does.
+  bool executed_ok = true;
+  if (!j_exec.empty()) {
+    const nlohmann::json& last = j_exec.back();
+    executed_ok = last.value("lift_success", false) || last.value("state", std::string()) == "succeeded";
+  }
+  set_exit_code(review && !review->approved_rank() && review->refused() ? 2 : executed_ok ? 0 : 1);
 }
 
 }  // namespace
@@ -271,6 +303,14 @@ void register_view_command(CLI::App& app) {
         cmd->add_option("--operator", o->operator_name, "Who approves (default: $USER)");
         cmd->add_option("--audit-log", o->audit_log, "Audit log (default: audit.jsonl beside the approval)");
         cmd->add_flag("--force", o->force, "Replace an approval record already at -o");
+        auto* sim = cmd->add_option("--sim", o->execute.sim_scene,
+                                    "With --view and -o: x executes the approved grasp in this MuJoCo scene");
+        auto* bridge = cmd->add_option("--bridge", o->execute.bridge,
+                                       "With --view and -o: x executes it on the controller at HOST:PORT");
+        sim->excludes(bridge);
+        cmd->add_option("--token", o->execute.token, "Bridge token (default: $GENGRASP_BRIDGE_TOKEN)");
+        cmd->add_flag("--allow-remote", o->execute.allow_remote, "Let --bridge connect to an address that is not loopback");
+        cmd->add_flag("--no-pushes", o->execute.no_pushes, "--sim: skip the six pushes (lift success only)");
       },
       [o](const std::string& kind, const SceneArgs& args) { run_view(kind, args, *o); });
 }

@@ -80,6 +80,21 @@ bool CandidateReview::confirm_approval() {
   return out.approved;
 }
 
+bool CandidateReview::execute() {
+  if (!approved_rank_ || !approver_) {
+    approval_message_ = "nothing approved to execute (a, then y, with --view and -o)";
+    return false;
+  }
+  if (!executor_) {
+    approval_message_ = "no driver to execute on (give --sim SCENE or --bridge HOST:PORT)";
+    return false;
+  }
+  ++executions_;
+  const ApprovalOutcome out = executor_(*approved_rank_);
+  approval_message_ = out.message;
+  return out.approved;
+}
+
 void CandidateReview::set_motion(bool on) {
   motion_ = on;
   motion_t_ = 0.0;
@@ -183,7 +198,7 @@ Picture CandidateReview::picture() const {
                                 link_color(index_)));
   if (breakdown_)
     for (const std::string& line : breakdown_lines()) pic.legend.push_back({line});
-  pic.legend.push_back({"n / p: step, b: breakdown, m: motion, a: approve, h: help"});
+  pic.legend.push_back({"n / p: step, b: breakdown, m: motion, a: approve, x: execute, h: help"});
   return pic;
 }
 
@@ -204,13 +219,15 @@ std::vector<KeyHelp> CandidateReview::keys() {
   return {{"n / p", "next / previous candidate"},
           {"b", "breakdown of the shown one (experts, links, contacts)"},
           {"m", "play / stop its reach-to-grasp motion"},
-          {"a, then y", "approve the one shown (any other key cancels)"}};
+          {"a, then y", "approve the one shown (any other key cancels)"},
+          {"x", "execute the approved one (--sim SCENE or --bridge)"}};
 }
 
 KeyAction CandidateReview::handle(const KeyEvent& key) {
   if (key.ctrl || key.alt) return KeyAction::kIgnored;
   if (pending_) {
-    if (key.key == "y" || key.key == "Return") return confirm_approval() ? KeyAction::kQuit : KeyAction::kHandled;
+    if (key.key == "y" || key.key == "Return")
+      return confirm_approval() && !executor_ ? KeyAction::kQuit : KeyAction::kHandled;
     cancel_approval();
     approval_message_ = "approval cancelled";
     return KeyAction::kHandled;
@@ -233,6 +250,10 @@ KeyAction CandidateReview::handle(const KeyEvent& key) {
   }
   if (key.key == "a") {
     ask_approval();
+    return KeyAction::kHandled;
+  }
+  if (key.key == "x") {
+    execute();
     return KeyAction::kHandled;
   }
   return KeyAction::kIgnored;

@@ -35,6 +35,9 @@ struct ApprovalOutcome {
   std::string message;
 };
 using Approver = std::function<ApprovalOutcome(int rank)>;
+// Carries out the approved grasp on a driver (the app's: simulation or bridge); `approved` is
+// whether it did what it should (lifted, or the controller succeeded), `message` its outcome.
+using Executor = std::function<ApprovalOutcome(int rank)>;
 
 class CandidateReview {
  public:
@@ -51,6 +54,12 @@ class CandidateReview {
   // set (it checks and writes the record; a refusal keeps the window open and is shown); without
   // one the rank is only chosen. approved_rank() is set only when that succeeded.
   void set_approver(Approver approver) { approver_ = std::move(approver); }
+  // With an executor the window stays open after the approval, and x executes it.
+  void set_executor(Executor executor) { executor_ = std::move(executor); }
+  // Runs the executor on the approved rank (x); false, with the reason in the message, when
+  // nothing is approved yet or there is no executor.
+  bool execute();
+  int executions() const { return executions_; }
   void ask_approval();
   bool awaiting_confirmation() const { return pending_.has_value(); }
   // Returns true when the shown candidate is now approved (or chosen, with no approver).
@@ -80,8 +89,9 @@ class CandidateReview {
   std::vector<std::string> breakdown_lines() const;
   static std::vector<KeyHelp> keys();
 
-  // n / p step, b breakdown, m motion, a asks, y confirms (kQuit once approved), any other key
-  // while asked cancels; other keys are ignored.
+  // n / p step, b breakdown, m motion, a asks, y confirms (kQuit once approved, unless there is
+  // an executor), x executes the approved one; any other key while asked cancels; other keys
+  // are ignored.
   KeyAction handle(const KeyEvent& key);
 
   const CandidateInputs& inputs() const { return in_; }
@@ -98,6 +108,8 @@ class CandidateReview {
   std::string approval_message_;
   bool refused_ = false;
   Approver approver_;
+  Executor executor_;
+  int executions_ = 0;
   // Per candidate, per contact link (its "links"): the view's point nearest the link.
   std::vector<std::vector<Eigen::Vector3f>> contact_points_;
 };

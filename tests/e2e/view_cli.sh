@@ -219,6 +219,20 @@ python3 -c '
 import json, sys; j = json.load(open(sys.argv[1])); assert j["frame"] == j["frames"] - 3, j' "$tmp/out" ||
   fail "view trial End, Left, Left: $(head -c 400 "$tmp/out")"
 
+# x executes the approved grasp from the window (--sim SCENE), through the gate; the window stays
+# open after the approval for it. Rank 1 is the book grasp that lifts.
+"$exe" view candidates "$tmp/GRASPS.json" --exit-after 30 --keys x,a,y,x,q --view "$tmp/view.pcd" \
+  -o "$tmp/x_approval.json" --operator e2e --sim "$tmp/book.json" --no-pushes --json >"$tmp/out" 2>"$tmp/err"; rc=$?
+[ $rc -eq 0 ] || fail "view candidates x exited $rc: $(cat "$tmp/err")"
+python3 -c '
+import json, sys; j = json.load(open(sys.argv[1]))
+assert j["approved_rank"] == 1 and len(j["executions"]) == 1, j
+assert j["executions"][0]["lift_success"] and j["executions"][0]["driver"] == "sim", j["executions"]' "$tmp/out" ||
+  fail "x did not execute the approved grasp once: $(head -c 600 "$tmp/out") $(cat "$tmp/err")"
+python3 -c '
+import json, sys; ev = [json.loads(l)["event"] for l in open(sys.argv[1])]
+assert ev.count("execution") == 1, ev' "$tmp/audit.jsonl" || fail "no execution line in the audit log"
+
 # Real key presses and a shift+click through the X server (xdotool).
 if command -v xdotool >/dev/null; then
   "$exe" view candidates "$tmp/GRASPS.json" --size 480x360 --exit-after 30 --view "$tmp/view.pcd" \

@@ -82,7 +82,7 @@ TEST(CandidateReview, StepsWrapAroundAndApproveTheShownRank) {
   EXPECT_EQ(review.handle({"p"}), KeyAction::kHandled);
   EXPECT_EQ(review.handle({"p"}), KeyAction::kHandled);  // wraps to the last
   EXPECT_EQ(review.current().rank, 3);
-  EXPECT_EQ(review.handle({"x"}), KeyAction::kIgnored);
+  EXPECT_EQ(review.handle({"z"}), KeyAction::kIgnored);
   EXPECT_FALSE(review.approved_rank());
   EXPECT_NE(review.status().find("candidate 3 of 3: rank 3"), std::string::npos) << review.status();
   // a asks, y confirms; without an approver the rank is only chosen.
@@ -128,6 +128,34 @@ TEST(CandidateReview, TheApproverDecidesAndARefusalKeepsTheWindowOpen) {
   EXPECT_EQ(asked, (std::vector<int>{2, 2}));
   ASSERT_TRUE(review.approved_rank());
   EXPECT_EQ(*review.approved_rank(), 2);
+}
+
+TEST(CandidateReview, XExecutesOnlyWhatWasApprovedAndTheWindowStaysOpenForIt) {
+  CandidateReview review(review_inputs(3));
+  std::vector<int> executed;
+  review.set_approver([](int rank) { return ApprovalOutcome{true, "approved rank " + std::to_string(rank)}; });
+  review.set_executor([&](int rank) {
+    executed.push_back(rank);
+    return ApprovalOutcome{true, "lift SUCCESS"};
+  });
+  EXPECT_EQ(review.handle({"x"}), KeyAction::kHandled);  // nothing approved yet: refused, said why
+  EXPECT_TRUE(executed.empty());
+  EXPECT_NE(review.status().find("nothing approved to execute"), std::string::npos) << review.status();
+  review.handle({"n"});
+  review.handle({"n"});
+  review.handle({"a"});
+  EXPECT_EQ(review.handle({"y"}), KeyAction::kHandled);  // approved, and open for x
+  review.handle({"p"});                                   // showing another does not change what runs
+  EXPECT_EQ(review.handle({"x"}), KeyAction::kHandled);
+  EXPECT_EQ(executed, (std::vector<int>{3}));
+  EXPECT_NE(review.status().find("lift SUCCESS"), std::string::npos) << review.status();
+  // Without an executor: said so.
+  CandidateReview plain(review_inputs(2));
+  plain.set_approver([](int) { return ApprovalOutcome{true, "approved"}; });
+  plain.handle({"a"});
+  EXPECT_EQ(plain.handle({"y"}), KeyAction::kQuit);
+  EXPECT_FALSE(plain.execute());
+  EXPECT_NE(plain.approval_message().find("no driver"), std::string::npos);
 }
 
 TEST(CandidateReview, TheBreakdownGivesTheExpertsLinksOriginAndContacts) {
