@@ -1,11 +1,13 @@
 // `gengrasp train` (learn a grasp model from demonstrations) and `gengrasp model info`.
 #include <chrono>
 #include <filesystem>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "core/learning/cluster_report.h"
 #include "app/common_flags.h"
 #include "app/param_args.h"
 #include "app/progress.h"
@@ -89,11 +91,51 @@ int run_train(const TrainArgs& a) {
   return 0;
 }
 
+// Each cluster with its members and their distances to the exemplar (core/learning/cluster_report.h).
+nlohmann::json clusters_json(const std::vector<ClusterSummary>& clusters) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const ClusterSummary& c : clusters) {
+    nlohmann::json members = nlohmann::json::array();
+    for (const ClusterMember& k : c.members)
+      members.push_back({{"model", k.model}, {"demonstration", k.demonstration}, {"grasp", k.grasp}, {"view", k.view},
+                         {"link", k.link}, {"weight", k.weight}, {"distance", k.distance}, {"exemplar", k.exemplar},
+                         {"outlier", k.outlier}});
+    out.push_back({{"prototype", c.prototype}, {"link", c.link}, {"links", c.links},
+                   {"demonstrations", c.demonstrations}, {"farthest", c.farthest}, {"outliers", c.outliers},
+                   {"members", members}});
+  }
+  return out;
+}
+
+void print_clusters(const std::vector<ClusterSummary>& clusters, std::size_t n_models) {
+  int outliers = 0;
+  for (const ClusterSummary& c : clusters) outliers += c.outliers;
+  std::cout << "  clusters: " << clusters.size() << " prototypes of " << n_models << " contact models, " << outliers
+            << " outlier member(s)\n"
+            << "  (distance to the exemplar, Eq. 22 over its cap, from the weights of Eq. 24: 0 the exemplar, "
+               "1 the distance cap; outlier at half of it or more)\n";
+  char line[256];
+  for (const ClusterSummary& c : clusters) {
+    std::snprintf(line, sizeof line, "  C%-3d %-16s %3zu member(s), %d link(s), %d demonstration(s), farthest %.2f%s\n",
+                  c.prototype, c.link.c_str(), c.members.size(), c.links, c.demonstrations, c.farthest,
+                  c.outliers ? (", " + std::to_string(c.outliers) + " outlier(s)").c_str() : "");
+    std::cout << line;
+    for (const ClusterMember& k : c.members) {
+      std::snprintf(line, sizeof line, "        %-14s g%-2d v%-2d %-16s %.2f%s\n",
+                    k.demonstration.empty() ? "?" : k.demonstration.c_str(), k.grasp, k.view, k.link.c_str(), k.distance,
+                    k.exemplar ? "  exemplar" : k.outlier ? "  OUTLIER" : "");
+      std::cout << line;
+    }
+  }
+}
+
 // The report is the result: --quiet changes nothing here.
-int run_model_info(const std::string& path, bool json) {
+int run_model_info(const std::string& path, bool json, bool clusters) {
   const GraspModel m = load_grasp_model(path);
   nlohmann::json j = model_metadata(m);
+  const std::vector<ClusterSummary> report = clusters ? cluster_report(m) : std::vector<ClusterSummary>{};
   if (json) {
+    if (clusters) j["clusters"] = clusters_json(report);
     nlohmann::json links = nlohmann::json::array();
     for (const auto& gv : m.grasp_views) {
       nlohmann::json l = nlohmann::json::array();
@@ -118,6 +160,7 @@ int run_model_info(const std::string& path, bool json) {
             << "  prototypes: " << m.prototypes.size() << "\n"
             << "  grasp-view pairs: " << m.grasp_views.size() << "\n";
   for (const auto& d : m.demonstrations) std::cout << "    " << d.name << "  " << d.hash << "\n";
+  if (clusters) print_clusters(report, m.contact_models.size());
   return 0;
 }
 
@@ -142,10 +185,13 @@ void register_learning_commands(CLI::App& app) {
   model->require_subcommand(1);
   auto path = std::make_shared<std::string>();
   auto flags = std::make_shared<CommonFlags>();
+  auto clusters = std::make_shared<bool>(false);
   auto* info = model->add_subcommand("info", "Variant, parameters, demonstrations, contact models, prototypes");
   info->add_option("MODEL", *path, "Model file")->required();
+  info->add_flag("--clusters", *clusters,
+                 "Each cluster's members (demonstration, view, link) and their distances to the exemplar, outliers flagged");
   add_common_flags(info, *flags, "The model's variant, parameters, demonstrations and prototypes", false);
-  info->callback([path, flags] { set_exit_code(run_model_info(*path, flags->json)); });
+  info->callback([path, flags, clusters] { set_exit_code(run_model_info(*path, flags->json, *clusters)); });
 }
 
 }  // namespace gengrasp::app

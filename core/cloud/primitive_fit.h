@@ -24,8 +24,8 @@ struct PrimitiveFitParams {
   double min_facing = 0.9;
   // Standing cylinders and boxes (their bottoms unseen: the view loses the object's lowest
   // centimetre with the table's points) when their lowest seen point is at most this high.
-  bool standing_cylinders = false;
-  bool boxes = false;
+  bool standing_cylinders = true;
+  bool boxes = true;
   double stand_height = 0.02;   // m
   double min_box_side = 0.02;   // m: a box's sides (and height) within these
   double max_box_side = 0.40;

@@ -12,10 +12,11 @@
 // core/inference/unseen_side.h), in pieces made the same way. The mass is unknown from a view: the convex hull of
 // front and back at `density` (300 kg/m^3), within bounds.
 //
-// When a sphere or a lying cylinder resting on the table explains the seen
-// points (core/cloud/primitive_fit.h), that primitive, closed and smooth, is
-// the stand-in instead: patches of a lying tube's visible half leave its
-// underside open, and patches of a ball are facets that catch the fingers.
+// When a sphere, a cylinder (lying or standing) or a box resting on the table
+// explains the seen points (core/cloud/primitive_fit.h), that primitive,
+// closed and smooth, is the stand-in instead: patches of a lying tube's
+// visible half leave its underside open, patches of a ball are facets that
+// catch the fingers, and a carton's guessed back is its seen front turned.
 //
 // Frame T: the table's top is z = 0 (its normal +z, towards the camera), the
 // origin under the object's centroid. The proxy's scene, object and grasps
@@ -50,7 +51,7 @@ struct ViewProxyParams {
   double max_mass = 1.5;
   int min_piece_points = 4;     // a cube with fewer points makes no piece
   int max_pieces = 300;         // the largest cubes first beyond this
-  bool primitives = true;       // a fitted sphere or lying cylinder, when one explains the points
+  bool primitives = true;       // a fitted sphere, cylinder or box, when one explains the points
   PrimitiveFitParams fit;
 };
 

@@ -20,6 +20,10 @@ run 0 "wrote $tmp/m.ggm" train "$demos/pinch" "$demos/power-tube" --variant A4 -
 check "$tmp/report.json" "len(j['kept']) == len(j['distance_matrix']) > 0 and j['affinity_propagation']['converged'] and sorted(i for c in j['clusters'] for i in c['members']) == list(range(len(j['kept'])))"
 check "$tmp/report.json" "set(j['views_kept']) == {'pinch', 'power-tube'} and all(m['norm'] >= 0 for m in j['models'])"
 run 0 "demonstrations: 2" model info "$tmp/m.ggm"
+# --clusters: every kept contact model in one cluster, the exemplar at distance 0, the rest in [0, 1].
+run 0 "exemplar" model info "$tmp/m.ggm" --clusters
+"$exe" model info "$tmp/m.ggm" --clusters --json >"$tmp/clusters.json" 2>/dev/null
+check "$tmp/clusters.json" "sorted(k['model'] for c in j['clusters'] for k in c['members']) == list(range(j['counts']['contact_models'])) and all(c['members'][0]['exemplar'] and c['members'][0]['distance'] == 0 and all(0 <= k['distance'] <= 1 for k in c['members']) for c in j['clusters'])"
 
 run 0 "wrote $tmp/view.pcd" sim capture "$src/assets/scenes/ball.json" -o "$tmp/view.pcd"
 # A VIEWPOINT turned away from the points (the inverse pose, say) is warned about, naming the file.

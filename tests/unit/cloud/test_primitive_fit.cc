@@ -78,9 +78,9 @@ TEST(PrimitiveFit, TheSeenHalfOfALyingTubeIsItsCylinder) {
   }
 }
 
-// What is not a ball or a lying tube keeps its patches: a box's faces, the inside of
-// a trough (it fits a circle but faces away from the camera), a ball held in the air.
-TEST(PrimitiveFit, BoxesTroughsAndFloatingBallsAreNotPrimitives) {
+// What no primitive explains keeps its patches: the inside of a trough (it fits a circle but
+// faces away from the camera), a ball held in the air; a box's faces are no sphere or tube.
+TEST(PrimitiveFit, TroughsAndFloatingBallsAreNotPrimitivesNorIsABoxRound) {
   Rng rng(3);
   std::vector<Eigen::Vector3d> box;
   for (int i = 0; i < 40; ++i)
@@ -90,7 +90,11 @@ TEST(PrimitiveFit, BoxesTroughsAndFloatingBallsAreNotPrimitives) {
       box.push_back({-0.04 + 0.08 * a, -0.06, 0.01 + 0.1 * b});  // the face towards -y
       box.push_back({-0.04 + 0.08 * a, -0.06 + 0.12 * b, 0.11}); // the top
     }
-  EXPECT_EQ(fit_resting_primitive(box, kCamera).kind, PrimitiveFit::Kind::kNone);
+  PrimitiveFitParams round_only;  // a box is a box when boxes are asked for (below), not a sphere or a tube
+  round_only.boxes = false;
+  round_only.standing_cylinders = false;
+  EXPECT_EQ(fit_resting_primitive(box, kCamera, round_only).kind, PrimitiveFit::Kind::kNone);
+  EXPECT_EQ(fit_resting_primitive(box, kCamera).kind, PrimitiveFit::Kind::kBox);
 
   const Lying inside{0.05, 0.25, 0.4};
   std::vector<Eigen::Vector3d> trough;  // the lower half's inner surface, seen from above
@@ -110,7 +114,7 @@ TEST(PrimitiveFit, BoxesTroughsAndFloatingBallsAreNotPrimitives) {
   EXPECT_EQ(fit_resting_primitive({}, kCamera).kind, PrimitiveFit::Kind::kNone);
 }
 
-// Standing cans and cartons, when asked for: the wall and top one view shows of a can is its
+// Standing cans and cartons (on by default): the wall and top one view shows of a can is its
 // cylinder (bottom on the table, top where the points end), the faces of a carton its box.
 TEST(PrimitiveFit, StandingCansAndBoxesWhenAskedFor) {
   Rng rng(4);
@@ -138,8 +142,11 @@ TEST(PrimitiveFit, StandingCansAndBoxesWhenAskedFor) {
   EXPECT_NEAR((f.centre.head<2>() - axis_at.head<2>()).norm(), 0.0, 0.002);
   EXPECT_EQ(box.kind, PrimitiveFit::Kind::kBox);  // tried, but a can's wall is not flat
   EXPECT_LT(box.inliers, params.min_inliers);
-  // Not asked for: patches, as before.
-  EXPECT_EQ(fit_resting_primitive(can, kCamera).kind, PrimitiveFit::Kind::kNone);
+  // Not asked for: patches.
+  PrimitiveFitParams round_only;
+  round_only.boxes = false;
+  round_only.standing_cylinders = false;
+  EXPECT_EQ(fit_resting_primitive(can, kCamera, round_only).kind, PrimitiveFit::Kind::kNone);
 
   // A carton turned 0.5 rad: its two faces towards the camera and its top.
   const double yaw = 0.5, sx = 0.09, sy = 0.06, sz = 0.2;

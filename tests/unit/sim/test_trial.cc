@@ -302,7 +302,9 @@ TEST(ViewProxy, IsBuiltFromTheViewAboveTheTableWithAGuessedBack) {
   const SeenBox& s = seen_box();
   ASSERT_GT(s.p_W.size(), 500u);
   EXPECT_GT(s.table[2], 0.99);  // the table, normal up
-  const ViewProxy proxy = make_view_proxy(s.p_W, s.table, s.camera);
+  ViewProxyParams patches;      // the stand-in of patches (a box's is its fitted box, below)
+  patches.primitives = false;
+  const ViewProxy proxy = make_view_proxy(s.p_W, s.table, s.camera, patches);
   EXPECT_GT(proxy.front_pieces, 4);
   EXPECT_GT(proxy.back_pieces, 4);
   EXPECT_EQ(proxy.object.pieces.size(), static_cast<std::size_t>(proxy.front_pieces + proxy.back_pieces));
@@ -321,11 +323,29 @@ TEST(ViewProxy, IsBuiltFromTheViewAboveTheTableWithAGuessedBack) {
   EXPECT_LT(proxy.object.mass, 0.5);
   EXPECT_GT(proxy.object.inertia.trace(), 0.0);
   // Without the back: only what was seen.
-  ViewProxyParams front_only;
+  ViewProxyParams front_only = patches;
   front_only.back = false;
   EXPECT_EQ(make_view_proxy(s.p_W, s.table, s.camera, front_only).back_pieces, 0);
   // Too little to build on.
   EXPECT_THROW(make_view_proxy({Eigen::Vector3d(0, 0, 0.05)}, Eigen::Vector4d(0, 0, 1, 0), s.camera), InputError);
+}
+
+// The book seen once (its front, side and top) is stood in for by its fitted box: one closed
+// piece of the book's size, resting on the table.
+TEST(ViewProxy, ABoxSeenOnceStandsInAsItsBox) {
+  const SeenBox& s = seen_box();
+  const ViewProxy proxy = make_view_proxy(s.p_W, s.table, s.camera);
+  ASSERT_EQ(proxy.primitive.kind, PrimitiveFit::Kind::kBox);
+  EXPECT_EQ(proxy.object.pieces.size(), 1u);
+  Eigen::Vector3d sides = proxy.primitive.size;
+  std::sort(sides.data(), sides.data() + 3);
+  EXPECT_NEAR(sides[0], 0.025, 0.006);  // the book is 2.5 x 5 x 14 cm
+  EXPECT_NEAR(sides[1], 0.05, 0.006);
+  EXPECT_NEAR(sides[2], 0.14, 0.006);
+  EXPECT_GT(proxy.primitive.inliers, 0.9);
+  double lowest = INFINITY;
+  for (const Eigen::Vector3d& v : proxy.object.pieces[0].vertices) lowest = std::min(lowest, v.z());
+  EXPECT_NEAR(lowest, 0.0, 0.002);
 }
 
 // A ball seen once is stood in for by its fitted sphere (one smooth piece resting on the table,
