@@ -102,6 +102,7 @@ void register_approve_command(CLI::App& app) {
   c->add_flag("--force", a->force, "replace an approval record already at --out");
   add_json_flag(c, a->json, "The approval record");
   add_quiet_flag(c, a->quiet);
+  add_package_path_flag(c);
   c->callback([a] { run_approve(*a); });
 }
 

@@ -259,6 +259,7 @@ void register_demo_command(CLI::App& app) {
       ->capture_default_str()->check(CLI::Range(0, 100));
   cmd->add_flag("--teach", a->teach, "Teach the bundled demonstrations afresh in simulation (into OUT/demos)");
   add_common_flags(cmd, a->flags, "The demo's report (OUT/report.json: stage timings, paths, the trial)", true);
+  add_package_path_flag(cmd);
   cmd->callback([a] { set_exit_code(run_demo(*a)); });
 }
 

@@ -295,6 +295,7 @@ void register_evaluate_command(CLI::App& app) {
                   "Autonomous training: write each scene's first lifting grasp, with its view, as a demonstration "
                   "into DIR/self-SCENE/ (train on them with `gengrasp train`)");
   add_common_flags(cmd, a->flags, "The report (as -o writes it)", true);
+  add_package_path_flag(cmd);
   cmd->callback([a] { set_exit_code(run_evaluate(*a)); });
 }
 

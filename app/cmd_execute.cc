@@ -65,6 +65,7 @@ void register_execute_command(CLI::App& app) {
   c->add_flag("--no-pushes", a->target.no_pushes, "simulation: skip the six pushes (lift success only)");
   add_json_flag(c, a->json, "The outcome");
   add_quiet_flag(c, a->quiet);
+  add_package_path_flag(c);
   c->callback([a] { run_execute(*a); });
 }
 

@@ -183,6 +183,7 @@ void register_experiment_command(CLI::App& app) {
                   "Override a physics-check parameter, e.g. --check-set proxy.density=300 (repeatable)");
   add_json_flag(cmd, a->flags.json, "The study folder, its report's files and each test set's Table 7");
   add_quiet_flag(cmd, a->flags.quiet);
+  add_package_path_flag(cmd);
 
   auto dirs = std::make_shared<std::vector<std::string>>();
   auto merged = std::make_shared<std::string>();

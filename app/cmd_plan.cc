@@ -171,6 +171,7 @@ void register_plan_command(CLI::App& app) {
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str();
   cmd->add_option("-o,--output", a->output, "GRASPS.json to write");
   add_common_flags(cmd, a->flags, "GRASPS.json", true);
+  add_package_path_flag(cmd);
   cmd->add_option("--physics-check", a->check.candidates,
                   "Try the best K candidates on a stand-in built from the view (MuJoCo) and rank first the first "
                   "that holds there (0: the likelihood's order)")

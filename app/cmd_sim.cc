@@ -213,6 +213,7 @@ void register_sim_commands(CLI::App& app) {
   t->add_flag("--no-pushes", trial->no_pushes, "skip the six pushes (lift success only)");
   add_json_flag(t, trial->json, "The outcome");
   add_quiet_flag(t, trial->quiet);
+  add_package_path_flag(t);
   t->add_option("--record", trial->record,
                 "write TRIAL.json: the hand's links and the object at pregrasp, grasp, closed, lifted "
                 "and pushed, with the object's mesh (for `gengrasp render trial`), and frames of the whole trial "

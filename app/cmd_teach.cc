@@ -51,6 +51,7 @@ void register_teach_command(CLI::App& app) {
   cmd->add_flag("--no-trial", a->no_trial, "Do not try the taught grasp in simulation");
   add_json_flag(cmd, a->json, "What was taught and how its trial went");
   add_quiet_flag(cmd, a->quiet);
+  add_package_path_flag(cmd);
   cmd->add_flag("--trace", a->trace, "With --json: include the trial's motion trace and the taught joint values");
   cmd->add_flag("--keep", a->keep, "Exit 0 even when the taught grasp does not lift in its trial (with -o it is written either way)");
   cmd->callback([a, out] {

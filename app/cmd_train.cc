@@ -179,6 +179,7 @@ void register_learning_commands(CLI::App& app) {
   train->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str();
   train->add_option("--seed", a->seed, "Random seed")->capture_default_str();
   add_common_flags(train, a->flags, "The model's metadata", true);
+  add_package_path_flag(train);
   train->callback([a] { set_exit_code(run_train(*a)); });
 
   auto* model = app.add_subcommand("model", "Inspect grasp model files");
