@@ -143,7 +143,7 @@ class Optimiser {
     }
   }
 
-  std::vector<RankedGrasp> run(PlanTiming* timing, PlanStats* stats);
+  std::vector<RankedGrasp> run(PlanTiming* timing, PlanStats* stats, const PlanProgress& progress);
   RankedGrasp evaluate(int grasp_view, const Pose& X_WH, const Eigen::VectorXd& q, bool* table) {
     Chain c;
     c.gv = grasp_view;
@@ -513,7 +513,7 @@ RankedGrasp Optimiser::describe(const Chain& c, Worker& w) const {
   return g;
 }
 
-std::vector<RankedGrasp> Optimiser::run(PlanTiming* timing, PlanStats* stats) {
+std::vector<RankedGrasp> Optimiser::run(PlanTiming* timing, PlanStats* stats, const PlanProgress& progress) {
   auto t0 = Clock::now();
   const double c0 = process_cpu_seconds();
   std::vector<Chain> chains(static_cast<std::size_t>(std::max(1, p_.initial_grasps)));
@@ -525,6 +525,7 @@ std::vector<RankedGrasp> Optimiser::run(PlanTiming* timing, PlanStats* stats) {
   parallel_for(chains.size(), workers_, [&](std::size_t i, Worker& w) { generate(order[i], chains[order[i]], w); });
   if (timing) timing->generation = seconds_since(t0), timing->cpu_generation = process_cpu_seconds() - c0;
   if (stats) stats->generated = chains.size();
+  if (progress) progress("generation: " + std::to_string(chains.size()) + " grasps in " + std::to_string(seconds_since(t0)) + " s");
 
   auto t1 = Clock::now();
   const double c1 = process_cpu_seconds();
@@ -540,9 +541,19 @@ std::vector<RankedGrasp> Optimiser::run(PlanTiming* timing, PlanStats* stats) {
   int first = 1;
   for (int stop : stops) {
     const std::vector<std::size_t> order = by_grasp_view(chains);
-    parallel_for(chains.size(), workers_, [&](std::size_t i, Worker& w) {
-      for (int step = first; step <= stop; ++step) anneal_step(chains[order[i]], step, w);
-    }, 16);
+    // With progress to report, the segment in tenths (each chain draws from its own generator,
+    // so the results are the same either way).
+    const int length = stop - first + 1;
+    const int chunk = progress ? std::max(1, (length + 9) / 10) : length;
+    for (int from = first; from <= stop; from += chunk) {
+      const int to = std::min(stop, from + chunk - 1);
+      parallel_for(chains.size(), workers_, [&](std::size_t i, Worker& w) {
+        for (int step = from; step <= to; ++step) anneal_step(chains[order[i]], step, w);
+      }, 16);
+      if (progress && to < stop)
+        progress("annealing: step " + std::to_string(to) + " of " + std::to_string(a.steps) + ", " +
+                 std::to_string(chains.size()) + " chains, " + std::to_string(seconds_since(t1)).substr(0, 5) + " s");
+    }
     first = stop + 1;
     if (std::find(a.selection_steps.begin(), a.selection_steps.end(), stop) != a.selection_steps.end()) {
       const std::size_t keep = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(chains.size() * a.keep_fraction)));
@@ -550,6 +561,10 @@ std::vector<RankedGrasp> Optimiser::run(PlanTiming* timing, PlanStats* stats) {
       select(chains, keep);
       if (timing) timing->selection += seconds_since(ts);
     }
+    // Within the longest step, where it is (it reads nothing back: results are the same).
+    if (progress)
+      progress("annealing: step " + std::to_string(stop) + " of " + std::to_string(a.steps) + ", " +
+               std::to_string(chains.size()) + " chains, " + std::to_string(seconds_since(t1)).substr(0, 5) + " s");
   }
   const auto ts = Clock::now();
   select(chains, chains.size());
@@ -584,10 +599,10 @@ std::vector<RankedGrasp> Optimiser::run(PlanTiming* timing, PlanStats* stats) {
 }  // namespace
 
 std::vector<RankedGrasp> generate_and_optimise(const InferenceInputs& in, const PlanParams& params,
-                                               PlanTiming* timing, PlanStats* stats) {
+                                               PlanTiming* timing, PlanStats* stats, const PlanProgress& progress) {
   if (in.model->grasp_views.empty()) throw InputError("model", "has no grasp-view pair to plan with");
   Optimiser opt(in, params);
-  return opt.run(timing, stats);
+  return opt.run(timing, stats, progress);
 }
 
 RankedGrasp evaluate_grasp(const InferenceInputs& in, const PlanParams& params, int grasp_view,
@@ -654,8 +669,7 @@ PlanResult plan_grasps(const GraspModel& model, const HandModel& hand, const Poi
     in.object_points.insert(in.object_points.end(), back.begin(), back.end());
   }
   in.table = pv.plane;
-  result.candidates = generate_and_optimise(in, params, &result.timing, &result.stats);
-  say("generation: " + std::to_string(result.stats.generated) + " grasps in " + std::to_string(result.timing.generation) + " s");
+  result.candidates = generate_and_optimise(in, params, &result.timing, &result.stats, progress);
   say("optimisation: " + std::to_string(params.annealing.steps) + " steps in " + std::to_string(result.timing.optimisation) +
       " s, " + std::to_string(result.candidates.size()) + " candidates (" + std::to_string(result.stats.table_pruned) +
       " pruned by the table)");

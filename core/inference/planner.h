@@ -97,8 +97,10 @@ struct InferenceInputs {
   std::vector<Eigen::Vector3d> object_points;  // for the collision expert
   std::optional<PlaneFit> table;
 };
+// `progress` hears of the generation and of each annealing segment (at every selection step).
 std::vector<RankedGrasp> generate_and_optimise(const InferenceInputs& in, const PlanParams& params,
-                                               PlanTiming* timing = nullptr, PlanStats* stats = nullptr);
+                                               PlanTiming* timing = nullptr, PlanStats* stats = nullptr,
+                                               const PlanProgress& progress = {});
 
 // Scores one given grasp exactly as the final ranking does (experts, path,
 // table), without optimising it. For tests and for re-checking a stored grasp.

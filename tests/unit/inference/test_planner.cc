@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <set>
 
 #include "../learning/learning_fixture.h"
@@ -149,6 +151,27 @@ TEST(Planner, SameSeedSameListWhateverTheThreads) {
   nlohmann::json ja = grasps_to_json(a, w.model, w.learn.hand, p1, src)["candidates"];
   nlohmann::json jb = grasps_to_json(b, w.model, w.learn.hand, p2, src)["candidates"];
   EXPECT_EQ(ja.dump(), jb.dump());
+}
+
+// Progress within annealing (the segments run in tenths to report it) changes nothing but the
+// lines reported: the same list, and the steps reported in order up to the last.
+TEST(Planner, ProgressWithinAnnealingChangesNothingButTheLines) {
+  World& w = world();
+  PlanParams p = small_params();
+  p.initial_grasps = 600;
+  p.annealing.steps = 40;
+  std::vector<std::string> lines;
+  const PlanResult quiet = plan_grasps(w.model, w.learn.hand, w.test_view, p);
+  const PlanResult told = plan_grasps(w.model, w.learn.hand, w.test_view, p, [&](const std::string& s) { lines.push_back(s); });
+  const PlanSources src;
+  EXPECT_EQ(grasps_to_json(quiet, w.model, w.learn.hand, p, src)["candidates"].dump(),
+            grasps_to_json(told, w.model, w.learn.hand, p, src)["candidates"].dump());
+  std::vector<int> steps;
+  for (const std::string& l : lines)
+    if (l.rfind("annealing: step ", 0) == 0) steps.push_back(std::stoi(l.substr(16)));
+  ASSERT_GE(steps.size(), 5u);
+  EXPECT_TRUE(std::is_sorted(steps.begin(), steps.end()));
+  EXPECT_EQ(steps.back(), 40);
 }
 
 // Early rejection (bounds on the link terms not yet evaluated) only skips work:
