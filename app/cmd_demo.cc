@@ -1,17 +1,23 @@
 // `gengrasp demo`: the whole pipeline on the bundled defaults, end to end:
 // teach the bundled demonstrations in simulation, train A4, see a novel object
-// once with the simulated depth camera, plan, draw the result headless, try the
-// best grasp in simulation through the approval gate, report.
+// once with the simulated depth camera, plan, draw the result headless, have the
+// operator approve a grasp in the review window where there is a display (else
+// approve the best), try it in simulation through the approval gate, report.
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <sstream>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
 #include "app/common_flags.h"
 #include "app/progress.h"
+#include "app/review_window.h"
 #include "core/cloud/cloud_io.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -35,7 +41,9 @@
 #include "hardware/teach/teach.h"
 #include "render/builders/cloud_builder.h"
 #include "render/builders/hand_builder.h"
+#include "render/builders/candidates_builder.h"
 #include "render/osmesa/osmesa_renderer.h"
+#include "render/viewer/viewer.h"
 #include "render/scene/draw_list.h"
 
 namespace gengrasp::app {
@@ -52,8 +60,54 @@ struct DemoArgs {
   std::uint64_t seed = 1;
   bool teach = false;               // teach the bundled specs afresh instead of loading assets/demos/NAME/
   sim::PhysicsCheckParams check;    // --physics-check K (hardware/sim/physics_check.h)
+  // The operator's review (view candidates' window) before the approval: where there is a display
+  // and the demo runs on a terminal, unless --headless; --review asks for it anyway.
+  bool review = false;
+  bool headless = false;
+  std::string review_keys;          // keys pressed once the window shows (scripts, tests)
+  double review_exit_after = -1.0;  // s; < 0: until the operator closes it
   CommonFlags flags;                // --json (the report), --quiet, --progress
 };
+
+// Whether step 6 opens the review window, or approves rank 1 headless. Throws InputError for
+// --review without a display.
+bool review_in_window(const DemoArgs& a) {
+  if (a.headless) return false;
+  std::string why;
+  const bool display = render::display_available(&why);
+  if (a.review && !display) throw InputError("--review", "needs a window: " + why);
+  return display && (a.review || (isatty(0) && isatty(1)));
+}
+
+// The operator reviews the candidates in a window and approves one (a, then y) through the gate;
+// the rank approved, or none when the window was closed without.
+std::optional<int> review_and_approve(const DemoArgs& a, const std::string& grasps_path, const std::string& view_path,
+                                      const std::string& approval_path, const std::string& audit_log) {
+  render::CandidateReview review(render::load_candidate_inputs(grasps_path));
+  hardware::ApprovalRequest req;
+  req.grasps_path = grasps_path;
+  req.view_path = view_path;
+  req.out_path = approval_path;
+  req.overwrite = true;  // each run of the demo approves its own new plan
+  const char* user = std::getenv("USER");
+  req.operator_name = user && *user ? user : "gengrasp-demo operator";
+  nlohmann::json record;
+  review.set_approver(gate_approver(req, audit_log, &record));
+  render::ViewerOptions vo;
+  vo.title = "gengrasp demo: review and approve (a, then y)";
+  render::Viewer viewer(vo);
+  const render::Picture pic = review.picture();
+  viewer.set_scene(pic.scene);
+  viewer.set_camera(render::frame_picture(pic, 960, 720));
+  viewer.set_legend(pic.legend);
+  attach_review(viewer, review);
+  viewer.grab();  // the first frame
+  std::stringstream keys(a.review_keys);
+  for (std::string k; std::getline(keys, k, ',');)
+    if (!k.empty()) viewer.press_key({k});
+  viewer.run(a.review_exit_after);
+  return review.approved_rank();
+}
 
 // The test view with the best candidates drawn over it.
 bool render_result(const HandModel& hand, const PointCloud& view, const PlanResult& plan, const std::string& path,
@@ -203,23 +257,34 @@ int run_demo(const DemoArgs& a) {
     report["no_picture"] = why;
   }
 
-  // 6. Approve the best grasp explicitly (the headless --approve, operator
-  // gengrasp-demo) and try it in simulation through the approval gate.
+  // 6. Approve a grasp: the operator in the review window where there is one, else the best
+  // grasp explicitly (operator gengrasp-demo); then try it in simulation through the gate.
   const std::string approval_path = (fs::path(a.out) / "approval.json").string();
   const hardware::AuditLog audit((fs::path(a.out) / "audit.jsonl").string());
+  const bool window = review_in_window(a);
+  std::optional<int> approved;
+  if (window) {
+    approved = review_and_approve(a, grasps_path, view_path, approval_path, audit.path());
+    report["review"] = {{"window", true}, {"approved_rank", approved ? nlohmann::json(*approved) : nlohmann::json(nullptr)}};
+  }
   try {
-    hardware::ApprovalRequest req;
-    req.grasps_path = grasps_path;
-    req.rank = 1;
-    req.view_path = view_path;
-    req.out_path = approval_path;
-    req.operator_name = "gengrasp-demo";
-    req.overwrite = true;  // each run of the demo approves its own new plan
-    hardware::approve_grasp(req, audit);
-    progress.say("approving rank 1 and trying it in simulation through the gate");
+    if (window && !approved) throw std::runtime_error("not approved");
+    if (!window) {
+      hardware::ApprovalRequest req;
+      req.grasps_path = grasps_path;
+      req.rank = 1;
+      req.view_path = view_path;
+      req.out_path = approval_path;
+      req.operator_name = "gengrasp-demo";
+      req.overwrite = true;  // each run of the demo approves its own new plan
+      hardware::approve_grasp(req, audit);
+    }
+    progress.say("trying the approved grasp in simulation through the gate");
     hardware::SimDriver driver(scene, object, settled);
     const nlohmann::json out = driver.execute(hardware::Gate(audit).check(approval_path, view_path, driver.name()));
-    info << "6. simulated trial of the best grasp (approved by gengrasp-demo -> " << approval_path << "): "
+    info << "6. simulated trial of " << (window ? "rank " + std::to_string(*approved) + ", approved in the review"
+                                                 : std::string("the best grasp, approved by gengrasp-demo"))
+         << " (-> " << approval_path << "): "
               << (out["lift_success"].get<bool>() ? "LIFTED" : "not lifted") << ", object rose "
               << out["object_rise_m"].get<double>() * 100 << " cm, robust "
               << (out["robust_success"].get<bool>() ? "yes" : "no") << "\n";
@@ -227,6 +292,10 @@ int run_demo(const DemoArgs& a) {
   } catch (const hardware::GateRefusal& e) {
     info << "6. the approval gate refused the best grasp, nothing was tried: " << e.what() << "\n";
     report["trial"] = {{"refused", e.reason()}, {"message", e.what()}};
+  } catch (const std::runtime_error& e) {
+    if (std::string(e.what()) != "not approved") throw;
+    info << "6. no grasp was approved in the review: nothing was tried\n";
+    report["trial"] = {{"not_approved", true}};
   }
   report["approval"] = approval_path;
   report["audit_log"] = audit.path();
@@ -258,6 +327,12 @@ void register_demo_command(CLI::App& app) {
                   "there (0: rank 1 by likelihood)")
       ->capture_default_str()->check(CLI::Range(0, 100));
   cmd->add_flag("--teach", a->teach, "Teach the bundled demonstrations afresh in simulation (into OUT/demos)");
+  auto* review = cmd->add_flag("--review", a->review,
+                               "Review and approve in a window (view candidates' keys) even when not on a terminal");
+  cmd->add_flag("--headless", a->headless, "Never open the review window: approve the best grasp (as without a display)")
+      ->excludes(review);
+  cmd->add_option("--review-keys", a->review_keys, "Keys pressed in the review window once it shows (comma-separated)");
+  cmd->add_option("--review-exit-after", a->review_exit_after, "Close the review window after this many seconds");
   add_common_flags(cmd, a->flags, "The demo's report (OUT/report.json: stage timings, paths, the trial)", true);
   add_package_path_flag(cmd);
   cmd->callback([a] { set_exit_code(run_demo(*a)); });

@@ -29,6 +29,7 @@
 #include "app/commands.h"
 #include "app/common_flags.h"
 #include "app/execute_approved.h"
+#include "app/review_window.h"
 #include "app/scene_kinds.h"
 #include "core/common/json_input.h"
 #include "core/common/atomic_file.h"
@@ -82,32 +83,6 @@ std::string planned_view(const std::string& grasps) {
   }
 }
 
-// The approval through the gate, run when the operator confirms in the window (a, then y):
-// the gate's checks first, the record written, and only then "approved". A refusal is shown in
-// the window, which stays open; it is also in the audit log.
-render::Approver gate_approver(const SceneArgs& args, const ViewOptions& o, nlohmann::json* record_out) {
-  return [&args, &o, record_out](int rank) -> render::ApprovalOutcome {
-    hardware::ApprovalRequest req;
-    req.grasps_path = args.grasps;
-    req.rank = rank;
-    req.view_path = o.view;
-    req.out_path = o.approval;
-    req.operator_name = o.operator_name;
-    req.overwrite = o.force;
-    if (req.operator_name.empty())
-      if (const char* user = std::getenv("USER")) req.operator_name = user;
-    const hardware::AuditLog log(o.audit_log.empty() ? default_audit_log(o.approval) : o.audit_log);
-    try {
-      *record_out = hardware::approve_grasp(req, log);
-      (*record_out)["audit_log_path"] = log.path();
-      return {true, "approved rank " + std::to_string(rank) + " -> " + o.approval};
-    } catch (const InputError& e) {
-      std::cerr << e.what() << "\n";
-      return {false, e.what()};
-    }
-  };
-}
-
 // After the review: what was approved (the record already written), or the rank chosen and the
 // command that approves it. What it did goes into `j` (--json); the text is printed unless --json.
 void report_approval(const SceneArgs& args, const ViewOptions& o, const render::CandidateReview& review,
@@ -136,15 +111,6 @@ void report_approval(const SceneArgs& args, const ViewOptions& o, const render::
   out << "approved rank " << *rank << " of " << args.grasps << "\n";
   out << "  -> " << o.approval << " (record hash " << record.value("record_hash", std::string("?")) << ", audit log "
       << record.value("audit_log_path", std::string("?")) << ")\n";
-}
-
-// Shows the review's current candidate, keeping the layers the operator hid.
-void show_candidate(render::Viewer& viewer, const render::CandidateReview& review) {
-  render::Picture pic = review.picture();
-  pic.scene.hidden_layers = viewer.scene().hidden_layers;
-  viewer.set_scene(pic.scene);
-  viewer.set_legend(pic.legend);
-  viewer.set_status(review.status());
 }
 
 void run_view(const std::string& kind, const SceneArgs& args, const ViewOptions& o) {
@@ -186,7 +152,15 @@ void run_view(const std::string& kind, const SceneArgs& args, const ViewOptions&
   nlohmann::json record;  // the approval record, once written
   nlohmann::json j_exec = nlohmann::json::array();  // what x ran, in order
   if (review) {
-    if (!o.view.empty() && !o.approval.empty()) review->set_approver(gate_approver(args, o, &record));
+    if (!o.view.empty() && !o.approval.empty()) {
+      hardware::ApprovalRequest req;
+      req.grasps_path = args.grasps;
+      req.view_path = o.view;
+      req.out_path = o.approval;
+      req.operator_name = o.operator_name;
+      req.overwrite = o.force;
+      review->set_approver(gate_approver(req, o.audit_log, &record));
+    }
     if (!o.execute.sim_scene.empty() || !o.execute.bridge.empty())
       review->set_executor([&o, &j_exec](int rank) -> render::ApprovalOutcome {
         // Through the gate, as `gengrasp execute` runs it: the record just written, the view.
@@ -207,18 +181,7 @@ void run_view(const std::string& kind, const SceneArgs& args, const ViewOptions&
           return {false, e.what()};
         }
       });
-    viewer.set_status(review->status());
-    viewer.set_extra_help(render::CandidateReview::keys());
-    viewer.set_key_handler([&review](const render::KeyEvent& e, render::Viewer& v) {
-      const render::KeyAction a = review->handle(e);
-      if (a != render::KeyAction::kIgnored) show_candidate(v, *review);
-      return a;
-    });
-    viewer.set_tick_handler([&review](double dt, render::Viewer& v) {
-      if (!review->tick(dt)) return false;
-      show_candidate(v, *review);
-      return true;
-    });
+    attach_review(viewer, *review);
   } else if (player) {
     viewer.set_status(player->status());
     viewer.set_extra_help(render::TrialPlayer::keys());

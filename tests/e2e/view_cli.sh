@@ -233,6 +233,20 @@ python3 -c '
 import json, sys; ev = [json.loads(l)["event"] for l in open(sys.argv[1])]
 assert ev.count("execution") == 1, ev' "$tmp/audit.jsonl" || fail "no execution line in the audit log"
 
+# demo with a display: the operator reviews and approves in the window (--review, keys a, y), and
+# the grasp approved is the one tried; --headless approves the best grasp without a window.
+"$exe" demo --out "$tmp/demo" --review --review-keys a,y --review-exit-after 30 --json >"$tmp/out" 2>"$tmp/err" ||
+  fail "demo --review: $(cat "$tmp/err")"
+python3 -c '
+import json, sys; j = json.load(open(sys.argv[1]))
+assert j["review"] == {"window": True, "approved_rank": 1} and "lift_success" in j["trial"], j.get("review")
+a = json.load(open(sys.argv[2])); assert a["rank"] == 1 and a["operator"] != "gengrasp-demo", a["operator"]' \
+  "$tmp/out" "$tmp/demo/approval.json" || fail "demo --review did not approve in the window: $(head -c 400 "$tmp/out")"
+"$exe" demo --out "$tmp/demo_headless" --headless --json >"$tmp/out" 2>"$tmp/err" || fail "demo --headless: $(cat "$tmp/err")"
+python3 -c '
+import json, sys; j = json.load(open(sys.argv[1])); assert "review" not in j and "lift_success" in j["trial"], j.keys()' \
+  "$tmp/out" || fail "demo --headless opened a review"
+
 # Real key presses and a shift+click through the X server (xdotool).
 if command -v xdotool >/dev/null; then
   "$exe" view candidates "$tmp/GRASPS.json" --size 480x360 --exit-after 30 --view "$tmp/view.pcd" \
