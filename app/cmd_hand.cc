@@ -19,6 +19,7 @@
 #include "core/common/error.h"
 #include "core/common/pose.h"
 #include "core/hand/hand_model.h"
+#include "core/hand/hand_structure.h"
 #include "core/hand/kinematics.h"
 
 namespace gengrasp::app {
@@ -134,6 +135,17 @@ Json info_json(const HandModel& m, const Eigen::AlignedBox3d& box) {
     j["bounding_box"] = {{"frame", m.link(m.wrist_link()).name},
                          {"min", vec_json(box.min())},
                          {"max", vec_json(box.max())}};
+  const HandStructure hs = hand_structure(m);
+  Json chains = Json::array();
+  for (const FingerChain& c : hs.chains) {
+    Json dofs = Json::array();
+    for (int d : c.dofs) dofs.push_back(m.dof_names()[static_cast<std::size_t>(d)]);
+    chains.push_back({{"name", c.name}, {"joints", dofs}, {"tip", m.link(c.tip).name}});
+  }
+  j["chains"] = chains;
+  j["thumb"] = hs.thumb >= 0 ? Json(hs.chains[static_cast<std::size_t>(hs.thumb)].name) : Json(nullptr);
+  j["thumb_found_by"] = hs.thumb < 0 ? Json(nullptr) : Json(hs.thumb_named ? "name" : "closing against the others");
+  j["palm_normal"] = {{"frame", m.link(m.wrist_link()).name}, {"direction", vec_json(hs.palm_normal_H)}};
   j["warnings"] = m.warnings();
   return j;
 }
@@ -170,6 +182,18 @@ void print_info_text(const HandModel& m, const Eigen::AlignedBox3d& box) {
   std::cout << "\ncontact links:";
   for (int l : m.contact_links()) std::cout << " " << m.link(l).name;
   std::cout << "\n";
+  const HandStructure hs = hand_structure(m);
+  const Eigen::Vector3d& n = hs.palm_normal_H;
+  std::cout << "palm faces (" << fmt(n.x()) << ", " << fmt(n.y()) << ", " << fmt(n.z())
+            << ") in the wrist frame (the way the fingertips close)\n";
+  std::cout << "fingers (chains below the wrist):";
+  for (const FingerChain& c : hs.chains) std::cout << " " << c.name << " (" << c.dofs.size() << " dof)";
+  std::cout << "\n";
+  if (hs.thumb >= 0)
+    std::cout << "thumb: " << hs.chains[static_cast<std::size_t>(hs.thumb)].name << " ("
+              << (hs.thumb_named ? "by its name" : "the chain that closes against the others") << ")\n";
+  else
+    std::cout << "thumb: none stands out\n";
   if (!box.isEmpty())
     std::cout << "bounding box (joints at 0, in the wrist frame) [m]: min (" << fmt(box.min().x())
               << ", " << fmt(box.min().y()) << ", " << fmt(box.min().z()) << ")  max ("

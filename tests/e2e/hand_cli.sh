@@ -60,6 +60,16 @@ XML
 ROS_PACKAGE_PATH="/nonexistent:$tmp/share" "$exe" hand info "$tmp/pkg.urdf" --json |
   python3 -c 'import json,sys; d=json.load(sys.stdin); assert d["meshes"][0]["found"]' || fail "ROS_PACKAGE_PATH"
 
+# Which way the palm faces and which chain is the thumb.
+"$exe" hand info "$src/assets/hands/five_finger/five_finger.urdf" --json >"$tmp/structure.json" 2>/dev/null
+python3 -c '
+import json, sys; j = json.load(open(sys.argv[1]))
+assert j["thumb"] == "thumb_base" and j["thumb_found_by"] == "name" and len(j["chains"]) == 5, j["chains"]
+assert j["palm_normal"]["frame"] == "palm" and j["palm_normal"]["direction"][0] > 0.9, j["palm_normal"]' \
+  "$tmp/structure.json" || fail "hand info: palm normal or thumb"
+"$exe" hand info "$src/assets/hands/five_finger/five_finger.urdf" | grep -q "thumb: thumb_base (by its name)" ||
+  fail "hand info does not say which chain is the thumb"
+
 # --package-path on the commands that read a hand, wherever it comes from: a five-finger hand
 # whose index fingertip is a package:// mesh tries a grasp (sim trial --hand) with it, and
 # without it stops naming the mesh; a folder that is not there is refused by name.
