@@ -36,22 +36,37 @@ inline render::Image render_picture(const render::Picture& pic, int width, int h
   return renderer.render(render::scene_with_legend(pic, camera), camera);
 }
 
-inline void expect_matches_golden(const render::Image& image, const std::string& name) {
+// Where a mismatch leaves NAME.actual.png and NAME.diff.png: render_snapshots/ of the working directory.
+inline std::filesystem::path snapshot_dir() {
+  const std::filesystem::path dir = std::filesystem::current_path() / "render_snapshots";
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// `image` against the golden `name`; the actual and diff images (NAME TAG.actual.png, .diff.png)
+// are kept only when they differ.
+inline render::ImageCompareResult compare_with_golden(const render::Image& image, const std::string& name,
+                                                      const std::string& tag = "") {
   namespace fs = std::filesystem;
+  const fs::path actual = snapshot_dir() / (name + tag + ".actual.png"), diff = snapshot_dir() / (name + tag + ".diff.png");
+  fs::remove(diff);
+  render::write_png(image, actual.string());
+  render::ImageCompareResult r = render::compare_images(actual.string(), golden_path(name).string(), {}, diff.string());
+  if (r.passed) fs::remove(actual);
+  return r;
+}
+
+// Passes when `image` matches the golden `name` (or, with GENGRASP_UPDATE_GOLDENS=1, writes it).
+inline void expect_matches_golden(const render::Image& image, const std::string& name) {
   if (updating_goldens()) {
     render::write_png(image, golden_path(name).string());
     std::cout << "updated golden " << golden_path(name) << "\n";
     return;
   }
-  ASSERT_TRUE(fs::exists(golden_path(name))) << golden_path(name) << " is missing; create it with GENGRASP_UPDATE_GOLDENS=1";
-  const fs::path dir = fs::current_path() / "render_snapshots";
-  fs::create_directories(dir);
-  const fs::path actual = dir / (name + ".actual.png"), diff = dir / (name + ".diff.png");
-  fs::remove(diff);
-  render::write_png(image, actual.string());
-  const render::ImageCompareResult r = render::compare_images(actual.string(), golden_path(name).string(), {}, diff.string());
-  if (r.passed) fs::remove(actual);
-  EXPECT_TRUE(r.passed) << r.message << "\n(actual and diff in " << dir << ")";
+  ASSERT_TRUE(std::filesystem::exists(golden_path(name)))
+      << golden_path(name) << " is missing; create it with GENGRASP_UPDATE_GOLDENS=1";
+  const render::ImageCompareResult r = compare_with_golden(image, name);
+  EXPECT_TRUE(r.passed) << r.message << "\n(actual and diff in " << snapshot_dir() << ")";
 }
 
 }  // namespace gengrasp::testing

@@ -22,57 +22,23 @@
 #include "render/osmesa/osmesa_renderer.h"
 #include "render/scene/primitives.h"
 #include "../common/shared_data.h"
+#include "../golden_image.h"
 
 using namespace gengrasp;
 using namespace gengrasp::render;
 namespace fs = std::filesystem;
+using gengrasp::testing::compare_with_golden;
+using gengrasp::testing::expect_matches_golden;
+using gengrasp::testing::golden_path;
+using gengrasp::testing::snapshot_dir;
+using gengrasp::testing::updating_goldens;
 
 namespace {
-
-fs::path golden_path(const std::string& name) {
-  return fs::path(GENGRASP_SOURCE_DIR) / "screenshots" / (name + ".png");
-}
-
-fs::path output_dir() {
-  const fs::path dir = fs::current_path() / "render_snapshots";
-  fs::create_directories(dir);
-  return dir;
-}
-
-bool updating_goldens() {
-  const char* env = std::getenv("GENGRASP_UPDATE_GOLDENS");
-  return env && std::string(env) == "1";
-}
 
 Image render_headless(const Scene& scene, const Camera& camera) {
   unsetenv("DISPLAY");
   OsmesaRenderer renderer;
   return renderer.render(scene, camera);
-}
-
-// Compares `image` with the golden `name`; keeps the actual and diff images
-// only when they differ.
-ImageCompareResult compare_with_golden(const Image& image, const std::string& name,
-                                       const std::string& tag) {
-  const fs::path actual = output_dir() / (name + tag + ".actual.png");
-  const fs::path diff = output_dir() / (name + tag + ".diff.png");
-  fs::remove(diff);
-  write_png(image, actual.string());
-  ImageCompareResult r = compare_images(actual.string(), golden_path(name).string(), {}, diff.string());
-  if (r.passed) fs::remove(actual);
-  return r;
-}
-
-void expect_matches_golden(const Image& image, const std::string& name) {
-  if (updating_goldens()) {
-    write_png(image, golden_path(name).string());
-    std::cout << "updated golden " << golden_path(name) << "\n";
-    return;
-  }
-  ASSERT_TRUE(fs::exists(golden_path(name)))
-      << golden_path(name) << " is missing; create it with GENGRASP_UPDATE_GOLDENS=1";
-  const ImageCompareResult r = compare_with_golden(image, name, "");
-  EXPECT_TRUE(r.passed) << r.message << "\n(actual and diff in " << output_dir() << ")";
 }
 
 // Fraction of pixels that differ from the background colour.
@@ -154,8 +120,8 @@ TEST(Snapshot, FailsWhenAColourOrAPoseChanges) {
   EXPECT_FALSE(by_pose.passed) << "a box moved by 2 cm still matches the golden";
   // Only the failing comparisons leave files behind; these are expected, so tidy up.
   for (const char* tag : {".recoloured", ".moved"}) {
-    fs::remove(output_dir() / (std::string("scene_test") + tag + ".actual.png"));
-    fs::remove(output_dir() / (std::string("scene_test") + tag + ".diff.png"));
+    fs::remove(snapshot_dir() / (std::string("scene_test") + tag + ".actual.png"));
+    fs::remove(snapshot_dir() / (std::string("scene_test") + tag + ".diff.png"));
   }
 }
 

@@ -18,6 +18,7 @@
 #include "render/image/image_compare.h"
 #include "render/image/png_io.h"
 #include "render/osmesa/osmesa_renderer.h"
+#include "../golden_image.h"
 
 using namespace gengrasp;
 using namespace gengrasp::render;
@@ -26,18 +27,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string kTrial = std::string(GENGRASP_SOURCE_DIR) + "/tests/data/trial/book_trial.json";
-const fs::path kGolden = fs::path(GENGRASP_SOURCE_DIR) / "screenshots" / "picture_trial.png";
-
-bool updating_goldens() {
-  const char* env = std::getenv("GENGRASP_UPDATE_GOLDENS");
-  return env && std::string(env) == "1";
-}
-
-fs::path output_dir() {
-  const fs::path dir = fs::current_path() / "render_snapshots";
-  fs::create_directories(dir);
-  return dir;
-}
+const fs::path kGolden = gengrasp::testing::golden_path("picture_trial");
 
 // The picture as `render trial` draws it at 1280 x 480.
 Image render_trial(const TrialInputs& in, const TrialStyle& style = {}) {
@@ -49,13 +39,7 @@ Image render_trial(const TrialInputs& in, const TrialStyle& style = {}) {
 }
 
 ImageCompareResult compare(const Image& image, const std::string& tag) {
-  const fs::path actual = output_dir() / ("picture_trial" + tag + ".actual.png");
-  const fs::path diff = output_dir() / ("picture_trial" + tag + ".diff.png");
-  fs::remove(diff);
-  write_png(image, actual.string());
-  ImageCompareResult r = compare_images(actual.string(), kGolden.string(), {}, diff.string());
-  if (r.passed) fs::remove(actual);
-  return r;
+  return gengrasp::testing::compare_with_golden(image, "picture_trial", tag);
 }
 
 }  // namespace
@@ -64,14 +48,7 @@ TEST(TrialPicture, MatchesTheGolden) {
   const TrialInputs in = load_trial_inputs(kTrial);
   ASSERT_EQ(in.record.snapshots.size(), 5u);
   const Image image = render_trial(in);
-  if (updating_goldens()) {
-    write_png(image, kGolden.string());
-    std::cout << "updated golden " << kGolden << "\n";
-    return;
-  }
-  ASSERT_TRUE(fs::exists(kGolden)) << kGolden << " is missing; create it with GENGRASP_UPDATE_GOLDENS=1";
-  const ImageCompareResult r = compare(image, "");
-  EXPECT_TRUE(r.passed) << r.message << "\n(actual and diff in " << output_dir() << ")";
+  gengrasp::testing::expect_matches_golden(image, "picture_trial");
 }
 
 TEST(TrialPicture, APanelPerMomentWithTheHandsLinks) {
@@ -101,7 +78,7 @@ TEST(TrialPicture, APanelPerMomentWithTheHandsLinks) {
 // The comparison catches a pose that changed (the object 2 cm aside at every
 // moment, as a different trial would leave it) and a colour that changed.
 TEST(TrialPicture, FailsWhenAPoseOrAColourChanges) {
-  if (updating_goldens() || !fs::exists(kGolden)) GTEST_SKIP() << "no golden to compare with";
+  if (gengrasp::testing::updating_goldens() || !fs::exists(kGolden)) GTEST_SKIP() << "no golden to compare with";
   TrialInputs in = load_trial_inputs(kTrial);
   for (TrialSnapshot& s : in.record.snapshots) s.X_WO.translation().x() += 0.02;
   const ImageCompareResult moved = compare(render_trial(in), ".moved");
