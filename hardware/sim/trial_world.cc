@@ -79,15 +79,7 @@ Eigen::VectorXd TrialWorld::measured_q() const {
 
 std::vector<double> TrialWorld::object_normal_forces() const {
   std::vector<double> force(static_cast<size_t>(hand_.num_links()), 0.0);
-  for (int i = 0; i < w_.d->ncon; ++i) {
-    const mjContact& k = w_.d->contact[i];
-    const int b1 = w_.m->geom_bodyid[k.geom1], b2 = w_.m->geom_bodyid[k.geom2];
-    const int link = b2 == object_body_ ? link_of_body_[b1] : b1 == object_body_ ? link_of_body_[b2] : -1;
-    if (link < 0) continue;
-    mjtNum f[6];
-    mj_contactForce(w_.m, w_.d, i, f);  // in the contact frame: f[0] along the normal
-    force[static_cast<size_t>(link)] += std::abs(f[0]);
-  }
+  for (const LinkForce& c : object_contact_forces()) force[static_cast<size_t>(c.link)] += c.normal;
   return force;
 }
 
@@ -136,7 +128,7 @@ std::vector<TrialWorld::LinkForce> TrialWorld::object_contact_forces() const {
     mj_contactForce(w_.m, w_.d, i, f);
     Eigen::Vector3d f_W = Eigen::Vector3d::Zero();
     for (int r = 0; r < 3; ++r) f_W += f[r] * Eigen::Vector3d(k.frame[3 * r], k.frame[3 * r + 1], k.frame[3 * r + 2]);
-    out.push_back({link, {Eigen::Vector3d(k.pos[0], k.pos[1], k.pos[2]), b2 == object_body_ ? f_W : -f_W}});
+    out.push_back({link, {Eigen::Vector3d(k.pos[0], k.pos[1], k.pos[2]), b2 == object_body_ ? f_W : -f_W}, std::abs(f[0])});
   }
   return out;
 }

@@ -63,10 +63,11 @@ class TrialWorld {
   std::vector<double> object_normal_forces() const;
 
   // The hand-object contacts now: the hand link, the point and the force the hand applies
-  // to the object there (world frame, N).
+  // to the object there (world frame, N), and its normal component's size.
   struct LinkForce {
     int link = -1;
     ContactForce force;
+    double normal = 0.0;  // |normal component| [N]
   };
   std::vector<LinkForce> object_contact_forces() const;
 

@@ -84,24 +84,17 @@ link += ('<collision><origin xyz="0 0 0.01" rpy="0 0 0"/><geometry>'
          '<mesh filename="package://mypkg/meshes/tip.obj" scale="1 1 1"/></geometry></collision>')
 open(sys.argv[2], 'w').write(text[:start] + link + text[end:])
 PY
-cat >"$tmp/book.json" <<'JSON'
-{"object": {"procedural": "box", "params": {"size_x": 0.025, "size_y": 0.05, "size_z": 0.14}, "mass": 0.2}, "seed": 1}
-JSON
-cat >"$tmp/grasp.json" <<'JSON'
-{"wrist_path": [{"p": [-0.14, 0.10, 0.07], "q": [0.70710678, 0.70710678, 0, 0]},
-                {"p": [-0.04, 0.10, 0.07], "q": [0.70710678, 0.70710678, 0, 0]}],
- "grasp": {"index_mcp": 0.5, "index_pip": 0.45, "middle_mcp": 0.5, "middle_pip": 0.45,
-           "ring_mcp": 0.5, "ring_pip": 0.45, "little_mcp": 0.5, "little_pip": 0.45}}
-JSON
-"$exe" sim trial "$tmp/book.json" "$tmp/grasp.json" --hand "$tmp/five_pkg.urdf" --package-path "$tmp/share" \
+. "$src/tests/e2e/lib/book_trial.sh"
+book_trial "$tmp"
+"$exe" sim trial "$tmp/book.json" "$tmp/book_grasp.json" --hand "$tmp/five_pkg.urdf" --package-path "$tmp/share" \
   --no-pushes --json >"$tmp/pkg_trial.json" 2>"$tmp/err" || fail "sim trial --package-path: $(cat "$tmp/err")"
 python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["hand"] == "five_finger" and "lift_success" in j, j' \
   "$tmp/pkg_trial.json" || fail "sim trial --package-path printed: $(head -c 300 "$tmp/pkg_trial.json")"
 set +e
-(unset ROS_PACKAGE_PATH; "$exe" sim trial "$tmp/book.json" "$tmp/grasp.json" --hand "$tmp/five_pkg.urdf" --no-pushes) \
+(unset ROS_PACKAGE_PATH; "$exe" sim trial "$tmp/book.json" "$tmp/book_grasp.json" --hand "$tmp/five_pkg.urdf" --no-pushes) \
   >"$tmp/out" 2>&1; rc=$?
 [ $rc -eq 2 ] && grep -q "mypkg" "$tmp/out" || fail "sim trial without --package-path: exit $rc, $(cat "$tmp/out")"
-"$exe" sim trial "$tmp/book.json" "$tmp/grasp.json" --package-path "$tmp/nowhere" >"$tmp/out" 2>&1; rc=$?
+"$exe" sim trial "$tmp/book.json" "$tmp/book_grasp.json" --package-path "$tmp/nowhere" >"$tmp/out" 2>&1; rc=$?
 [ $rc -eq 2 ] && grep -q "package-path" "$tmp/out" || fail "--package-path to no folder: exit $rc, $(cat "$tmp/out")"
 # Every command that reads a hand takes it.
 for c in train plan teach evaluate experiment approve execute demo "sim trial"; do

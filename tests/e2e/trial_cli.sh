@@ -9,19 +9,11 @@ exe=$1; src=$2
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 unset DISPLAY
 . "$src/tests/e2e/lib/common.sh"
+. "$src/tests/e2e/lib/book_trial.sh"
+book_trial "$tmp"
 
-cat >"$tmp/book.json" <<'JSON'
-{"object": {"procedural": "box", "params": {"size_x": 0.025, "size_y": 0.05, "size_z": 0.14}, "mass": 0.2}, "seed": 1}
-JSON
-cat >"$tmp/grasp.json" <<'JSON'
-{"hand": "five_finger",
- "wrist_path": [{"p": [-0.14, 0.10, 0.07], "q": [0.70710678, 0.70710678, 0, 0]},
-                {"p": [-0.04, 0.10, 0.07], "q": [0.70710678, 0.70710678, 0, 0]}],
- "grasp": {"index_mcp": 0.5, "index_pip": 0.45, "middle_mcp": 0.5, "middle_pip": 0.45,
-           "ring_mcp": 0.5, "ring_pip": 0.45, "little_mcp": 0.5, "little_pip": 0.45}}
-JSON
 
-"$exe" sim trial "$tmp/book.json" "$tmp/grasp.json" --json --record "$tmp/out/TRIAL.json" >"$tmp/trial.json" 2>"$tmp/err" ||
+"$exe" sim trial "$tmp/book.json" "$tmp/book_grasp.json" --json --record "$tmp/out/TRIAL.json" >"$tmp/trial.json" 2>"$tmp/err" ||
   fail "sim trial --record: $(cat "$tmp/err")"
 python3 - "$tmp/out/TRIAL.json" "$tmp/trial.json" <<'PY' || fail "TRIAL.json is not as expected"
 import json, os, sys
@@ -43,14 +35,14 @@ hold = [x for x in f if x['moment'] == 'hold']
 up = sum(sum(c[5] for c in x.get('forces', [])) for x in hold) / len(hold)
 assert abs(up - 0.2 * 9.81) < 0.3 * 0.2 * 9.81, up  # the grip holds the 0.2 kg box up
 PY
-"$exe" sim trial "$tmp/book.json" "$tmp/grasp.json" --json --no-pushes --record "$tmp/moments.json" --frame-period 0 >/dev/null 2>&1 ||
+"$exe" sim trial "$tmp/book.json" "$tmp/book_grasp.json" --json --no-pushes --record "$tmp/moments.json" --frame-period 0 >/dev/null 2>&1 ||
   fail "sim trial --frame-period 0"
 python3 -c "import json, sys; sys.exit('frames' in json.load(open('$tmp/moments.json')))" || fail "--frame-period 0 recorded frames"
 expect_exit() { local want=$1; shift; "$exe" "$@" >/dev/null 2>&1; [ $? -eq "$want" ] || fail "gengrasp $*: not exit $want"; }
-expect_exit 2 sim trial "$tmp/book.json" "$tmp/grasp.json" --record "$tmp/x.json" --frame-period -1
+expect_exit 2 sim trial "$tmp/book.json" "$tmp/book_grasp.json" --record "$tmp/x.json" --frame-period -1
 
 # Without --record: the same outcome keys as before, no record.
-"$exe" sim trial "$tmp/book.json" "$tmp/grasp.json" --json --no-pushes >"$tmp/plain.json" 2>/dev/null
+"$exe" sim trial "$tmp/book.json" "$tmp/book_grasp.json" --json --no-pushes >"$tmp/plain.json" 2>/dev/null
 python3 -c "
 import json, sys; j = json.load(open('$tmp/plain.json'))
 sys.exit(0 if 'record' not in j and 'snapshots' not in j and 'lift_success' in j else 1)" ||
@@ -72,7 +64,7 @@ expect2() {
 }
 expect2 "'dropped' was not recorded" render trial "$tmp/out/TRIAL.json" --moment dropped -o "$tmp/x.png"
 expect2 "missing.json" render trial "$tmp/missing.json" -o "$tmp/x.png"
-expect2 "is not a trial record" render trial "$tmp/grasp.json" -o "$tmp/x.png"
+expect2 "is not a trial record" render trial "$tmp/book_grasp.json" -o "$tmp/x.png"
 [ -f "$tmp/x.png" ] && fail "a picture was written for bad input"
 
 [ $fails -eq 0 ] && echo "trial: all checks passed"

@@ -197,16 +197,8 @@ python3 -c 'import json, sys; j = json.load(open(sys.argv[1])); assert j["approv
   fail "b, m, a, y: $(head -c 400 "$tmp/out")"
 
 # The trial player: a trial recorded with frames plays (space) in the window's own clock.
-cat >"$tmp/book.json" <<'JSON'
-{"object": {"procedural": "box", "params": {"size_x": 0.025, "size_y": 0.05, "size_z": 0.14}, "mass": 0.2}, "seed": 1}
-JSON
-cat >"$tmp/book_grasp.json" <<'JSON'
-{"hand": "five_finger",
- "wrist_path": [{"p": [-0.14, 0.10, 0.07], "q": [0.70710678, 0.70710678, 0, 0]},
-                {"p": [-0.04, 0.10, 0.07], "q": [0.70710678, 0.70710678, 0, 0]}],
- "grasp": {"index_mcp": 0.5, "index_pip": 0.45, "middle_mcp": 0.5, "middle_pip": 0.45,
-           "ring_mcp": 0.5, "ring_pip": 0.45, "little_mcp": 0.5, "little_pip": 0.45}}
-JSON
+. "$src/tests/e2e/lib/book_trial.sh"
+book_trial "$tmp"
 "$exe" sim trial "$tmp/book.json" "$tmp/book_grasp.json" --no-pushes --record "$tmp/TRIAL.json" >/dev/null 2>&1 ||
   fail "sim trial --record for the player"
 "$exe" view trial "$tmp/TRIAL.json" --size 480x360 --keys space --exit-after 2 --json >"$tmp/out" 2>"$tmp/err"

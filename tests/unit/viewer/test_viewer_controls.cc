@@ -33,6 +33,16 @@ CandidateInputs review_inputs(int n) {
   return in;
 }
 
+// What GRASPS.json says of a candidate: its experts, the grasp view it came from, a query term
+// (prototype 7, 3.5) for every contact link of the hand.
+void give_reasons(const HandModel& hand, Candidate& c) {
+  c.experts = CandidateExperts{-1.25, 4.5, 12.75, 2.0, 0.0031};
+  c.demonstration = "pinch";
+  c.view = 2;
+  c.grasp = 1;
+  for (int l : hand.contact_links()) c.links.push_back({hand.links()[static_cast<std::size_t>(l)].name, 7, 3.5});
+}
+
 }  // namespace
 
 TEST(ViewerControls, NumberKeysToggleTheSortedLayers) {
@@ -161,13 +171,8 @@ TEST(CandidateReview, XExecutesOnlyWhatWasApprovedAndTheWindowStaysOpenForIt) {
 TEST(CandidateReview, TheBreakdownGivesTheExpertsLinksOriginAndContacts) {
   CandidateInputs in = review_inputs(2);
   Candidate& c = in.candidates[0];
-  c.experts = CandidateExperts{-1.25, 4.5, 12.75, 2.0, 0.0031};
-  c.demonstration = "pinch";
-  c.view = 2;
-  c.grasp = 1;
+  give_reasons(in.hand, c);
   c.seed_link = in.hand.links()[static_cast<std::size_t>(in.hand.contact_links().front())].name;
-  for (int l : in.hand.contact_links())
-    c.links.push_back({in.hand.links()[static_cast<std::size_t>(l)].name, 7, 3.5});
   CandidateReview review(in);
   const std::vector<std::string> lines = review.breakdown_lines();
   ASSERT_GE(lines.size(), 3u + c.links.size());
@@ -257,12 +262,7 @@ TEST(CandidateReview, RefusesAFileWithoutCandidates) {
 TEST(CandidateReview, TheBreakdownAndTheMotionMatchTheGolden) {
   CandidateInputs in = review_inputs(3);
   Candidate& c = in.candidates[0];
-  c.experts = CandidateExperts{-1.25, 4.5, 12.75, 2.0, 0.0031};
-  c.demonstration = "pinch";
-  c.view = 2;
-  c.grasp = 1;
-  for (int l : in.hand.contact_links())
-    c.links.push_back({in.hand.links()[static_cast<std::size_t>(l)].name, 7, 3.5});
+  give_reasons(in.hand, c);
   Pose X_pre = c.X_WH;
   X_pre.translation().z() += 0.15;
   c.trajectory = {{"pregrasp", X_pre, Eigen::VectorXd::Zero(in.hand.num_dof())},
