@@ -109,32 +109,9 @@ BuiltScene build_hand(const SceneArgs& a) {
   // Which way the palm faces (an arrow from the wrist) and which chain is the thumb (a label at
   // its tip): core/hand/hand_structure.h, as `hand info` says; layer "structure".
   const HandStructure hs = hand_structure(model);
-  render::Node& structure = b.scene.root.add_child(render::Node("structure", X_W_wrist, "structure"));
   const Eigen::AlignedBox3d box = hand_bounds(model, ws);
   const double reach = box.isEmpty() ? 0.1 : 0.4 * box.sizes().maxCoeff();
-  // From the middle of the wrist link's first shape (the palm), in the wrist frame.
-  const HandLink& wrist = model.link(model.wrist_link());
-  Eigen::Vector3d from = Eigen::Vector3d::Zero();
-  if (!wrist.collision.empty()) from = wrist.collision.front().X_LS.translation();
-  else if (!wrist.visual.empty()) from = wrist.visual.front().X_LS.translation();
-  render::Arrow palm;
-  palm.tail = from;
-  palm.head = from + reach * hs.palm_normal_H;
-  palm.color = render::colors::kBlue;
-  structure.add(palm);
-  render::TextLabel palm_label;
-  palm_label.position = palm.head;
-  palm_label.text = "palm faces";
-  palm_label.color = render::colors::kBlue;
-  structure.add(palm_label);
-  if (hs.thumb >= 0) {
-    const int tip = hs.chains[static_cast<std::size_t>(hs.thumb)].tip;
-    render::TextLabel thumb;
-    thumb.position = X_W_wrist.inverse() * ws.X_WL[static_cast<std::size_t>(tip)].translation();
-    thumb.text = "thumb";
-    thumb.color = render::colors::kRed;
-    structure.add(thumb);
-  }
+  b.scene.root.add_child(render::make_hand_structure_node(model, ws, X_W_wrist, hs, reach));
   b.legend.push_back({"palm faces the arrow; thumb: " +
                       (hs.thumb >= 0 ? hs.chains[static_cast<std::size_t>(hs.thumb)].name : std::string("none"))});
   render::FitCameraParams fit;

@@ -109,8 +109,16 @@ Eigen::VectorXd close_hand(const std::string& method, const sim::Scene& scene, c
   return contact.q;
 }
 
-// `views` cameras looking at `centre` from `distance` on a ring, alternating between two heights.
-std::vector<sim::CameraSpec> ring_cameras(const Eigen::Vector3d& centre, int views, double distance) {
+double spec_squeeze(const json& spec, const std::string& spec_path) {
+  const json& v = spec.contains("squeeze") ? spec["squeeze"] : json(0.3);
+  if (!v.is_number() || !(v.get<double>() >= 0.0 && v.get<double>() <= 3.0))
+    throw InputError(spec_path, "squeeze: expected a number from 0 to 3");
+  return v.get<double>();
+}
+
+}  // namespace
+
+std::vector<sim::CameraSpec> teaching_cameras(const Eigen::Vector3d& centre, int views, double distance) {
   std::vector<sim::CameraSpec> cameras;
   for (int k = 0; k < views; ++k) {
     const double az = 2.0 * M_PI * k / views + 0.3;
@@ -122,15 +130,6 @@ std::vector<sim::CameraSpec> ring_cameras(const Eigen::Vector3d& centre, int vie
   }
   return cameras;
 }
-
-double spec_squeeze(const json& spec, const std::string& spec_path) {
-  const json& v = spec.contains("squeeze") ? spec["squeeze"] : json(0.3);
-  if (!v.is_number() || !(v.get<double>() >= 0.0 && v.get<double>() <= 3.0))
-    throw InputError(spec_path, "squeeze: expected a number from 0 to 3");
-  return v.get<double>();
-}
-
-}  // namespace
 
 sim::TrialOutcome replay_demonstration(const std::string& spec_path, const std::string& demo_dir) {
   const json spec = read_spec(spec_path);
@@ -151,43 +150,44 @@ sim::TrialOutcome replay_demonstration(const std::string& spec_path, const std::
   return sim::run_trial(scene, object, settled, hand, g, scene.seed);
 }
 
-static TeachResult teach_walk(const std::string& spec_path, const std::string& out_dir, const TeachOptions& options) {
+static TeachSpec read_teach_spec_walk(const std::string& spec_path) {
   const json spec = read_spec(spec_path);
-  const auto path_of = [&](const char* key) { return spec_path_of(spec, spec_path, key); };
-  const sim::Scene scene_in = sim::load_scene(path_of("scene"));
-  const std::string urdf = path_of("hand");
-  const HandModel hand = load_hand(urdf);
+  TeachSpec t;
+  t.path = spec_path;
+  t.scene = spec_path_of(spec, spec_path, "scene");
+  t.hand = spec_path_of(spec, spec_path, "hand");
+  t.name = spec.value("name", fs::path(spec_path).stem().string());
   if (!spec.contains("wrist_in_object")) throw InputError(spec_path, "missing \"wrist_in_object\"");
-  const Pose X_OH = pose_from_json(spec.at("wrist_in_object"), spec_path + ": wrist_in_object");
-  const auto preshape = joints_of(spec.value("preshape", json::object()), spec_path, "preshape");
-  const auto closed = joints_of(spec.value("closed", json::object()), spec_path, "closed");
-  Eigen::Vector3d axis(-1, 0, 0);
+  t.X_OH = pose_from_json(spec.at("wrist_in_object"), spec_path + ": wrist_in_object");
+  t.preshape = joints_of(spec.value("preshape", json::object()), spec_path, "preshape");
+  t.closed = joints_of(spec.value("closed", json::object()), spec_path, "closed");
   if (spec.contains("approach_axis")) {
     const auto& a = spec["approach_axis"];
     if (!a.is_array() || a.size() != 3) throw InputError(spec_path, "approach_axis: expected [x, y, z]");
-    axis = Eigen::Vector3d(a[0].get<double>(), a[1].get<double>(), a[2].get<double>());
-    if (axis.norm() < 1e-9) throw InputError(spec_path, "approach_axis: zero vector");
-    axis.normalize();
+    t.approach_axis = Eigen::Vector3d(a[0].get<double>(), a[1].get<double>(), a[2].get<double>());
+    if (t.approach_axis.norm() < 1e-9) throw InputError(spec_path, "approach_axis: zero vector");
+    t.approach_axis.normalize();
   }
-  const double approach = spec.value("approach_distance", 0.10);
-  const int views = spec.value("views", 7);
-  const double distance = spec.value("view_distance", 0.7);
-  if (views < 1 || views > 32) throw InputError(spec_path, "views: expected 1 to 32");
-  const double squeeze = spec_squeeze(spec, spec_path);
-  const std::string close_method = spec_close(spec, spec_path);
-  const double crop = spec.value("crop_radius", 0.3);
-  if (!(crop > 0.0)) throw InputError(spec_path, "crop_radius: expected a positive distance [m]");
+  t.approach_distance = spec.value("approach_distance", 0.10);
+  t.views = spec.value("views", 7);
+  t.view_distance = spec.value("view_distance", 0.7);
+  if (t.views < 1 || t.views > 32) throw InputError(spec_path, "views: expected 1 to 32");
+  t.squeeze = spec_squeeze(spec, spec_path);
+  t.close = spec_close(spec, spec_path);
+  t.crop_radius = spec.value("crop_radius", 0.3);
+  if (!(t.crop_radius > 0.0)) throw InputError(spec_path, "crop_radius: expected a positive distance [m]");
+  return t;
+}
 
-  // The object as the camera and the hand find it: settled on the table.
-  sim::Scene scene = scene_in;
-  const sim::ObjectModel object = sim::build_object(scene.object);
-  const sim::SettledObject settled = sim::settle_object(scene, object);
-  const Pose X_WH = settled.X_WO * X_OH;
+TeachSpec read_teach_spec(const std::string& spec_path) {
+  return interpret_json(spec_path, [&] { return read_teach_spec_walk(spec_path); });
+}
 
-  // h^t: the pre-shape; h^g: closed until each finger touches.
-  const Eigen::VectorXd q_open = clamp_to_limits(hand, joint_vector(hand, preshape, spec_path + ": preshape"));
-  Eigen::VectorXd q_closed = q_open;
-  for (const auto& [name, v] : closed) {
+void teach_postures(const TeachSpec& spec, const HandModel& hand, Eigen::VectorXd& q_open, Eigen::VectorXd& q_closed) {
+  const std::string& spec_path = spec.path;
+  q_open = clamp_to_limits(hand, joint_vector(hand, spec.preshape, spec_path + ": preshape"));
+  q_closed = q_open;
+  for (const auto& [name, v] : spec.closed) {
     const int d = hand.dof_index(name);
     if (d < 0) throw InputError(spec_path, "closed: '" + name + "' is not an actuated joint of " + hand.name());
     const double lo = hand.lower_limits()[d], hi = hand.upper_limits()[d];
@@ -196,11 +196,36 @@ static TeachResult teach_walk(const std::string& spec_path, const std::string& o
                                       std::to_string(lo) + ", " + std::to_string(hi) + "]");
     q_closed[d] = v;
   }
+}
+
+static TeachResult teach_walk(const std::string& spec_path, const std::string& out_dir, const TeachOptions& options) {
+  const TeachSpec t = read_teach_spec_walk(spec_path);
+  const sim::Scene scene_in = sim::load_scene(t.scene);
+  const std::string& urdf = t.hand;
+  const HandModel hand = load_hand(urdf);
+  const Pose& X_OH = t.X_OH;
+  const Eigen::Vector3d& axis = t.approach_axis;
+  const double approach = t.approach_distance;
+  const int views = t.views;
+  const double distance = t.view_distance;
+  const double squeeze = t.squeeze;
+  const std::string& close_method = t.close;
+  const double crop = t.crop_radius;
+
+  // The object as the camera and the hand find it: settled on the table.
+  sim::Scene scene = scene_in;
+  const sim::ObjectModel object = sim::build_object(scene.object);
+  const sim::SettledObject settled = sim::settle_object(scene, object);
+  const Pose X_WH = settled.X_WO * X_OH;
+
+  // h^t: the pre-shape; h^g: closed until each finger touches.
+  Eigen::VectorXd q_open, q_closed;
+  teach_postures(t, hand, q_open, q_closed);
   TeachResult result;
   const Eigen::VectorXd q_grasp =
       close_hand(close_method, scene, object, settled, hand, X_WH, axis * approach, q_open, q_closed, options, result);
   Demonstration& d = result.demo;
-  d.name = spec.value("name", fs::path(spec_path).stem().string());
+  d.name = t.name;
   if (options.record) {
     d.folder = fs::absolute(out_dir).lexically_normal().string();
     fs::create_directories(d.folder);
@@ -221,7 +246,7 @@ static TeachResult teach_walk(const std::string& spec_path, const std::string& o
 
   // Views on a ring around the object, alternating between two heights.
   const Eigen::Vector3d centre = settled.X_WO.translation() + Eigen::Vector3d(0, 0, 0.06);
-  scene.cameras = ring_cameras(centre, views, distance);
+  scene.cameras = teaching_cameras(centre, views, distance);
   for (int k = 0; k < views && options.record; ++k) {
     Capture cap = capture_view(scene, object, settled, k);
     // Keep the object's neighbourhood (organised, far points NaN) and compress: small files to bundle.

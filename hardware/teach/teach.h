@@ -28,6 +28,7 @@
 #pragma once
 
 #include <nlohmann/json_fwd.hpp>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,29 @@ struct TeachResult {
   sim::TrialOutcome trial;  // the whole outcome when trial_run
 };
 
+// A teaching spec as read: paths made absolute (relative to the spec's folder), defaults filled.
+struct TeachSpec {
+  std::string path;  // the spec file
+  std::string name, scene, hand;
+  Pose X_OH = Pose::Identity();        // wrist_in_object
+  std::map<std::string, double> preshape, closed;
+  Eigen::Vector3d approach_axis{-1, 0, 0};  // unit, hand frame
+  double approach_distance = 0.10;
+  int views = 7;
+  double view_distance = 0.7;
+  double squeeze = 0.3;
+  std::string close = "physics";
+  double crop_radius = 0.3;
+};
+
+// Reads a spec; throws InputError naming the file and the key.
+TeachSpec read_teach_spec(const std::string& spec_path);
+
+// h^t (the pre-shape, unnamed dofs 0, clamped into the limits) and the target closing heads for
+// (the pre-shape with the spec's "closed" values). Throws InputError naming the spec for an
+// unknown joint or a closed value outside its limits.
+void teach_postures(const TeachSpec& spec, const HandModel& hand, Eigen::VectorXd& q_open, Eigen::VectorXd& q_closed);
+
 // Teaches the spec into `out_dir` (created; demonstration.json and view*.pcd).
 // Throws InputError naming the spec file and the key for bad input.
 TeachResult teach(const std::string& spec_path, const std::string& out_dir, const TeachOptions& options = {});
@@ -64,5 +88,9 @@ TeachResult teach(const std::string& spec_path, const std::string& out_dir, cons
 // scene and squeeze, the demonstration's recorded approach and grasp (not re-closed). This is how
 // a bundled demonstration is checked to still lift its object.
 sim::TrialOutcome replay_demonstration(const std::string& spec_path, const std::string& demo_dir);
+
+// The ring of cameras teaching records its views from: `views` cameras looking at `centre` from
+// `distance`, alternating between two heights (35 and 55 degrees of elevation).
+std::vector<sim::CameraSpec> teaching_cameras(const Eigen::Vector3d& centre, int views, double distance);
 
 }  // namespace gengrasp::hardware

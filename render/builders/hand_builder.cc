@@ -65,4 +65,32 @@ Node make_hand_node(const HandModel& model, const HandWorkspace& ws, const Pose&
   return hand;
 }
 
+Node make_hand_structure_node(const HandModel& model, const HandWorkspace& ws, const Pose& X_W_wrist,
+                              const HandStructure& hs, double reach) {
+  Node structure("structure", X_W_wrist, "structure");
+  const HandLink& wrist = model.link(model.wrist_link());
+  Eigen::Vector3d from = Eigen::Vector3d::Zero();
+  if (!wrist.collision.empty()) from = wrist.collision.front().X_LS.translation();
+  else if (!wrist.visual.empty()) from = wrist.visual.front().X_LS.translation();
+  Arrow palm;
+  palm.tail = from;
+  palm.head = from + reach * hs.palm_normal_H;
+  palm.color = colors::kBlue;
+  structure.add(palm);
+  TextLabel palm_label;
+  palm_label.position = palm.head;
+  palm_label.text = "palm faces";
+  palm_label.color = colors::kBlue;
+  structure.add(palm_label);
+  if (hs.thumb >= 0) {
+    const int tip = hs.chains[static_cast<std::size_t>(hs.thumb)].tip;
+    TextLabel thumb;
+    thumb.position = X_W_wrist.inverse() * ws.X_WL[static_cast<std::size_t>(tip)].translation();
+    thumb.text = "thumb";
+    thumb.color = colors::kRed;
+    structure.add(thumb);
+  }
+  return structure;
+}
+
 }  // namespace gengrasp::render

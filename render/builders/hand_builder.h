@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/hand/hand_model.h"
+#include "core/hand/hand_structure.h"
 #include "core/hand/kinematics.h"
 #include "render/scene/node.h"
 #include "render/scene/primitives.h"
@@ -27,6 +28,13 @@ struct HandStyle {
 // that a link's node can always be found by name.
 Node make_hand_node(const HandModel& model, const HandWorkspace& ws, const Pose& X_W_wrist,
                     const HandStyle& style = {});
+
+// Which way the palm faces (a blue arrow from the middle of the wrist link's first shape, `reach`
+// long) and which chain is the thumb (a red label at its tip), as `hand info` says
+// (core/hand/hand_structure.h): node "structure" at X_W_wrist, layer "structure"; ws from
+// forward_kinematics at that wrist.
+Node make_hand_structure_node(const HandModel& model, const HandWorkspace& ws, const Pose& X_W_wrist,
+                              const HandStructure& structure, double reach);
 
 // One URDF shape as a render mesh in its link's frame (empty for a missing mesh).
 TriangleMesh shape_mesh(const Shape& shape, const Color& color, const Tessellation& t = {});

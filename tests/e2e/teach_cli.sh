@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # End-to-end: `gengrasp teach` on a bundled spec, a spec whose grasp does not lift (exit 1 unless
-# --keep) and a closing target outside the joint limits (exit 2 naming the joint).
+# --keep) and a closing target outside the joint limits (exit 2 naming the joint); teaching on
+# screen with scripted keys (--interactive --headless): move, close, try, save, and the saved spec
+# taught again; a bundled spec edited.
 # Usage: bash teach_cli.sh GENGRASP_EXE SOURCE_ROOT SHARED_DIR
 set -u
 exe=$1; src=$2
@@ -30,5 +32,27 @@ run 0 "not lifted" teach "$tmp/miss.json" -o "$tmp/miss_kept" --keep
 # A closing target past the joint's upper limit.
 spec "$tmp/limit.json" "s['closed']['index_pip'] = 3.5"
 run 2 "'index_pip' = 3.500000 is outside its joint limits" teach "$tmp/limit.json" --try
+
+# Teaching on screen, keys scripted without a window: the hand moved a step along the palm's y and
+# back, closed in physics, the lift tried, saved (Return); the spec saved is taught again.
+scene="$src/assets/scenes/cylinder_standing.json"
+"$exe" teach --interactive "$scene" --headless --keys y,Y,y,c,l,e,Return -o "$tmp/screen" --json \
+  --snapshot "$tmp/screen.png" >"$tmp/out" 2>"$tmp/err" || fail "teach --interactive exited $?: $(head -c 600 "$tmp/err")"
+check_json "$tmp/out" "j['saved'] and j['edits'] == 3 and j['trial']['lift_success'] and len(j['physics_close']['touching']) >= 3"
+check_json "$tmp/out" "j['spec'].endswith('screen.json') and 'lifted' in j['message']"
+[ -f "$tmp/screen/demonstration.json" ] && [ -f "$tmp/screen/view6.pcd" ] || fail "teach --interactive wrote no demonstration with 7 views"
+[ -s "$tmp/screen.png" ] || fail "teach --interactive --snapshot wrote no picture"
+check_json "$tmp/screen.json" "j['name'] == 'screen' and j['scene'].endswith('cylinder_standing.json') and j['close'] == 'physics'"
+run 0 "trial: lifted" teach "$tmp/screen.json" --try
+# A bundled spec edited: it starts where it was taught (its trial lifts as `teach` says).
+run 0 "trial: lifted" teach --interactive "$src/assets/demos/power-tube.json" --headless --keys l
+run 0 "wrist in the object's frame: (0.06896, -0.13197, 0.08900) m after 2 edits" teach --interactive "$src/assets/demos/power-tube.json" --headless --keys t,z,Z
+# Mistakes: a key that is not a teaching key, keys without a window, flags of one mode in the other.
+run 2 "'F1' is not a teaching key" teach --interactive "$scene" --headless --keys x,F1
+run 2 "--headless needs --keys" teach --interactive "$scene" --headless
+run 2 "are for --interactive" teach "$tmp/ok.json" --try --keys x
+# Saving without -o is refused in the window (said, not fatal): nothing is written.
+run 0 "nothing can be saved" teach --interactive "$scene" --headless --keys Return --json
+check_json "$tmp/out" "not j['saved']"
 
 [ "$fails" -eq 0 ] && echo "teach_cli: all passed" || { echo "teach_cli: $fails failure(s)"; exit 1; }

@@ -239,6 +239,18 @@ python3 -c '
 import json, sys; j = json.load(open(sys.argv[1])); assert "review" not in j and "lift_success" in j["trial"], j.keys()' \
   "$tmp/out" || fail "demo --headless opened a review"
 
+# Teaching on screen in a window: the keys (scripted) move the wrist, close in physics, try the lift
+# and save; the window's picture is the one --snapshot writes.
+"$exe" teach --interactive "$src/assets/scenes/cylinder_standing.json" --keys y,c,l,Return,q --exit-after 20 \
+  -o "$tmp/screen_demo" --json >"$tmp/out" 2>"$tmp/err" || fail "teach --interactive in a window: $(head -c 600 "$tmp/err")"
+python3 -c '
+import json, sys; j = json.load(open(sys.argv[1]))
+assert j["saved"] and j["edits"] == 1 and j["trial"]["lift_success"], j' "$tmp/out" ||
+  fail "teach --interactive in a window did not save a lifting grasp: $(head -c 600 "$tmp/out")"
+[ -f "$tmp/screen_demo/demonstration.json" ] || fail "teach --interactive in a window wrote no demonstration"
+(unset DISPLAY; "$exe" teach --interactive "$src/assets/scenes/cylinder_standing.json" >"$tmp/out" 2>&1); rc=$?
+[ $rc -eq 2 ] && grep -q -- "--headless --keys" "$tmp/out" || fail "teach --interactive without a display: exit $rc, $(cat "$tmp/out")"
+
 # Real key presses and a shift+click through the X server (xdotool).
 if command -v xdotool >/dev/null; then
   "$exe" view candidates "$tmp/GRASPS.json" --size 480x360 --exit-after 30 --view "$tmp/view.pcd" \
