@@ -116,6 +116,9 @@ void run_interactive(const std::string& scene, const std::string& out, const Int
       if (a != render::KeyAction::kIgnored && !tw.message().empty()) std::cerr << "teach: " << tw.message() << "\n";
       return a;
     });
+    viewer.set_pick_handler([&tw, show](const render::PickEvent& p, render::Viewer& v) {
+      if (tw.pick(p)) show(v);
+    });
     viewer.set_tick_handler([&tw, show](double dt, render::Viewer& v) {
       if (!tw.tick(dt)) return false;
       show(v);

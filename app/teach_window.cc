@@ -80,6 +80,7 @@ std::vector<render::KeyHelp> TeachWindow::keys() {
           {"l", "try the lift (closing first) and play the trial"},
           {"v", "the views teaching records (Left / Right: the next)"},
           {"e", "back to editing"},
+          {"shift + click the object", "the palm faces the point picked"},
           {"Return or S", "save: the spec and the demonstration"},
           {"q / Esc", "quit (what is not saved is discarded)"}};
 }
@@ -184,6 +185,13 @@ void TeachWindow::save() {
   if (!saver_) throw InputError("teach", "no -o DEMO_DIR was given: nothing can be saved");
   message_ = saver_(session_);
   saved_ = true;
+}
+
+bool TeachWindow::pick(const render::PickEvent& pick) {
+  if (mode_ != Mode::kEdit || ("/" + pick.node + "/").find("/object/") == std::string::npos) return false;
+  session_.face_point(pick.p_W);
+  message_ = "the palm faces the point picked at " + vec3(pick.p_W, 3) + " m";
+  return true;
 }
 
 bool TeachWindow::tick(double dt) {

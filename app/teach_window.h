@@ -40,6 +40,9 @@ class TeachWindow {
   // the player's keys, in the views Left / Right step through them. Other keys: kIgnored.
   render::KeyAction handle(const render::KeyEvent& key);
   bool tick(double dt);  // the trial's playback; true when the picture changed
+  // Shift + click on the object while editing: the palm moves to face the point picked. True
+  // when it moved (a pick elsewhere, or in another mode, does nothing).
+  bool pick(const render::PickEvent& pick);
 
   render::Picture picture() const;
   std::string status() const;

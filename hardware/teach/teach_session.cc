@@ -161,6 +161,15 @@ void TeachSession::translate(int axis, int sign) {
   set_X_OH(settled_.X_WO.inverse() * X_WH);
 }
 
+void TeachSession::face_point(const Eigen::Vector3d& p_W) {
+  if (!p_W.allFinite()) throw std::invalid_argument("TeachSession::face_point: the point must be finite");
+  Pose X_WH = this->X_WH();
+  const Eigen::Vector3d n_W = X_WH.linear() * structure_.palm_normal_H.normalized();
+  const Eigen::Vector3d palm_W = p_W - params_.start_clearance * n_W;
+  X_WH.translation() = palm_W - X_WH.linear() * palm_centre_H(hand_);
+  set_X_OH(settled_.X_WO.inverse() * X_WH);
+}
+
 void TeachSession::rotate(int axis, int sign) {
   if (axis < 0 || axis > 2 || (sign != 1 && sign != -1)) throw std::invalid_argument("TeachSession::rotate: axis 0-2, sign +-1");
   const Eigen::AngleAxisd turn(sign * rotate_step_deg() * M_PI / 180.0, Eigen::Vector3d::Unit(axis));

@@ -91,6 +91,9 @@ class TeachSession {
   // link's) or the world's; world rotations turn about the wrist's origin.
   void translate(int axis, int sign);
   void rotate(int axis, int sign);
+  // Moves the wrist (turning nothing) so that the palm's middle is `start_clearance` from p_W
+  // along the palm's normal: the palm then faces that point (a point picked on the object).
+  void face_point(const Eigen::Vector3d& p_W);
   double translate_step() const { return translate_step_; }
   double rotate_step_deg() const;
   // Doubles (factor 2) or halves (0.5) both steps, within the params' range.

@@ -6,6 +6,7 @@
 #include "core/common/error.h"
 #include "render/scene/draw_list.h"
 #include "render/scene/point_set.h"
+#include "core/learning/cluster_report.h"
 #include "render/scene/text_label.h"
 
 namespace gengrasp::render {
@@ -116,14 +117,14 @@ Panel make_panel(const GraspModel& model, const HandModel* hand, int l, const Cl
   return panel;
 }
 
-TextLabel panel_label(const Eigen::Vector3d& at, const std::string& text, int line) {
+TextLabel panel_label(const Eigen::Vector3d& at, const std::string& text, int line, int pixel_height) {
   TextLabel label;
   label.position = at;
   label.text = text;
   label.anchor = TextAnchor::kCenter;
-  label.pixel_height = 14;
+  label.pixel_height = pixel_height;
   label.offset_x = 0;
-  label.offset_y = -line * 18;
+  label.offset_y = -line * (pixel_height + 3);
   return label;
 }
 
@@ -160,34 +161,46 @@ Picture make_clusters_picture(const GraspModel& model, const HandModel* hand, co
     diameter = std::max(diameter, panels.back().box_L.sizes().norm());
   }
   const int n = static_cast<int>(panels.size());
-  const int cols = style.max_columns > 0 ? std::min(style.max_columns, n)
-                                          : static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
-  const double pitch = style.spacing * diameter;
+  const int cols = style.max_columns > 0
+                       ? std::min(style.max_columns, n)
+                       : std::max(1, std::min(n, static_cast<int>(std::lround(std::sqrt(0.75 * n)))));
+  // Wide, short cells: a label line is wider than the kernels it names.
+  const double pitch_z = style.spacing * style.label_room * diameter;
+  // Members far from their exemplar (core/learning/cluster_report.h, as `model info --clusters`).
+  const std::vector<ClusterSummary> report = cluster_report(model);
+  const double pitch_x = style.cell_aspect * pitch_z;
   Picture pic;
   for (int i = 0; i < n; ++i) {
     Panel& p = panels[static_cast<std::size_t>(i)];
     const ContactPrototype& proto = model.prototypes[static_cast<std::size_t>(p.cluster)];
-    const Eigen::Vector3d offset((i % cols) * pitch, 0.0, -(i / cols) * pitch);
+    const Eigen::Vector3d offset((i % cols) * pitch_x, 0.0, -(i / cols) * pitch_z);
     Node cell("cluster_" + std::to_string(p.cluster), make_pose(offset, Eigen::Quaterniond::Identity()));
     const Eigen::Matrix3d R = panel_rotation(p.view_L, p.up_L);
-    // Content a little below the cell's centre, under its three label lines.
-    p.content.X_PN = make_pose(Eigen::Vector3d(-(R * p.box_L.center()) - Eigen::Vector3d(0, 0, 0.1 * pitch)),
+    // The kernels in the cell's lower part, under its three label lines.
+    p.content.X_PN = make_pose(Eigen::Vector3d(-(R * p.box_L.center()) - Eigen::Vector3d(0, 0, 0.22 * pitch_z)),
                                Eigen::Quaterniond(R));
     cell.add_child(std::move(p.content));
     Node& label = cell.add_child(Node("label", Pose::Identity(), "labels"));
-    const Eigen::Vector3d top(0.0, 0.0, 0.5 * pitch);  // three lines down from the cell's top
-    label.add(panel_label(top, "C" + std::to_string(p.cluster) + " " + link_name(model, p.link), 0));
-    label.add(panel_label(top, member_text(model, proto), 1));
-    label.add(panel_label(top, exemplar_text(model, proto), 2));
+    const Eigen::Vector3d top(0.0, 0.0, 0.5 * pitch_z);  // three lines down from the cell's top
+    const int h = style.label_pixel_height;
+    int far = 0;
+    for (const ClusterSummary& c : report)
+      if (c.prototype == p.cluster) far = c.outliers;
+    label.add(panel_label(top, "C" + std::to_string(p.cluster) + ": " + member_text(model, proto) +
+                                   (far > 0 ? ", " + std::to_string(far) + " far" : ""), 0, h));
+    label.add(panel_label(top, link_name(model, p.link), 1, h));
+    label.add(panel_label(top, exemplar_text(model, proto), 2, h));
     pic.scene.root.add_child(std::move(cell));
-    pic.focus.extend(offset + Eigen::Vector3d(-0.5 * pitch, -0.5 * diameter, -0.5 * pitch));
-    pic.focus.extend(offset + Eigen::Vector3d(0.5 * pitch, 0.5 * diameter, 0.5 * pitch));
+    pic.focus.extend(offset + Eigen::Vector3d(-0.5 * pitch_x, -0.5 * diameter, -0.5 * pitch_z));
+    pic.focus.extend(offset + Eigen::Vector3d(0.5 * pitch_x, 0.5 * diameter, 0.5 * pitch_z));
   }
   pic.legend.push_back({std::to_string(model.contact_models.size()) + " contact models in " +
                         std::to_string(n_proto) + " clusters" + (n < n_proto ? " (" + std::to_string(n) + " shown)" : "")});
   pic.legend.push_back(key_line("exemplar's kernels, in the link frame", style.exemplar_color));
-  pic.legend.push_back(key_line("members' kernels (ex. gN vM: exemplar's", style.member_color));
-  pic.legend.push_back({"    grasp and view)"});
+  pic.legend.push_back(key_line("members' kernels", style.member_color));
+  pic.legend.push_back({"ex. gN vM: the exemplar's grasp and view"});
+  pic.legend.push_back({"N far: members half the distance cap or more"});
+  pic.legend.push_back({"  from the exemplar (model info --clusters)"});
   pic.fit.view_direction = -Eigen::Vector3d::UnitY();
   pic.fit.up = Eigen::Vector3d::UnitZ();
   pic.fit.vertical_fov_deg = 20.0;  // nearly orthographic: panels side by side look alike

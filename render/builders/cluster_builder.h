@@ -21,7 +21,12 @@ struct ClusterStyle {
   Color exemplar_color = colors::kBlack;
   float link_opacity = 0.3f;
   double spacing = 1.3;   // panel pitch as a multiple of the largest panel's diameter
-  int max_columns = 0;     // 0: about square (ceil(sqrt(panels)))
+  // Rows are label_room times the pitch high (the three label lines above the kernels) and
+  // cells cell_aspect times as wide as high, so that labels do not overlap at 960 x 720.
+  double label_room = 1.5;
+  double cell_aspect = 2.4;
+  int label_pixel_height = 10;
+  int max_columns = 0;     // 0: the grid about as wide as a 4:3 image (round(sqrt(0.75 panels)))
 };
 
 // Panels for `clusters` (prototype indices; empty: every prototype). `hand`

@@ -47,10 +47,28 @@ Camera frame_picture(const Picture& picture, int width, int height) {
   fit.height = height;
   const Eigen::AlignedBox3d box = picture.focus.isEmpty() ? scene_bounds(picture.scene) : picture.focus;
   const int lines = static_cast<int>(picture.legend.size());
-  const double band = lines == 0 ? 0.0 : std::min(0.45, (16.0 + 22.0 * lines) / height);
+  const double needed = (16.0 + 22.0 * lines) / height;
   Camera c = tight_camera(box, fit);
-  // Step back so the fit fills the image below the band, then move the view up by half the band.
   const Eigen::Vector3d back = c.from - c.at;
+  std::size_t chars = 0;
+  for (const LegendLine& l : picture.legend) chars = std::max(chars, l.text.size() + (l.has_swatch ? 2 : 0));
+  const double side = (24.0 + 12.0 * static_cast<double>(chars)) / width;
+  if (needed > 0.45 && side <= 0.55) {
+    // A legend too tall for a band over the scene (a hand's links, one line each) but narrow
+    // takes a column on the left instead: step back so the fit fills the image right of it, and
+    // look left of the scene by half the column.
+    const double d = back.norm() / (1.0 - side);
+    c.from = c.at + back.normalized() * d;
+    const Eigen::Vector3d up_eye = (c.up - c.up.dot(back.normalized()) * back.normalized()).normalized();
+    const Eigen::Vector3d right_eye = (-back.normalized()).cross(up_eye).normalized();
+    const double aspect = static_cast<double>(width) / static_cast<double>(height);
+    const double shift = 0.5 * side * 2.0 * d * std::tan(c.vertical_fov_deg * M_PI / 360.0) * aspect;
+    c.from -= right_eye * shift;
+    c.at -= right_eye * shift;
+    return c;
+  }
+  const double band = lines == 0 ? 0.0 : std::min(0.45, needed);
+  // Step back so the fit fills the image below the band, then move the view up by half the band.
   const double d = back.norm() / (1.0 - band);
   c.from = c.at + back.normalized() * d;
   const Eigen::Vector3d up_eye = (c.up - c.up.dot(back.normalized()) * back.normalized()).normalized();
@@ -130,9 +148,14 @@ Node make_link_node(const HandModel& hand, int link, const Pose& X_PL, const Col
 }
 
 Color link_color(int link) {
-  // Skip the palette's grey (7): nine distinct hues.
-  const int i = ((link % 9) + 9) % 9;
-  return categorical_color(i >= 7 ? i + 1 : i);
+  // The palette's nine hues (its grey, 7, skipped), then each lighter (towards white) and darker:
+  // 27 distinct colours, so that a hand's links do not share one (the five-finger hand has 16).
+  const int k = ((link % 27) + 27) % 27;
+  const int i = k % 9;
+  const Color c = categorical_color(i >= 7 ? i + 1 : i);
+  if (k < 9) return c;
+  if (k < 18) return Color{c.r + 0.5f * (1.0f - c.r), c.g + 0.5f * (1.0f - c.g), c.b + 0.5f * (1.0f - c.b)};
+  return Color{0.55f * c.r, 0.55f * c.g, 0.55f * c.b};
 }
 
 std::string fixed(double v, int digits) {

@@ -28,6 +28,8 @@
 #include "render/builders/cluster_builder.h"
 #include "render/builders/demo_builder.h"
 #include "render/builders/query_builder.h"
+#include "render/scene/primitives.h"
+#include "render/text/bitmap_font.h"
 #include "render/image/image_compare.h"
 #include "render/image/png_io.h"
 #include "render/osmesa/osmesa_renderer.h"
@@ -183,6 +185,65 @@ TEST(Pictures, ClustersOnePanelPerPrototype) {
   EXPECT_NE(one.scene.root.find("cluster_1"), nullptr);
   EXPECT_THROW(make_clusters_picture(model, &hand, {99}), InputError);
   expect_matches_golden(render_picture(pic, 640, 480), "picture_clusters");
+}
+
+// At the default size (960 x 720) with as many clusters as the study's ten-demonstration model
+// (34), no two panels' label lines overlap and every panel is in the image.
+TEST(Pictures, ClusterLabelsDoNotOverlapAtTheDefaultSize) {
+  GraspModel model = files().model;
+  const std::vector<ContactPrototype> some = model.prototypes;
+  while (model.prototypes.size() < 34) model.prototypes.push_back(some[model.prototypes.size() % some.size()]);
+  const HandModel hand = load_hand(gripper_urdf_path());
+  const Picture pic = make_clusters_picture(model, &hand);
+  const Camera cam = frame_picture(pic, 960, 720);
+  struct Box { double x0, x1, y0, y1; };
+  std::vector<Box> boxes;
+  for (std::size_t l = 0; l < model.prototypes.size(); ++l) {
+    const Node* cell = pic.scene.root.find("cluster_" + std::to_string(l));
+    ASSERT_NE(cell, nullptr);
+    const Node* label = cell->find("label");
+    ASSERT_NE(label, nullptr);
+    for (const Geometry& g : label->geometry) {
+      const TextLabel& t = std::get<TextLabel>(g);
+      const Eigen::Vector3d px = project_to_pixel(cam, cell->X_PN * t.position);
+      const double w = text_width(t.text) * text_scale(t.pixel_height), h = t.pixel_height;
+      const double y = px.y() - t.offset_y;  // offsets are upwards
+      boxes.push_back({px.x() - w / 2, px.x() + w / 2, y - h, y});
+      EXPECT_GE(boxes.back().x0, 0.0) << t.text;
+      EXPECT_LE(boxes.back().x1, 960.0) << t.text;
+      EXPECT_LE(boxes.back().y1, 720.0) << t.text;
+    }
+  }
+  for (std::size_t i = 0; i < boxes.size(); ++i)
+    for (std::size_t j = i + 1; j < boxes.size(); ++j) {
+      const bool apart = boxes[i].x1 <= boxes[j].x0 || boxes[j].x1 <= boxes[i].x0 || boxes[i].y1 <= boxes[j].y0 ||
+                         boxes[j].y1 <= boxes[i].y0;
+      EXPECT_TRUE(apart) << "labels " << i << " and " << j << " overlap";
+    }
+}
+
+// Every link of a hand with up to 27 links has a colour of its own.
+TEST(Pictures, LinkColoursAreDistinct) {
+  std::set<std::tuple<float, float, float>> seen;
+  for (int l = 0; l < 27; ++l) {
+    const Color c = link_color(l);
+    seen.insert({c.r, c.g, c.b});
+    EXPECT_NE(c, kCloudGrey);
+  }
+  EXPECT_EQ(seen.size(), 27u);
+}
+
+// A legend too tall for a band over the scene but narrow takes a column on the left: the scene
+// is drawn right of it; a wide one keeps the band over the top.
+TEST(Pictures, ATallNarrowLegendTakesAColumn) {
+  Picture pic;
+  pic.scene.root.add_child(Node("box")).add(make_box(Eigen::Vector3d(0.1, 0.1, 0.1), colors::kRed));
+  for (int i = 0; i < 14; ++i) pic.legend.push_back({"link_" + std::to_string(i) + ": 12 points"});
+  const Camera side = frame_picture(pic, 640, 480);
+  EXPECT_GT(project_to_pixel(side, Eigen::Vector3d::Zero()).x(), 0.6 * 640);
+  for (LegendLine& l : pic.legend) l.text += " and a much longer explanation";
+  const Camera band = frame_picture(pic, 640, 480);
+  EXPECT_NEAR(project_to_pixel(band, Eigen::Vector3d::Zero()).x(), 320.0, 2.0);
 }
 
 TEST(Pictures, QueryDensityKernelsAsArrows) {

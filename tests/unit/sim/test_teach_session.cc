@@ -62,6 +62,20 @@ TEST(TeachSession, MovesAndTurnsInThePalmsFrameOrTheWorlds) {
   EXPECT_EQ(s.edits(), 6);
 }
 
+TEST(TeachSession, ThePalmFacesAPointPicked) {
+  TeachSession s(kScene, kHand);
+  const Eigen::Matrix3d R = s.X_WH().linear();
+  const Eigen::Vector3d p_W = s.settled().X_WO.translation() + Eigen::Vector3d(-0.03, 0.01, 0.05);
+  s.face_point(p_W);
+  EXPECT_TRUE(s.X_WH().linear().isApprox(R, 1e-12));  // moved, not turned
+  // The palm's middle (the wrist link's first shape) sits on the palm's normal through the point.
+  const HandLink& palm = s.hand().link(s.hand().wrist_link());
+  const Eigen::Vector3d palm_W = s.X_WH() * palm.collision.front().X_LS.translation();
+  const Eigen::Vector3d n_W = R * s.structure().palm_normal_H.normalized();
+  EXPECT_NEAR((p_W - palm_W - s.params().start_clearance * n_W).norm(), 0.0, 1e-12);
+  EXPECT_THROW(s.face_point(Eigen::Vector3d(NAN, 0, 0)), std::invalid_argument);
+}
+
 TEST(TeachSession, AFingerMovesItsFlexingJointsWithinTheirLimits) {
   TeachSession s(kScene, kHand);
   ASSERT_EQ(s.selections().front().name, "finger thumb_base");
