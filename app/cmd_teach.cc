@@ -104,6 +104,8 @@ void run_interactive(const std::string& scene, const std::string& out, const Int
       v.set_scene(pic.scene);
       v.set_legend(pic.legend);
       v.set_status(tw.status());
+      const auto slider = tw.slider();  // the trial's time, dragged with the mouse
+      v.set_slider(0.0, slider ? slider->first : 0.0, slider ? slider->second : 0.0);
     };
     viewer.set_scene(first.scene);
     viewer.set_camera(camera);
@@ -115,6 +117,10 @@ void run_interactive(const std::string& scene, const std::string& out, const Int
       if (a != render::KeyAction::kIgnored) show(v);
       if (a != render::KeyAction::kIgnored && !tw.message().empty()) std::cerr << "teach: " << tw.message() << "\n";
       return a;
+    });
+    viewer.set_slider_handler([&tw, show](double t, render::Viewer& v) {
+      tw.seek_to(t);
+      show(v);
     });
     viewer.set_pick_handler([&tw, show](const render::PickEvent& p, render::Viewer& v) {
       if (tw.pick(p)) show(v);

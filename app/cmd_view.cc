@@ -15,6 +15,7 @@
 // For tests and screenshots: --exit-after SECONDS closes the window by itself,
 // --screenshot PATH writes what the window shows when it closes, --keys K,K,...
 // presses keys once the scene is shown.
+#include <array>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -51,6 +52,7 @@ struct ViewOptions {
   double exit_after = -1.0;  // s; < 0: until the operator quits
   std::string screenshot;    // PNG of the window, written when it closes
   std::string keys;          // pressed once the scene is shown, comma-separated key symbols
+  std::string drag;          // X0,Y0,X1,Y1: a left-button drag made after the keys (pixels, origin top-left)
   bool help = false;         // the help shown from the start
   // candidates: where the approval goes
   std::string view;
@@ -191,7 +193,15 @@ void run_view(const std::string& kind, const SceneArgs& args, const ViewOptions&
       v.set_scene(pic.scene);
       v.set_legend(pic.legend);
       v.set_status(player->status());
+      v.set_slider(0.0, player->duration(), player->time());
     };
+    show_frame(viewer);
+    // Dragging the time slider pauses and seeks, as in MuJoCo's simulate.
+    viewer.set_slider_handler([&player, show_frame](double t, render::Viewer& v) {
+      player->pause();
+      player->seek(t);
+      show_frame(v);
+    });
     viewer.set_key_handler([&player, show_frame](const render::KeyEvent& e, render::Viewer& v) {
       const render::KeyAction a = player->handle(e);
       if (a != render::KeyAction::kIgnored) show_frame(v);
@@ -212,6 +222,19 @@ void run_view(const std::string& kind, const SceneArgs& args, const ViewOptions&
   info_stream(o.flags.talk()) << "view " << kind << ": " << built.camera.width << "x" << built.camera.height << " window, first frame after "
             << render::fixed(open_s, 2) << " s (h: help, q: quit)" << std::endl;
   for (const std::string& k : split_keys(o.keys)) viewer.press_key({k});
+  if (!o.drag.empty()) {
+    const std::vector<std::string> v = split_keys(o.drag);
+    std::array<int, 4> d{};
+    if (v.size() != 4) throw InputError("--drag", "expected X0,Y0,X1,Y1 (pixels), got '" + o.drag + "'");
+    for (std::size_t i = 0; i < 4; ++i) {
+      char* end = nullptr;
+      const long x = std::strtol(v[i].c_str(), &end, 10);
+      if (end == v[i].c_str() || *end != '\0' || x < 0 || x > 100000)
+        throw InputError("--drag", "'" + v[i] + "' is not a pixel coordinate");
+      d[i] = static_cast<int>(x);
+    }
+    viewer.drag(d[0], d[1], d[2], d[3]);
+  }
   viewer.run(o.exit_after);
   nlohmann::json j = {{"kind", kind}, {"width", built.camera.width}, {"height", built.camera.height},
                       {"first_frame_s", open_s}, {"screenshot", nullptr}};
@@ -258,6 +281,7 @@ void register_view_command(CLI::App& app) {
         cmd->add_option("--exit-after", o->exit_after, "Close the window after this many seconds (0: at once)");
         cmd->add_option("--screenshot", o->screenshot, "Write what the window shows as PNG when it closes");
         cmd->add_option("--keys", o->keys, "Press these keys (X key names, comma-separated) once the scene is shown");
+        cmd->add_option("--drag", o->drag, "A left-button drag X0,Y0,X1,Y1 (pixels from the top-left) made after the keys (scripts, tests)");
         cmd->add_flag("--show-help", o->help, "Show the keys in the window from the start");
         add_common_flags(cmd, o->flags, "What the session did (window, screenshot, the approval)", false);
         if (cmd->get_name() != "candidates") return;

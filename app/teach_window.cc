@@ -194,6 +194,17 @@ bool TeachWindow::pick(const render::PickEvent& pick) {
   return true;
 }
 
+std::optional<std::pair<double, double>> TeachWindow::slider() const {
+  if (mode_ != Mode::kTrial || !player_) return std::nullopt;
+  return std::make_pair(player_->duration(), player_->time());
+}
+
+void TeachWindow::seek_to(double t) {
+  if (mode_ != Mode::kTrial || !player_) return;
+  player_->pause();
+  player_->seek(t);
+}
+
 bool TeachWindow::tick(double dt) {
   return mode_ == Mode::kTrial && player_ && player_->tick(dt);
 }

@@ -43,6 +43,9 @@ class TeachWindow {
   // Shift + click on the object while editing: the palm moves to face the point picked. True
   // when it moved (a pick elsewhere, or in another mode, does nothing).
   bool pick(const render::PickEvent& pick);
+  // The trial's time slider (in a trial): its range and value, or nullopt; seek_to pauses there.
+  std::optional<std::pair<double, double>> slider() const;
+  void seek_to(double t);
 
   render::Picture picture() const;
   std::string status() const;

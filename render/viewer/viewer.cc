@@ -81,6 +81,7 @@ struct Viewer::Impl {
   KeyHandler key_handler;
   PickHandler pick_handler;
   TickHandler tick_handler;
+  SliderHandler slider_handler;
   bool quit = false;
   bool window_closed = false;
 
@@ -165,6 +166,10 @@ Viewer::Viewer(const ViewerOptions& options) : impl_(std::make_unique<Impl>()) {
   impl_->backend = open_viewer_backend(bo);
   impl_->backend->on_key = [this](const KeyEvent& e) { return impl_->on_key(e); };
   impl_->backend->on_pick = [this](const Eigen::Vector3d& p) { impl_->on_pick(p); };
+  impl_->backend->on_slider = [this](double v) {
+    if (impl_->slider_handler) impl_->slider_handler(v, *this);
+    impl_->backend->render();
+  };
   impl_->update_help();
 }
 
@@ -205,6 +210,14 @@ void Viewer::set_key_handler(KeyHandler handler) { impl_->key_handler = std::mov
 void Viewer::set_pick_handler(PickHandler handler) { impl_->pick_handler = std::move(handler); }
 
 void Viewer::set_tick_handler(TickHandler handler) { impl_->tick_handler = std::move(handler); }
+
+void Viewer::set_slider(double min, double max, double value, const std::string& format) {
+  impl_->backend->set_slider(min, max, value, format);
+}
+
+void Viewer::set_slider_handler(SliderHandler handler) { impl_->slider_handler = std::move(handler); }
+
+void Viewer::drag(int x0, int y0, int x1, int y1) { impl_->backend->drag(x0, y0, x1, y1); }
 
 void Viewer::press_key(const KeyEvent& key) { impl_->on_key(key); }
 

@@ -46,6 +46,8 @@ using PickHandler = std::function<void(const PickEvent&, Viewer&)>;
 // Called about every 20 ms of the event loop with the seconds since the last call (an
 // animation); returns true when it changed the scene, which is then drawn.
 using TickHandler = std::function<bool(double dt, Viewer&)>;
+// Called with the value the operator dragged the slider to (set_slider).
+using SliderHandler = std::function<void(double value, Viewer&)>;
 
 class Viewer {
  public:
@@ -75,6 +77,13 @@ class Viewer {
   void set_key_handler(KeyHandler handler);
   void set_pick_handler(PickHandler handler);
   void set_tick_handler(TickHandler handler);
+  // A slider along the window's bottom that the mouse drags (e.g. a trial's time): `value` in
+  // [min, max], labelled by the printf `format`; hidden when max <= min. Its handler sees each
+  // value dragged to.
+  void set_slider(double min, double max, double value, const std::string& format = "%.2f s");
+  void set_slider_handler(SliderHandler handler);
+  // A left-button drag between two pixels (origin top-left), as the mouse makes it (tests).
+  void drag(int x0, int y0, int x1, int y1);
 
   // A key, through the same bindings as a key pressed in the window.
   void press_key(const KeyEvent& key);

@@ -49,11 +49,19 @@ class ViewerBackend {
   virtual Image grab() = 0;
   // Handles the window's events for about `milliseconds`; false once the window was closed.
   virtual bool process_events(int milliseconds) = 0;
+  // A slider along the bottom of the window that the mouse drags (a time slider): shown with
+  // `value` in [min, max], its label formatted by `format` (printf, one double); hidden when
+  // max <= min. Dragging it calls on_slider with the value it was dragged to.
+  virtual void set_slider(double min, double max, double value, const std::string& format) = 0;
+  // A left-button drag from pixel (x0, y0) to (x1, y1) (origin top-left) through the window's
+  // event handling, as the mouse does it (tests).
+  virtual void drag(int x0, int y0, int x1, int y1) = 0;
 
   // Set by the viewer: every key (true: taken, the backend's own bindings do
   // not see it) and every shift+click pick.
   std::function<bool(const KeyEvent&)> on_key;
   std::function<void(const Eigen::Vector3d&)> on_pick;
+  std::function<void(double)> on_slider;
 };
 
 // The plugin's entry point (extern "C", looked up by name).

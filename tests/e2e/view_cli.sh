@@ -210,6 +210,18 @@ assert j["frames"] > 60 and 0.8 <= j["time_s"] <= 2.5 and j["frame"] > 10, j' "$
 python3 -c '
 import json, sys; j = json.load(open(sys.argv[1])); assert j["frame"] == j["frames"] - 3, j' "$tmp/out" ||
   fail "view trial End, Left, Left: $(head -c 400 "$tmp/out")"
+# The time slider drags with the mouse: from its start (6% across, 14% up) to the middle seeks half
+# way and pauses; a drag elsewhere turns the camera and leaves the time.
+"$exe" view trial "$tmp/TRIAL.json" --size 480x360 --drag 29,310,240,310 --exit-after 0 --json >"$tmp/out" 2>"$tmp/err"
+python3 -c '
+import json, sys; j = json.load(open(sys.argv[1]))
+d = j["frames"] * 0.05
+assert 0.4 * d < j["time_s"] < 0.6 * d, (j["time_s"], d)' "$tmp/out" ||
+  fail "view trial --drag along the slider did not seek half way: $(head -c 400 "$tmp/out") $(cat "$tmp/err")"
+"$exe" view trial "$tmp/TRIAL.json" --size 480x360 --drag 100,100,300,150 --exit-after 0 --json >"$tmp/out" 2>"$tmp/err"
+python3 -c '
+import json, sys; j = json.load(open(sys.argv[1])); assert j["frame"] == 0, j["frame"]' "$tmp/out" ||
+  fail "view trial --drag off the slider moved the time: $(head -c 400 "$tmp/out")"
 
 # x executes the approved grasp from the window (--sim SCENE), through the gate; the window stays
 # open after the approval for it. Rank 1 is the book grasp that lifts.

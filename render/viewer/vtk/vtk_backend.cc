@@ -6,6 +6,9 @@
 #include <dlfcn.h>
 #include <pcl/visualization/pcl_visualizer.h>
 #include <vtkCamera.h>
+#include <vtkCommand.h>
+#include <vtkProperty2D.h>
+#include <vtkSliderRepresentation2D.h>
 #include <vtkCoordinate.h>
 #include <vtkDataSet.h>
 #include <vtkImageData.h>
@@ -20,7 +23,9 @@
 #include <vtkTextProperty.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 #include <thread>
 
@@ -40,6 +45,35 @@ class ViewerStyle : public pcl::visualization::PCLVisualizerInteractorStyle {
   vtkTypeMacro(ViewerStyle, pcl::visualization::PCLVisualizerInteractorStyle);
 
   std::function<bool(const KeyEvent&)> on_key;
+  // The slider's mouse handling before the camera's: on_press (display pixels, origin
+  // bottom-left) returns true when the press is on the slider, which then follows the mouse
+  // until the button is released.
+  std::function<bool(int x, int y)> on_press;
+  std::function<void(int x, int y)> on_drag;
+
+  void OnLeftButtonDown() override {
+    const int* p = Interactor->GetEventPosition();
+    if (on_press && on_press(p[0], p[1])) {
+      dragging_ = true;
+      return;
+    }
+    Superclass::OnLeftButtonDown();
+  }
+  void OnMouseMove() override {
+    if (dragging_) {
+      const int* p = Interactor->GetEventPosition();
+      if (on_drag) on_drag(p[0], p[1]);
+      return;
+    }
+    Superclass::OnMouseMove();
+  }
+  void OnLeftButtonUp() override {
+    if (dragging_) {
+      dragging_ = false;
+      return;
+    }
+    Superclass::OnLeftButtonUp();
+  }
 
   void OnKeyDown() override {
     taken_ = false;
@@ -65,6 +99,7 @@ class ViewerStyle : public pcl::visualization::PCLVisualizerInteractorStyle {
 
  private:
   bool taken_ = false;
+  bool dragging_ = false;
 };
 vtkStandardNewMacro(ViewerStyle);
 
@@ -112,8 +147,15 @@ class VtkBackend final : public ViewerBackend {
   std::optional<Eigen::Vector3d> pick_at(int x, int y) override;
   Image grab() override;
   bool process_events(int milliseconds) override;
+  void set_slider(double min, double max, double value, const std::string& format) override;
+  void drag(int x0, int y0, int x1, int y1) override;
 
  private:
+  void make_slider();
+  // The slider's value at display x, when (x, y) is on it.
+  std::optional<double> slider_value_at(int x, int y, bool anywhere_along) const;
+  void slide_to(double value);
+
   BackendOptions options_;
   vtkSmartPointer<ViewerStyle> style_;
   std::unique_ptr<pcl::visualization::PCLVisualizer> pcl_;
@@ -123,7 +165,91 @@ class VtkBackend final : public ViewerBackend {
   vtk_internal::SceneProps props_;
   std::vector<vtkSmartPointer<vtkTextActor>> legend_;
   vtkSmartPointer<vtkTextActor> status_, help_;
+  vtkSmartPointer<vtkSliderRepresentation2D> slider_rep_;  // drawn only: the style moves it
+  bool slider_shown_ = false;
+  std::string slider_format_;
 };
+
+// Where the slider lies, in normalised display coordinates.
+constexpr double kSliderX0 = 0.06, kSliderX1 = 0.94, kSliderY = 0.14, kSliderHalfHeight = 0.035;
+
+void VtkBackend::make_slider() {
+  // Across the window above the status line, in the legend's colours.
+  slider_rep_ = vtkSmartPointer<vtkSliderRepresentation2D>::New();
+  slider_rep_->GetPoint1Coordinate()->SetCoordinateSystemToNormalizedDisplay();
+  slider_rep_->GetPoint1Coordinate()->SetValue(kSliderX0, kSliderY);
+  slider_rep_->GetPoint2Coordinate()->SetCoordinateSystemToNormalizedDisplay();
+  slider_rep_->GetPoint2Coordinate()->SetValue(kSliderX1, kSliderY);
+  slider_rep_->SetSliderLength(0.025);
+  slider_rep_->SetSliderWidth(0.04);
+  slider_rep_->SetTubeWidth(0.01);
+  slider_rep_->SetEndCapLength(0.0);
+  slider_rep_->SetEndCapWidth(0.04);
+  slider_rep_->SetLabelHeight(0.025);
+  slider_rep_->GetSliderProperty()->SetColor(0.95, 0.45, 0.1);
+  slider_rep_->GetTubeProperty()->SetColor(0.45, 0.45, 0.45);
+  slider_rep_->GetCapProperty()->SetColor(0.3, 0.3, 0.3);
+  slider_rep_->GetLabelProperty()->SetColor(0.0, 0.0, 0.0);
+  slider_rep_->SetRenderer(renderer_);
+  renderer_->AddViewProp(slider_rep_);
+  style_->on_press = [this](int x, int y) {
+    const std::optional<double> v = slider_value_at(x, y, false);
+    if (v) slide_to(*v);
+    return v.has_value();
+  };
+  style_->on_drag = [this](int x, int y) {
+    if (const std::optional<double> v = slider_value_at(x, y, true)) slide_to(*v);
+  };
+}
+
+std::optional<double> VtkBackend::slider_value_at(int x, int y, bool anywhere_along) const {
+  if (!slider_shown_) return std::nullopt;
+  const int* size = window_->GetSize();
+  const double u = static_cast<double>(x) / std::max(1, size[0]), w = static_cast<double>(y) / std::max(1, size[1]);
+  if (!anywhere_along && (std::abs(w - kSliderY) > kSliderHalfHeight || u < kSliderX0 - 0.02 || u > kSliderX1 + 0.02))
+    return std::nullopt;
+  const double f = std::clamp((u - kSliderX0) / (kSliderX1 - kSliderX0), 0.0, 1.0);
+  return slider_rep_->GetMinimumValue() + f * (slider_rep_->GetMaximumValue() - slider_rep_->GetMinimumValue());
+}
+
+void VtkBackend::slide_to(double value) {
+  slider_rep_->SetValue(value);
+  slider_rep_->BuildRepresentation();
+  if (on_slider) on_slider(slider_rep_->GetValue());
+  render();
+}
+
+void VtkBackend::set_slider(double min, double max, double value, const std::string& format) {
+  if (!(max > min)) {
+    if (slider_rep_) slider_rep_->SetVisibility(0);
+    slider_shown_ = false;
+    return;
+  }
+  if (!slider_rep_) make_slider();
+  slider_format_ = format;
+  slider_rep_->SetLabelFormat(slider_format_.c_str());
+  slider_rep_->SetMinimumValue(min);
+  slider_rep_->SetMaximumValue(max);
+  slider_rep_->SetValue(std::min(max, std::max(min, value)));
+  slider_rep_->SetVisibility(1);
+  slider_rep_->BuildRepresentation();
+  slider_shown_ = true;
+}
+
+void VtkBackend::drag(int x0, int y0, int x1, int y1) {
+  render();
+  const int height = window_->GetSize()[1];
+  auto at = [&](int x, int y) { interactor_->SetEventInformation(x, height - 1 - y, 0, 0); };
+  at(x0, y0);
+  interactor_->InvokeEvent(vtkCommand::MouseMoveEvent, nullptr);
+  interactor_->InvokeEvent(vtkCommand::LeftButtonPressEvent, nullptr);
+  for (int k = 1; k <= 8; ++k) {
+    at(x0 + (x1 - x0) * k / 8, y0 + (y1 - y0) * k / 8);
+    interactor_->InvokeEvent(vtkCommand::MouseMoveEvent, nullptr);
+  }
+  interactor_->InvokeEvent(vtkCommand::LeftButtonReleaseEvent, nullptr);
+  render();
+}
 
 VtkBackend::VtkBackend(const BackendOptions& options) : options_(options) {
   style_ = vtkSmartPointer<ViewerStyle>::New();
