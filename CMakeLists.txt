@@ -11,7 +11,7 @@ endif()
 
 option(GENGRASP_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(GENGRASP_BUILD_TESTS "Build tests and benchmarks" ON)
-option(GENGRASP_FUZZ "Build only core, hardware and the libFuzzer targets, with clang (make fuzz)" OFF)
+option(GENGRASP_FUZZ "Build only core, render (no window), hardware and the libFuzzer targets, with clang (make fuzz)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GengraspOptions)
@@ -26,6 +26,7 @@ set(GENGRASP_SHARED_DIR ${_default_shared} CACHE PATH "Folder of third-party tes
 
 add_subdirectory(core)
 if(GENGRASP_FUZZ)
+  add_subdirectory(render)
   add_subdirectory(hardware)
   add_subdirectory(tests/fuzz)
   return()

@@ -323,8 +323,8 @@ void register_demo_command(CLI::App& app) {
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->capture_default_str();
   cmd->add_option("--seed", a->seed, "Random seed")->capture_default_str();
   cmd->add_option("--physics-check", a->check.candidates,
-                  "Try the best K candidates on a stand-in built from the view and approve the first that held "
-                  "there (0: rank 1 by likelihood)")
+                  "Try the best K candidates on a stand-in built from the view and approve, of the first two that "
+                  "held there, the one the pushes moved least (0: rank 1 by likelihood)")
       ->capture_default_str()->check(CLI::Range(0, 100));
   cmd->add_flag("--teach", a->teach, "Teach the bundled demonstrations afresh in simulation (into OUT/demos)");
   auto* review = cmd->add_flag("--review", a->review,

@@ -22,4 +22,7 @@ foreach(_lib IN LISTS _render_libs)
   endif()
 endforeach()
 
-add_subdirectory(viewer)
+# The fuzz build (make fuzz) needs the readers only, not the window.
+if(NOT GENGRASP_FUZZ)
+  add_subdirectory(viewer)
+endif()

@@ -2,8 +2,8 @@
 // before one is executed: Eq. 36 ranks a grasp by how well its contacts match
 // the demonstrations, not by whether it holds, and within the top ten the two
 // are nearly unrelated (issue 16: AUC 0.56). Each candidate, best first, runs
-// the same trial protocol (grasp_trial.h) on the stand-in, and the first that
-// holds there is chosen; when none does, rank 1. Nothing but the view is used: the stand-in is built
+// the same trial protocol (grasp_trial.h) on the stand-in until two held there;
+// of those, the one the pushes moved least is chosen; when none held, rank 1. Nothing but the view is used: the stand-in is built
 // from the view's points and camera position, its mass guessed from its size.
 #pragma once
 
@@ -28,6 +28,9 @@ struct PhysicsCheckParams {
   int other_demonstrations = 0;
   bool require_robust = true;  // choose the first that holds through the pushes there (else: lifts)
   bool try_all = false;        // try all `candidates` even after one held (to record them)
+  // Candidates are tried, best first, until this many held (or none is left); of those, the one
+  // the pushes moved least on the stand-in (push_displacement_m) is chosen. 1: the first that held.
+  int held_wanted = 2;
   // A margin for the stand-in's errors of shape and place: a candidate that held is tried again
   // this many times with the stand-in moved by `jitter` (m in x and y, rad / 10 about z, seeded),
   // and is chosen only if it held every time; when none does, the first that held unmoved.

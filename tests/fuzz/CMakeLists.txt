@@ -10,3 +10,5 @@ foreach(_src IN LISTS _fuzz_sources)
     GENGRASP_FUZZ_HAND="${CMAKE_SOURCE_DIR}/assets/hands/five_finger/five_finger.urdf")
   target_link_options(${_name} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# The pictures' reader of GRASPS.json lives in render.
+target_link_libraries(fuzz_candidates PRIVATE gengrasp::render)

@@ -8,7 +8,8 @@ build=$(cd "$1" && pwd); seconds=${2:-60}; shift 2 || shift $#
 src=$(cd "$(dirname "$0")/../.." && pwd)
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(fuzz_json fuzz_cloud fuzz_depth fuzz_urdf fuzz_demonstration fuzz_model
-                                     fuzz_scene fuzz_testset fuzz_trial_record fuzz_grasps fuzz_approval)
+                                     fuzz_scene fuzz_testset fuzz_trial_record fuzz_grasps fuzz_approval
+                                     fuzz_candidates fuzz_teach_spec)
 seed() {  # seed TARGET FILES...: copies the project's own files into the target's seed folder
   local t=$1; shift
   mkdir -p "$build/fuzz/seeds/$t"
@@ -30,6 +31,8 @@ seed fuzz_testset $a/testsets/*.json
 seed fuzz_trial_record $(find $src/screenshots $src/tests -name 'TRIAL*.json' -size -1M 2>/dev/null | head -5)
 seed fuzz_grasps $(find $src/screenshots $src/tests $src/out -name '*rasps*.json' -size -2M 2>/dev/null | head -5)
 seed fuzz_approval $(find $src/out -name 'approval*.json' 2>/dev/null | head -3)
+seed fuzz_candidates $(find $src/screenshots $src/tests $src/out -name '*rasps*.json' -size -2M 2>/dev/null | head -5)
+seed fuzz_teach_spec $a/demos/*.json
 # Seconds one input may take: a test set builds every object it names (49 procedural objects
 # with their convex pieces take about 5 s under the sanitizers on a loaded machine).
 timeout_of() { case $1 in fuzz_testset) echo 60 ;; *) echo 10 ;; esac; }

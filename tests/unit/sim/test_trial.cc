@@ -426,6 +426,7 @@ PlanResult box_plan(const std::vector<double>& shifts) {
 TEST(PhysicsCheck, ChoosesTheFirstCandidateThatHoldsOnTheStandIn) {
   PhysicsCheckParams p;
   p.candidates = 3;
+  p.held_wanted = 1;  // the first that held (the default looks for two)
   TrialParams tp;
   // Rank 1 closes on air 10 cm short of the box; rank 2 is the power grasp that holds it.
   const PhysicsCheck c = physics_check(box_plan({-0.10, 0.0, 0.0}), five_finger(), seen_box().camera, tp, p, 1);
@@ -451,6 +452,25 @@ TEST(PhysicsCheck, ChoosesTheFirstCandidateThatHoldsOnTheStandIn) {
   PlanResult no_table = box_plan({-0.10, 0.0});
   no_table.table.reset();
   EXPECT_TRUE(physics_check(no_table, five_finger(), seen_box().camera, tp, p, 1).outcomes.empty());
+}
+
+// By default it looks for two that hold and takes the one the pushes moved less there.
+TEST(PhysicsCheck, OfTheFirstTwoThatHoldItChoosesTheOneThePushesMoveLeast) {
+  PhysicsCheckParams p;
+  p.candidates = 4;
+  TrialParams tp;
+  // Rank 1 misses; ranks 2-4 are the power grasp, half a centimetre either way for ranks 3 and 4:
+  // ranks 2 and 4 hold, rank 4 moved less by the pushes.
+  const PlanResult plan = box_plan({-0.10, 0.0, -0.005, 0.005});
+  const PhysicsCheck c = physics_check(plan, five_finger(), seen_box().camera, tp, p, 1);
+  ASSERT_EQ(c.outcomes.size(), 4u);
+  ASSERT_TRUE(c.outcomes[1].robust_success && !c.outcomes[2].robust_success && c.outcomes[3].robust_success);
+  ASSERT_LT(c.outcomes[3].push_displacement_m, c.outcomes[1].push_displacement_m);
+  EXPECT_TRUE(c.held);
+  EXPECT_EQ(c.chosen, 3);
+  // With one wanted, the first that held.
+  p.held_wanted = 1;
+  EXPECT_EQ(physics_check(plan, five_finger(), seen_box().camera, tp, p, 1).chosen, 1);
 }
 
 TEST(PhysicsCheck, WhenNoneOfTheBestHoldsItTriesTheBestOfEachOtherDemonstration) {
