@@ -9,7 +9,7 @@ src=$(cd "$(dirname "$0")/../.." && pwd)
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(fuzz_json fuzz_cloud fuzz_depth fuzz_urdf fuzz_demonstration fuzz_model
                                      fuzz_scene fuzz_testset fuzz_trial_record fuzz_grasps fuzz_approval
-                                     fuzz_candidates fuzz_teach_spec)
+                                     fuzz_candidates fuzz_teach_spec fuzz_bridge)
 seed() {  # seed TARGET FILES...: copies the project's own files into the target's seed folder
   local t=$1; shift
   mkdir -p "$build/fuzz/seeds/$t"
@@ -33,6 +33,15 @@ seed fuzz_grasps $(find $src/screenshots $src/tests $src/out -name '*rasps*.json
 seed fuzz_approval $(find $src/out -name 'approval*.json' 2>/dev/null | head -3)
 seed fuzz_candidates $(find $src/screenshots $src/tests $src/out -name '*rasps*.json' -size -2M 2>/dev/null | head -5)
 seed fuzz_teach_spec $a/demos/*.json
+# The bridge's lines: a hello and its replies, an ack, a status, a reject (hardware/bridge/README.md).
+mkdir -p "$build/fuzz/seeds/fuzz_bridge"
+for line in '{"protocol": "gengrasp-bridge", "version": 1, "type": "hello", "controller": "arm-1", "hand": "five_finger"}' \
+            '{"protocol": "gengrasp-bridge", "version": 1, "type": "hello", "token": "t0k3n"}' \
+            '{"protocol": "gengrasp-bridge", "version": 1, "type": "ack", "id": "0123456789abcdef"}' \
+            '{"protocol": "gengrasp-bridge", "version": 1, "type": "status", "id": "0123456789abcdef", "state": "succeeded", "message": "done"}' \
+            '{"protocol": "gengrasp-bridge", "version": 1, "type": "reject", "id": "0123456789abcdef", "reason": "busy"}'; do
+  printf '%s\n' "$line" >"$build/fuzz/seeds/fuzz_bridge/$(printf '%s' "$line" | md5sum | cut -c1-12)"
+done
 # Seconds one input may take: a test set builds every object it names (49 procedural objects
 # with their convex pieces take about 5 s under the sanitizers on a loaded machine).
 timeout_of() { case $1 in fuzz_testset) echo 60 ;; *) echo 10 ;; esac; }
