@@ -68,8 +68,12 @@ TeachSaver make_saver(const std::string& out_dir, const std::string& spec_out, c
   };
 }
 
-void run_interactive(const std::string& scene, const std::string& out, const InteractiveArgs& ia, bool json_out,
+void run_interactive(const std::string& scene, const std::string& out_arg, const InteractiveArgs& ia, bool json_out,
                      bool quiet, bool keep) {
+  // DIR/ names DIR (its name is the demonstration's, DIR.json the spec's default).
+  fs::path out_path = fs::path(out_arg).lexically_normal();
+  if (out_path.filename().empty()) out_path = out_path.parent_path();
+  const std::string out = out_arg.empty() ? std::string() : out_path.string();
   if (ia.headless && ia.keys.empty()) throw InputError("teach", "--headless needs --keys (what to press)");
   std::string why;
   const bool window = !ia.headless;
@@ -134,8 +138,10 @@ void run_interactive(const std::string& scene, const std::string& out, const Int
     for (const render::KeyEvent& k : keys) viewer.press_key(k);
     viewer.run(ia.exit_after);
   } else {
-    for (const render::KeyEvent& k : keys)
-      if (tw.handle(k) == render::KeyAction::kIgnored) throw InputError("teach", "--keys: '" + k.key + "' is not a teaching key");
+    for (const render::KeyEvent& k : keys) {
+      tw.handle(k);
+      if (!tw.last_key_known()) throw InputError("teach", "--keys: '" + k.key + "' is not a teaching key");
+    }
   }
   if (!ia.snapshot.empty()) {
     if (!render::osmesa_available(&why)) throw InputError("teach", "--snapshot: no off-screen renderer (" + why + ")");
@@ -207,8 +213,9 @@ void register_teach_command(CLI::App& app) {
       run_interactive(a->spec, a->out, *ia, a->json, a->quiet, a->keep);
       return;
     }
-    if (!ia->hand.empty() || !ia->keys.empty() || ia->headless || !ia->snapshot.empty() || !ia->spec_out.empty())
-      throw InputError("teach", "--hand, --keys, --headless, --snapshot and --spec-out are for --interactive");
+    if (!ia->hand.empty() || !ia->keys.empty() || ia->headless || !ia->snapshot.empty() || !ia->spec_out.empty() ||
+        !ia->name.empty() || ia->exit_after >= 0)
+      throw InputError("teach", "--hand, --name, --keys, --headless, --snapshot, --spec-out and --exit-after are for --interactive");
     if (!a->try_only && out->count() == 0) throw InputError("teach", "--output is required (or --try)");
     if (a->try_only && a->no_trial) throw InputError("teach", "--try and --no-trial exclude each other");
     hardware::TeachOptions o;

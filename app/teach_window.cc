@@ -86,10 +86,20 @@ std::vector<render::KeyHelp> TeachWindow::keys() {
 }
 
 render::KeyAction TeachWindow::handle(const render::KeyEvent& key) {
+  const render::KeyAction a = handle_mode(key);
+  last_key_known_ = a != render::KeyAction::kIgnored;
+  const std::string& k = key.key;
+  const bool letter = k.size() == 1 && std::isalpha(static_cast<unsigned char>(k[0]));
+  if (!last_key_known_ && letter && !key.ctrl && !key.alt && std::string("hqrHQR").find(k[0]) == std::string::npos)
+    return render::KeyAction::kHandled;  // not the window's (VTK's e quits, p shows points)
+  return a;
+}
+
+render::KeyAction TeachWindow::handle_mode(const render::KeyEvent& key) {
   if (key.ctrl || key.alt) return render::KeyAction::kIgnored;
   const std::string& k = key.key;
   try {
-    if (k == "e" && mode_ != Mode::kEdit) {
+    if (k == "e") {
       mode_ = Mode::kEdit;
       return render::KeyAction::kHandled;
     }
@@ -185,6 +195,7 @@ void TeachWindow::save() {
   if (!saver_) throw InputError("teach", "no -o DEMO_DIR was given: nothing can be saved");
   message_ = saver_(session_);
   saved_ = true;
+  edits_at_save_ = session_.edits();
 }
 
 bool TeachWindow::pick(const render::PickEvent& pick) {
@@ -289,7 +300,7 @@ std::string TeachWindow::status() const {
   if (mode_ == Mode::kViews) return "view " + std::to_string(view_ + 1) + " of " + std::to_string(views_.size());
   const Eigen::Vector3d p = session_.X_WH().translation();
   std::string s = "wrist at " + vec3(p, 3) + " m (world); " + std::to_string(session_.edits()) + " edits";
-  if (saved_) s += "; saved";
+  if (saved()) s += "; saved";
   if (!message_.empty()) s += "; " + message_;
   return s;
 }

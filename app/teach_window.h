@@ -29,7 +29,8 @@ class TeachWindow {
   explicit TeachWindow(hardware::TeachSession& session, TeachSaver saver = {});
 
   Mode mode() const { return mode_; }
-  bool saved() const { return saved_; }
+  // Saved, and nothing edited since.
+  bool saved() const { return saved_ && session_.edits() == edits_at_save_; }
   // The last trial's outcome (after l), if any.
   const std::optional<sim::TrialOutcome>& last_trial() const { return trial_; }
   const std::string& message() const { return message_; }  // what the last action said
@@ -38,7 +39,11 @@ class TeachWindow {
   // select a finger or joint; Up / Down: move it; o: pre-shape / closed; c: close in physics; l:
   // try the lift and play it; v: the views; e: back to editing; Return or S: save). In a trial
   // the player's keys, in the views Left / Right step through them. Other keys: kIgnored.
+  // Letters it has no use for are taken too (kHandled, nothing done) so that the window's own
+  // bindings do not act on them (VTK's e and q close the window); only h, q and r pass through.
   render::KeyAction handle(const render::KeyEvent& key);
+  // Whether the last key handled was one of the keys above (in its mode).
+  bool last_key_known() const { return last_key_known_; }
   bool tick(double dt);  // the trial's playback; true when the picture changed
   // Shift + click on the object while editing: the palm moves to face the point picked. True
   // when it moved (a pick elsewhere, or in another mode, does nothing).
@@ -52,6 +57,7 @@ class TeachWindow {
   static std::vector<render::KeyHelp> keys();
 
  private:
+  render::KeyAction handle_mode(const render::KeyEvent& key);
   render::KeyAction handle_edit(const render::KeyEvent& key);
   render::Picture edit_picture() const;
   render::Picture views_picture() const;
@@ -62,6 +68,8 @@ class TeachWindow {
   TeachSaver saver_;
   Mode mode_ = Mode::kEdit;
   bool saved_ = false;
+  int edits_at_save_ = 0;
+  bool last_key_known_ = false;
   std::string message_;
   std::optional<sim::TrialOutcome> trial_;
   std::optional<render::TrialPlayer> player_;

@@ -100,7 +100,9 @@ PhysicsCheck physics_check(const PlanResult& plan, const HandModel& hand, const 
     if (held) held_tries.push_back(check.outcomes.size() - 1);
     return held;
   };
-  auto enough = [&] { return static_cast<int>(held_tries.size()) >= params.held_wanted && !params.try_all; };
+  // Without pushes nothing tells held grasps apart: the first that held.
+  const int wanted = params.require_robust ? params.held_wanted : 1;
+  auto enough = [&] { return static_cast<int>(held_tries.size()) >= wanted && !params.try_all; };
   for (int k = 0; k < n && !enough(); ++k) try_candidate(k);
   if (held_tries.empty() || params.try_all) {
     std::set<std::string> demonstrations;
@@ -116,7 +118,7 @@ PhysicsCheck physics_check(const PlanResult& plan, const HandModel& hand, const 
   // Of the first held_wanted that held, the one the pushes moved least on the stand-in (the
   // better rank on a tie): among grasps that held there, a smaller slip under the pushes predicts
   // holding the real object (AUC 0.63-0.68 on the validation and tuning splits).
-  const std::size_t considered = std::min(held_tries.size(), static_cast<std::size_t>(params.held_wanted));
+  const std::size_t considered = std::min(held_tries.size(), static_cast<std::size_t>(wanted));
   for (std::size_t i = 0; i < considered; ++i) {
     const std::size_t t = held_tries[i];
     if (!check.held ||

@@ -169,8 +169,12 @@ static TeachSpec read_teach_spec_walk(const std::string& spec_path) {
     t.approach_axis.normalize();
   }
   t.approach_distance = spec.value("approach_distance", 0.10);
+  if (!(t.approach_distance >= 0.0 && t.approach_distance <= 1.0))
+    throw InputError(spec_path, "approach_distance: expected 0 to 1 [m]");
   t.views = spec.value("views", 7);
   t.view_distance = spec.value("view_distance", 0.7);
+  if (!(t.view_distance > 0.0 && t.view_distance <= 10.0))
+    throw InputError(spec_path, "view_distance: expected more than 0 and at most 10 [m]");
   if (t.views < 1 || t.views > 32) throw InputError(spec_path, "views: expected 1 to 32");
   t.squeeze = spec_squeeze(spec, spec_path);
   t.close = spec_close(spec, spec_path);

@@ -51,6 +51,12 @@ run 0 "wrist in the object's frame: (0.06896, -0.13197, 0.08900) m after 2 edits
 run 2 "'F1' is not a teaching key" teach --interactive "$scene" --headless --keys x,F1
 run 2 "--headless needs --keys" teach --interactive "$scene" --headless
 run 2 "are for --interactive" teach "$tmp/ok.json" --try --keys x
+# -o DIR/ names DIR: the spec is DIR.json beside it; an edit after the save is not saved.
+run 0 "saved $tmp/slash.json" teach --interactive "$scene" --headless --keys Return -o "$tmp/slash/"
+run 0 "nothing saved (discarded)" teach --interactive "$scene" --headless --keys Return,x -o "$tmp/slash2"
+# A spec whose approach runs backwards is refused by name.
+spec "$tmp/backwards.json" "s['approach_distance'] = -0.1"
+run 2 "approach_distance: expected 0 to 1" teach --interactive "$tmp/backwards.json" --headless --keys l
 # Saving without -o is refused in the window (said, not fatal): nothing is written.
 run 0 "nothing can be saved" teach --interactive "$scene" --headless --keys Return --json
 check_json "$tmp/out" "not j['saved']"

@@ -212,6 +212,7 @@ TEST(Pictures, ClusterLabelsDoNotOverlapAtTheDefaultSize) {
       EXPECT_GE(boxes.back().x0, 0.0) << t.text;
       EXPECT_LE(boxes.back().x1, 960.0) << t.text;
       EXPECT_LE(boxes.back().y1, 720.0) << t.text;
+      EXPECT_GE(boxes.back().y0, 16.0 + 22.0 * pic.legend.size()) << t.text << ": under the legend's band";
     }
   }
   for (std::size_t i = 0; i < boxes.size(); ++i)
