@@ -32,7 +32,7 @@
 #include "hardware/driver/sim_driver.h"
 #include "hardware/gate/approval.h"
 #include "hardware/gate/gate.h"
-#include "hardware/sim/grasp.h"
+#include "hardware/motion/grasp.h"
 #include "hardware/sim/grasp_trial.h"
 #include "hardware/sim/object_model.h"
 #include "hardware/sim/physics_check.h"
@@ -221,7 +221,7 @@ int run_demo(const DemoArgs& a) {
   nlohmann::json checked;
   if (a.check.candidates > 0 && !plan.candidates.empty()) {
     sim::TrialParams tp;  // the protocol the grasp will be judged by, with the motion the planner checked
-    tp.reach_style = sim::planned_reach_style(pp.experts.open_reach);
+    tp.reach_style = motion::planned_reach_style(pp.experts.open_reach);
     progress.say("physics check: the best " + std::to_string(a.check.candidates) + " on a stand-in built from the view");
     checked = sim::check_and_rank(plan, hand, cap.cloud.viewpoint(), tp, a.check, pp.seed);
   }

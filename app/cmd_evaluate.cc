@@ -28,7 +28,7 @@
 #include "hardware/camera/sim_capture.h"
 #include "hardware/experiment/failure_class.h"
 #include "hardware/experiment/testset.h"
-#include "hardware/sim/grasp.h"
+#include "hardware/motion/grasp.h"
 #include "hardware/sim/grasp_trial.h"
 #include "hardware/sim/object_model.h"
 #include "hardware/sim/physics_check.h"
@@ -124,7 +124,7 @@ nlohmann::json physics_check_json(const std::string& scene_path, const PlanResul
       return std::make_pair(t["lift_success"].get<bool>(), t["robust_success"].get<bool>());
     }
     const RankedGrasp& g = plan.candidates[static_cast<std::size_t>(k)];
-    const sim::TrialOutcome out = sim::run_trial(scene, object, settled, hand, sim::grasp_from_ranked(g, "checked"), scene.seed, tp);
+    const sim::TrialOutcome out = sim::run_trial(scene, object, settled, hand, motion::grasp_from_ranked(g, "checked"), scene.seed, tp);
     return std::make_pair(out.lift_success, out.robust_success);
   };
   for (std::size_t k = 0; k < c.outcomes.size(); ++k) {
@@ -160,11 +160,11 @@ nlohmann::json evaluate_scene(const std::string& scene_path, const sim::Scene& s
   row["robust_success"] = false;
   row["first_lift_rank"] = nullptr;
   sim::TrialParams tp;  // the motion the planner checked
-  tp.reach_style = sim::planned_reach_style(params.experts.open_reach);
+  tp.reach_style = motion::planned_reach_style(params.experts.open_reach);
   for (int k = 0; k < std::min<int>(a.tries, static_cast<int>(plan.candidates.size())); ++k) {
     const RankedGrasp& g = plan.candidates[static_cast<size_t>(k)];
     const sim::TrialOutcome out = sim::run_trial(
-        scene, object, settled, hand, sim::grasp_from_ranked(g, scene_path + " rank " + std::to_string(k + 1)),
+        scene, object, settled, hand, motion::grasp_from_ranked(g, scene_path + " rank " + std::to_string(k + 1)),
         scene.seed, tp);
     nlohmann::json t = sim::outcome_json(out);
     t["rank"] = k + 1;

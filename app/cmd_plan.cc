@@ -107,7 +107,7 @@ int run_plan(const PlanArgs& a) {
   nlohmann::json checked;
   if (check.candidates > 0 && !r.candidates.empty()) {
     sim::TrialParams tp;  // the protocol the grasp will be judged by, with the motion the planner checked
-    tp.reach_style = sim::planned_reach_style(params.experts.open_reach);
+    tp.reach_style = motion::planned_reach_style(params.experts.open_reach);
     progress.say("physics check: the best " + std::to_string(check.candidates) + " on a stand-in built from the view");
     checked = sim::check_and_rank(r, hand, view.viewpoint(), tp, check, params.seed);
     info << "  physics check: " << checked["summary"].get<std::string>() << "\n";

@@ -18,7 +18,7 @@
 #include "core/common/trial_record.h"
 #include "core/hand/hand_model.h"
 #include "hardware/camera/sim_capture.h"
-#include "hardware/sim/grasp.h"
+#include "hardware/motion/grasp.h"
 #include "hardware/sim/grasp_trial.h"
 #include "hardware/sim/scene.h"
 
@@ -83,7 +83,7 @@ struct TrialArgs {
   bool quiet = false;  // accepted as by every command: the outcome is the result, printed either way
   std::string record;  // TRIAL.json to write (the trial at its named moments)
   double frame_period = 0.05;  // s between the frames recorded with it (0: moments only)
-  std::string reach = "open";  // sim::ReachStyle by name
+  std::string reach = "open";  // motion::ReachStyle by name
 };
 
 // `path` as seen from the folder of `from_file` (absolute when that fails).
@@ -132,12 +132,12 @@ void run_trial_command(const TrialArgs& a) {
   const std::string urdf = trial_hand(a);
   const HandModel hand = load_hand(urdf);
   // Everything is checked before anything is simulated.
-  const sim::Grasp grasp = sim::load_grasp(a.grasps, hand, a.rank);
+  const motion::Grasp grasp = motion::load_grasp(a.grasps, hand, a.rank);
   const sim::ObjectModel object = sim::build_object(scene.object);
   sim::check_placement(scene, object);
   const sim::SettledObject settled = sim::settle_object(scene, object);
   sim::TrialParams params;
-  params.reach_style = sim::parse_reach_style(a.reach, "--reach");
+  params.reach_style = motion::parse_reach_style(a.reach, "--reach");
   params.pushes = !a.no_pushes;
   params.record_snapshots = !a.record.empty();
   params.frame_period = a.frame_period;  // frames for `view trial`'s player
@@ -200,7 +200,7 @@ void register_sim_commands(CLI::App& app) {
       "trial", "try a grasp in MuJoCo: reach, close, lift 20 cm, hold, six pushes of 10 x m N "
                "(simulation.md); prints lift and robust success");
   t->add_option("SCENE", trial->scene, "scene file (JSON)")->required();
-  t->add_option("GRASPS", trial->grasps, "grasp file: one grasp or {\"grasps\": [...]} (hardware/sim/grasp.h)")
+  t->add_option("GRASPS", trial->grasps, "grasp file: one grasp or {\"grasps\": [...]} (hardware/motion/grasp.h)")
       ->required();
   t->add_option("--rank", trial->rank, "which grasp of the file, from 1")->capture_default_str();
   t->add_option("--hand", trial->hand, "hand URDF (default: the one GRASPS.json names, else the bundled five_finger hand)");

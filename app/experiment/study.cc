@@ -29,7 +29,7 @@
 #include "hardware/camera/sim_capture.h"
 #include "hardware/experiment/failure_class.h"
 #include "hardware/experiment/testset.h"
-#include "hardware/sim/grasp.h"
+#include "hardware/motion/grasp.h"
 #include "hardware/sim/object_model.h"
 #include "hardware/sim/settle.h"
 #include "render/builders/trial_builder.h"
@@ -258,7 +258,7 @@ class Study {
     json k = {{"case", case_id(j)}, {"object", tc.scene.object.name}, {"model", m.summary.value("key", "")},
               {"plan", plan_params_json(o_.plan)}, {"seed", o_.seed}, {"scene_seed", tc.scene.seed},
               {"push_force_per_kg", o_.trial.push_force_per_kg}, {"pushes", o_.trial.pushes},
-              {"reach_style", sim::reach_style_name(o_.trial.reach_style)},
+              {"reach_style", motion::reach_style_name(o_.trial.reach_style)},
               {"testset", file_hash(sets_[static_cast<size_t>(j.set)].path)}};
     // What a 10-grasp trial saves for AT (kept out of the key when off, so older runs resume).
     if (j.regime == "10" && o_.self_closed_posture) k["self_closed_posture"] = true;  // since 2026-12-20
@@ -336,7 +336,7 @@ class Study {
     tp.record_snapshots = o_.records != TrialRecords::kNone;
     const auto t1 = Clock::now();
     const sim::TrialOutcome out = sim::run_trial(tc.scene, w.object, w.settled, *hand_,
-                                                 sim::grasp_from_ranked(g, case_id(j) + " rank 1"), tc.scene.seed, tp);
+                                                 motion::grasp_from_ranked(g, case_id(j) + " rank 1"), tc.scene.seed, tp);
     r["timing"]["trial_s"] = since(t1);
     r["outcome"] = sim::outcome_json(out);
     r["lift_success"] = out.lift_success;
@@ -432,7 +432,7 @@ int run_study(const StudyOptions& options) {
   if (options.testsets.empty()) throw InputError("--testset", "at least one test set is needed");
   // The trial runs the motion the planner checked (experts.open_reach).
   StudyOptions o = options;
-  o.trial.reach_style = sim::planned_reach_style(o.plan.experts.open_reach);
+  o.trial.reach_style = motion::planned_reach_style(o.plan.experts.open_reach);
   Study study(o);
   return study.run();
 }

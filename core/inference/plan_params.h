@@ -60,7 +60,7 @@ struct ExpertParams {
   double collision_weight = 5.0;
   double collision_scale = 0.004;  // m
   int path_samples = 5;            // wrist poses checked along the reach, pre-grasp to grasp
-  // The motion checked is the motion the hand runs (hardware/sim/motion.h):
+  // The motion checked is the motion the hand runs (hardware/motion/motion.h):
   // open reach (the fingers keep the pre-shape along the wrist path, then shape
   // to the grasp at the grasp pose) or, false, the fingers moving with the wrist.
   bool open_reach = true;

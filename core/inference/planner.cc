@@ -327,8 +327,8 @@ void Optimiser::anneal_step(Chain& c, int step, Worker& w) const {
 // !depth_if_pruned, or an unpruned chain's score is sure to fall below `cut`
 // (then depth_known = false and score = -inf).
 //
-// The configurations checked are those the hand runs through (hardware's
-// sim/motion.h). Open reach: the wrist at path_samples points from the
+// The configurations checked are those the hand runs through
+// (hardware/motion/motion.h). Open reach: the wrist at path_samples points from the
 // pre-grasp to the grasp pose with the fingers at the pre-shape, then
 // shape_samples finger configurations between the pre-shape and the grasp at
 // the grasp pose. Blended: the wrist and the fingers together. With

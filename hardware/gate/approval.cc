@@ -67,7 +67,7 @@ json make_record(const ApprovalRequest& req, const ApprovalKey& key) {
     if (!problem.empty()) throw GateRefusal("bad_input", req.out_path, "--controller " + problem);
   }
   const json grasps = read_grasps_file(req.grasps_path);
-  const json content = sim::grasp_content(sim::grasps_candidate(grasps, req.rank, req.grasps_path));
+  const json content = motion::grasp_content(motion::grasps_candidate(grasps, req.rank, req.grasps_path));
   const std::string where = req.grasps_path + " (rank " + std::to_string(req.rank) + ")";
   if (!fs::is_regular_file(req.view_path)) throw InputError(req.view_path, "view file not found");
   const std::string view_hash = file_hash(req.view_path);
@@ -87,7 +87,7 @@ json make_record(const ApprovalRequest& req, const ApprovalKey& key) {
                       "the hand's URDF changed since the grasps were planned (hash " + file_hash(urdf) + ", " +
                           req.grasps_path + " says " + hand_hash + ")");
   const HandModel hand = load_gate_hand(urdf);
-  const sim::Grasp grasp = sim::grasp_from_candidate(content, hand, where);
+  const motion::Grasp grasp = motion::grasp_from_candidate(content, hand, where);
   SafetyParams safety = req.safety;
   if (const auto plane = table_plane_of(grasps, req.grasps_path)) safety.table_plane = plane;
   if (req.check_safety) {

@@ -36,7 +36,7 @@
 #include "hardware/gate/audit_log.h"
 #include "hardware/gate/safety.h"
 #include "hardware/gate/timed_trajectory.h"
-#include "hardware/sim/grasp.h"
+#include "hardware/motion/grasp.h"
 
 namespace gengrasp::hardware {
 
@@ -73,7 +73,7 @@ std::string approval_record_mac(const nlohmann::json& record, const ApprovalKey&
 
 // Reads and checks a GRASPS.json; throws InputError naming the file.
 nlohmann::json read_grasps_file(const std::string& path);
-// Its candidates: sim::grasps_candidate and sim::grasp_content (hardware/sim/grasp.h).
+// Its candidates: motion::grasps_candidate and motion::grasp_content (hardware/motion/grasp.h).
 
 // The table plane of a GRASPS.json or an approval record: table_plane_of (core/inference/grasp_io.h).
 // Loads the hand a record or GRASPS.json names (collision geometry only).

@@ -100,7 +100,7 @@ GateTicket Gate::check_unlogged(const std::string& approval_path, const std::str
                       grasps_path + " changed since the approval (hash " + grasps_hash + ", approved " +
                           record["grasps"]["hash"].get<std::string>() + "): its grasps are not approved");
   const json grasps = read_grasps_file(grasps_path);
-  const json content = sim::grasp_content(sim::grasps_candidate(grasps, rank, grasps_path));
+  const json content = motion::grasp_content(motion::grasps_candidate(grasps, rank, grasps_path));
   const std::string grasp_hash = content_hash(content.dump());
   if (grasp_hash != record["grasp_hash"].get<std::string>() || content != record["grasp"])
     throw GateRefusal("unapproved", approval_path,
@@ -128,7 +128,7 @@ GateTicket Gate::check_unlogged(const std::string& approval_path, const std::str
   GateTicket t;
   t.hand_ = std::make_shared<const HandModel>(load_gate_hand(urdf));
   const std::string where = grasps_path + " (rank " + std::to_string(rank) + ")";
-  t.grasp_ = sim::grasp_from_candidate(content, *t.hand_, where);
+  t.grasp_ = motion::grasp_from_candidate(content, *t.hand_, where);
   t.timing_ = timing_from_json(record["timing"], approval_path);
   t.motion_ = time_parametrise(*t.hand_, t.grasp_, t.timing_);
 

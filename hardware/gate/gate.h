@@ -30,7 +30,7 @@
 #include "hardware/gate/gate_error.h"
 #include "hardware/gate/safety.h"
 #include "hardware/gate/timed_trajectory.h"
-#include "hardware/sim/grasp.h"
+#include "hardware/motion/grasp.h"
 
 namespace gengrasp::hardware {
 
@@ -46,7 +46,7 @@ class GateTicket {
 
   bool valid() const { return valid_; }
   const HandModel& hand() const { return *hand_; }
-  const sim::Grasp& grasp() const { return grasp_; }
+  const motion::Grasp& grasp() const { return grasp_; }
   const TimedTrajectory& motion() const { return motion_; }
   const TrajectoryTiming& timing() const { return timing_; }
   const nlohmann::json& record() const { return record_; }  // the approval record
@@ -65,7 +65,7 @@ class GateTicket {
   GateTicket() : log_("") {}
   bool valid_ = false;
   std::shared_ptr<const HandModel> hand_;
-  sim::Grasp grasp_;
+  motion::Grasp grasp_;
   TrajectoryTiming timing_;
   TimedTrajectory motion_;
   nlohmann::json record_;

@@ -24,7 +24,7 @@ double joint_value(const HandJoint& joint, const Eigen::VectorXd& q) {
   return joint.q_multiplier * q[joint.q_source] + joint.q_offset;
 }
 
-bool check_joint_limits(const HandModel& hand, const sim::Grasp& grasp, const SafetyParams& p, SafetyReport& r) {
+bool check_joint_limits(const HandModel& hand, const motion::Grasp& grasp, const SafetyParams& p, SafetyReport& r) {
   const std::pair<const char*, const Eigen::VectorXd*> configs[] = {
       {"pre-grasp", &grasp.pregrasp}, {"grasp", &grasp.grasp}, {"squeeze", &grasp.squeeze}};
   for (const auto& [label, q] : configs) {
@@ -82,7 +82,7 @@ bool check_velocities(const HandModel& hand, const TimedTrajectory& motion, cons
   return r.ok;
 }
 
-bool check_table(const HandModel& hand, const HandCollision& collision, const sim::Grasp& grasp, const SafetyParams& p,
+bool check_table(const HandModel& hand, const HandCollision& collision, const motion::Grasp& grasp, const SafetyParams& p,
                  SafetyReport& r) {
   const WristPathInterpolator path(grasp.wrist_path);
   HandWorkspace ws = make_workspace(hand);
@@ -155,7 +155,7 @@ bool check_workspace(const TimedTrajectory& motion, const SafetyParams& p, Safet
 
 }  // namespace
 
-SafetyReport check_safety(const HandModel& hand, const HandCollision& collision, const sim::Grasp& grasp,
+SafetyReport check_safety(const HandModel& hand, const HandCollision& collision, const motion::Grasp& grasp,
                           const TimedTrajectory& motion, const SafetyParams& params) {
   SafetyReport r;
   if (!check_workspace(motion, params, r)) return r;

@@ -28,7 +28,7 @@
 #include <optional>
 
 #include "hardware/gate/timed_trajectory.h"
-#include "hardware/sim/grasp.h"
+#include "hardware/motion/grasp.h"
 
 namespace gengrasp::hardware {
 
@@ -64,7 +64,7 @@ double joint_velocity_limit(const HandModel& hand, int joint, const SafetyParams
 
 // Checks `grasp` moving as `motion` (time_parametrise of the same grasp).
 // `collision` must be built from `hand`.
-SafetyReport check_safety(const HandModel& hand, const HandCollision& collision, const sim::Grasp& grasp,
+SafetyReport check_safety(const HandModel& hand, const HandCollision& collision, const motion::Grasp& grasp,
                           const TimedTrajectory& motion, const SafetyParams& params = {});
 
 // The report as JSON (for audit lines and the approval's printout).

@@ -37,7 +37,7 @@ nlohmann::json timing_to_json(const TrajectoryTiming& t) {
   return {{"pregrasp_time", t.pregrasp_time}, {"reach_speed", t.reach_speed}, {"min_reach_time", t.min_reach_time},
           {"close_time", t.close_time},       {"close_hold", t.close_hold},   {"sample_period", t.sample_period},
           {"joint_speed_fraction", t.joint_speed_fraction}, {"default_velocity_limit", t.default_velocity_limit},
-          {"reach_style", sim::reach_style_name(t.reach_style)}, {"shape_time", t.shape_time}};
+          {"reach_style", motion::reach_style_name(t.reach_style)}, {"shape_time", t.shape_time}};
 }
 
 TrajectoryTiming timing_from_json(const nlohmann::json& j, const std::string& where) {
@@ -65,16 +65,16 @@ TrajectoryTiming timing_from_json(const nlohmann::json& j, const std::string& wh
   if (j.contains("default_velocity_limit"))
     get("default_velocity_limit", t.default_velocity_limit, 0.0, kMaxVelocityLimit, false);
   // Records approved before the open reach existed were approved for the blended one.
-  t.reach_style = sim::ReachStyle::kBlendedReach;
+  t.reach_style = motion::ReachStyle::kBlendedReach;
   if (j.contains("reach_style")) {
     if (!j["reach_style"].is_string()) throw InputError(where, "timing.reach_style must be \"open\" or \"blended\"");
-    t.reach_style = sim::parse_reach_style(j["reach_style"].get<std::string>(), where);
+    t.reach_style = motion::parse_reach_style(j["reach_style"].get<std::string>(), where);
     get("shape_time", t.shape_time, 0.0, kMaxPhaseTime, false);
   }
   return t;
 }
 
-TimedTrajectory time_parametrise(const HandModel& hand, const sim::Grasp& grasp, const TrajectoryTiming& timing) {
+TimedTrajectory time_parametrise(const HandModel& hand, const motion::Grasp& grasp, const TrajectoryTiming& timing) {
   if (grasp.wrist_path.empty()) throw InputError(grasp.where, "grasp has no wrist pose");
   const int n = hand.num_dof();
   if (grasp.pregrasp.size() != n || grasp.grasp.size() != n || grasp.squeeze.size() != n)
@@ -82,7 +82,7 @@ TimedTrajectory time_parametrise(const HandModel& hand, const sim::Grasp& grasp,
   const WristPathInterpolator path(grasp.wrist_path);
   TimedTrajectory out;
   out.wrist_path_length = path.length();
-  const sim::ReachAndClose T = sim::reach_and_close_times(
+  const motion::ReachAndClose T = motion::reach_and_close_times(
       hand, grasp, path.length(),
       {timing.reach_style, timing.reach_speed, timing.min_reach_time, timing.shape_time, timing.close_time,
        timing.joint_speed_fraction, timing.default_velocity_limit});
@@ -92,7 +92,7 @@ TimedTrajectory time_parametrise(const HandModel& hand, const sim::Grasp& grasp,
     t += T;
   };
   add("pregrasp", timing.pregrasp_time, grasp.pregrasp, grasp.pregrasp, false);
-  if (timing.reach_style == sim::ReachStyle::kOpenReach) {
+  if (timing.reach_style == motion::ReachStyle::kOpenReach) {
     add("reach", T.reach, grasp.pregrasp, grasp.pregrasp, true);
     add("shape", T.shape, grasp.pregrasp, grasp.grasp, false);
   } else {

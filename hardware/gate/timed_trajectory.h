@@ -10,7 +10,7 @@
 // with T0 = pregrasp_time, Tr = max(min_reach_time, L / reach_speed, Tq) where L
 // is the wrist path's length (metres plus 0.1 m per radian of turning),
 // Tc = max(close_time, Tq) and Th = close_hold; Tq is the segment's
-// min_segment_time (hardware/sim/motion.h): no joint passes joint_speed_fraction
+// min_segment_time (hardware/motion/motion.h): no joint passes joint_speed_fraction
 // of its velocity limit. Within reach and close the progress is
 // the smoothstep s(f) = 3f^2 - 2f^3 of the segment's time fraction f, so every
 // segment starts and ends at rest and a joint moving by dq in time T peaks at
@@ -25,8 +25,8 @@
 
 #include "core/common/pose.h"
 #include "core/hand/hand_model.h"
-#include "hardware/sim/grasp.h"
-#include "hardware/sim/motion.h"
+#include "hardware/motion/grasp.h"
+#include "hardware/motion/motion.h"
 
 namespace gengrasp::hardware {
 
@@ -36,7 +36,7 @@ struct TrajectoryTiming {
   double min_reach_time = 0.5;  // s, the shortest reach
   // Open reach: the fingers keep the pre-grasp shape along the wrist path and
   // shape to the grasp at the grasp pose, in shape_time at least (motion.h).
-  sim::ReachStyle reach_style = sim::ReachStyle::kOpenReach;
+  motion::ReachStyle reach_style = motion::ReachStyle::kOpenReach;
   double shape_time = 0.4;      // s
   double close_time = 0.6;      // s from the grasp to the squeeze configuration
   double close_hold = 0.3;      // s holding the squeeze
@@ -83,12 +83,12 @@ struct TimedTrajectory {
   double wrist_path_length = 0.0;  // m (plus 0.1 m per rad)
 };
 
-// The motion law both drivers follow (hardware/sim/motion.h).
-using sim::smoothstep;
-using sim::smoothstep_rate;
-using sim::WristPathInterpolator;
+// The motion law both drivers follow (hardware/motion/motion.h).
+using motion::smoothstep;
+using motion::smoothstep_rate;
+using motion::WristPathInterpolator;
 
 // The grasp's motion under `timing`. The grasp's joint vectors must have hand.num_dof() values.
-TimedTrajectory time_parametrise(const HandModel& hand, const sim::Grasp& grasp, const TrajectoryTiming& timing);
+TimedTrajectory time_parametrise(const HandModel& hand, const motion::Grasp& grasp, const TrajectoryTiming& timing);
 
 }  // namespace gengrasp::hardware

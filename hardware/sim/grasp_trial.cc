@@ -8,7 +8,7 @@
 #include "core/common/error.h"
 #include "core/common/pose_json.h"
 #include "core/common/random.h"
-#include "hardware/sim/motion.h"
+#include "hardware/motion/motion.h"
 #include "hardware/sim/trial_world.h"
 
 namespace gengrasp::sim {
@@ -29,7 +29,7 @@ Pose jittered(const Pose& X, double jitter, std::uint64_t seed) {
 }  // namespace
 
 TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const SettledObject& settled,
-                       const HandModel& hand, const Grasp& grasp, std::uint64_t seed, const TrialParams& params) {
+                       const HandModel& hand, const motion::Grasp& grasp, std::uint64_t seed, const TrialParams& params) {
   if (grasp.wrist_path.empty()) throw InputError(grasp.where, "grasp has no wrist pose");
   const int n = hand.num_dof();
   if (grasp.pregrasp.size() != n || grasp.grasp.size() != n || grasp.squeeze.size() != n)
@@ -105,27 +105,27 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
   run_for("pregrasp", params.pregrasp_time, [&](double) {});
 
   // Reach along the path, the fingers open (or moving to the grasp shape: a blended reach).
-  const WristPathInterpolator path(grasp.wrist_path);
-  const ReachAndClose T = reach_and_close_times(
+  const motion::WristPathInterpolator path(grasp.wrist_path);
+  const motion::ReachAndClose T = motion::reach_and_close_times(
       hand, grasp, path.length(),
       {params.reach_style, params.reach_speed, params.min_reach_time, params.shape_time, params.close_time,
        params.joint_speed_fraction, params.default_velocity_limit});
-  const bool open_reach = params.reach_style == ReachStyle::kOpenReach;
+  const bool open_reach = params.reach_style == motion::ReachStyle::kOpenReach;
   run_for("reach", T.reach, [&](double f) {
-    const double s = smoothstep(f);
+    const double s = motion::smoothstep(f);
     w.command(path.at(s), open_reach ? grasp.pregrasp : grasp.pregrasp + s * (grasp.grasp - grasp.pregrasp));
   });
   const Pose X_reached = path.at(1.0);
   if (open_reach)
     run_for("shape", T.shape, [&](double f) {
-      w.command(X_reached, grasp.pregrasp + smoothstep(f) * (grasp.grasp - grasp.pregrasp));
+      w.command(X_reached, grasp.pregrasp + motion::smoothstep(f) * (grasp.grasp - grasp.pregrasp));
     });
   snapshot("grasp");
-  motion_between(X_WO0, w.object_pose(), &out.reach_displacement_m, &out.reach_rotation_deg);
+  motion::motion_between(X_WO0, w.object_pose(), &out.reach_displacement_m, &out.reach_rotation_deg);
   const Pose X_grasp = grasp.wrist_path.back();
   // Close towards the squeeze configuration; the actuators' force bounds limit the grip.
   run_for("close", T.close, [&](double f) {
-    w.command(X_grasp, grasp.grasp + smoothstep(f) * (grasp.squeeze - grasp.grasp));
+    w.command(X_grasp, grasp.grasp + motion::smoothstep(f) * (grasp.squeeze - grasp.grasp));
   });
   run_for("grip", params.close_hold, [&](double) { w.command(X_grasp, grasp.squeeze); });
   snapshot("closed");
@@ -139,7 +139,7 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
   watch_table = false;
   Pose X_lift = X_grasp;
   run_for("lift", params.lift_time, [&](double f) {
-    X_lift.translation() = X_grasp.translation() + Eigen::Vector3d(0, 0, params.lift_height * smoothstep(f));
+    X_lift.translation() = X_grasp.translation() + Eigen::Vector3d(0, 0, params.lift_height * motion::smoothstep(f));
     w.command(X_lift, grasp.squeeze);
   });
   run_for("hold", params.hold_time, [&](double) { w.command(X_lift, grasp.squeeze); });
@@ -167,14 +167,14 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
       w.push(params.push_force_per_kg * object.mass * dirs[k]);
       run_for(names[k], params.push_time, [&](double) { w.command(X_lift, grasp.squeeze); });
       double disp, rot;
-      motion_between(X_PO_held, object_in_palm(w), &disp, &rot);
+      motion::motion_between(X_PO_held, object_in_palm(w), &disp, &rot);
       out.push_displacement_m = std::max(out.push_displacement_m, disp);
       out.push_rotation_deg = std::max(out.push_rotation_deg, rot);
     }
     w.push(Eigen::Vector3d::Zero());
     snapshot("pushed");
   }
-  motion_between(X_PO_closed, object_in_palm(w), &out.object_displacement_m, &out.object_rotation_deg);
+  motion::motion_between(X_PO_closed, object_in_palm(w), &out.object_displacement_m, &out.object_rotation_deg);
   const bool still_held = !w.contacts().object_links.empty();
   out.pushes_run = push;
   out.robust_success = out.lift_success && push && still_held &&

@@ -21,10 +21,10 @@
 #include "core/common/pose.h"
 #include "core/common/trial_record.h"
 #include "core/hand/hand_model.h"
-#include "hardware/sim/grasp.h"
+#include "hardware/motion/grasp.h"
 #include "hardware/sim/hand_mjcf.h"
 #include "hardware/sim/mjcf.h"
-#include "hardware/sim/motion.h"
+#include "hardware/motion/motion.h"
 #include "hardware/sim/object_model.h"
 #include "hardware/sim/scene.h"
 #include "hardware/sim/settle.h"
@@ -35,7 +35,7 @@ struct TrialParams {
   double pregrasp_time = 0.2;       // s at the pre-grasp before moving
   double reach_speed = 0.15;        // m/s along the wrist path (0.1 m per rad of turning counts too)
   double min_reach_time = 0.5;      // s
-  ReachStyle reach_style = ReachStyle::kOpenReach;  // the fingers stay open on the reach (motion.h)
+  motion::ReachStyle reach_style = motion::ReachStyle::kOpenReach;  // the fingers stay open on the reach (motion.h)
   double shape_time = 0.4;          // s shaping the fingers to the grasp at the grasp pose (open reach)
   double close_time = 0.6;          // s ramping the fingers from the grasp to the squeeze
   // Reach and close last long enough that no joint passes this fraction of its
@@ -105,7 +105,7 @@ struct TrialOutcome {
 // Runs one trial. `settled` is the object's pose on the table (settle.h).
 // Throws InputError when the grasp has no wrist pose or the wrong joint count.
 TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const SettledObject& settled,
-                       const HandModel& hand, const Grasp& grasp, std::uint64_t seed,
+                       const HandModel& hand, const motion::Grasp& grasp, std::uint64_t seed,
                        const TrialParams& params = {});
 
 // The outcome as JSON: lift_success, robust_success, object_displacement_m,

@@ -8,7 +8,7 @@
 
 #include "core/common/error.h"
 #include "core/common/random.h"
-#include "hardware/sim/grasp.h"
+#include "hardware/motion/grasp.h"
 #include "hardware/sim/mujoco_handle.h"
 
 namespace gengrasp::sim {
@@ -83,7 +83,7 @@ PhysicsCheck physics_check(const PlanResult& plan, const HandModel& hand, const 
   std::vector<std::size_t> held_tries;  // indices into check.outcomes of the tries that held
   int chosen_try = -1;
   auto try_candidate = [&](int k) {
-    Grasp g = grasp_from_ranked(plan.candidates[static_cast<size_t>(k)], "candidate " + std::to_string(k + 1));
+    motion::Grasp g = motion::grasp_from_ranked(plan.candidates[static_cast<size_t>(k)], "candidate " + std::to_string(k + 1));
     for (Pose& X : g.wrist_path) X = proxy.X_TW * X;
     const TrialOutcome out = run_trial(proxy.scene, proxy.object, proxy.settled, hand, g, seed, tp);
     check.outcomes.push_back(out);

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.h"
-#include "hardware/sim/motion.h"
+#include "hardware/motion/motion.h"
 #include "hardware/sim/trial_world.h"
 
 namespace gengrasp::sim {
@@ -131,7 +131,7 @@ PhysicsCloseResult close_in_physics(const Scene& scene, const ObjectModel& objec
   if (distance > 0) {
     const double T = std::max(params.min_approach_time, distance / std::max(params.approach_speed, 1e-9));
     run(T, [&](double f) {
-      const double s = smoothstep(f);
+      const double s = motion::smoothstep(f);
       Pose X = X_WH;
       X.translation() = (1 - s) * X_WS.translation() + s * X_WH.translation();
       w.command(X, c.open);
@@ -168,8 +168,8 @@ PhysicsCloseResult close_in_physics(const Scene& scene, const ObjectModel& objec
   for (int d = 0; d < n; ++d)
     r.dofs.push_back({hand.dof_names()[static_cast<size_t>(d)], c.stop[static_cast<size_t>(d)],
                       c.progress[static_cast<size_t>(d)]});
-  motion_between(settled.X_WO, X_WO_grasp, &r.approach_displacement_m, &r.approach_rotation_deg);
-  motion_between(X_WO_grasp, w.object_pose(), &r.object_displacement_m, &r.object_rotation_deg);
+  motion::motion_between(settled.X_WO, X_WO_grasp, &r.approach_displacement_m, &r.approach_rotation_deg);
+  motion::motion_between(X_WO_grasp, w.object_pose(), &r.object_displacement_m, &r.object_rotation_deg);
   r.simulated_time_s = w.time();
   for (const std::string& warning : w.mj().warnings()) r.warnings.push_back("MuJoCo: " + warning);
   return r;

@@ -139,14 +139,14 @@ sim::TrialOutcome replay_demonstration(const std::string& spec_path, const std::
   const HandModel hand = load_hand(demo.hand_urdf);
   const sim::ObjectModel object = sim::build_object(scene.object);
   const sim::SettledObject settled = sim::settle_object(scene, object);
-  sim::Grasp g;
+  motion::Grasp g;
   g.where = demo.folder;
   const std::string where = demo.folder + "/demonstration.json: trajectory";
   for (size_t i = static_cast<size_t>(demo.approach_index); i < demo.trajectory.size(); ++i)
     g.wrist_path.push_back(demo.trajectory[i].X_WH);
   g.pregrasp = clamp_to_limits(hand, joint_vector(hand, demo.trajectory[static_cast<size_t>(demo.approach_index)].joints, where));
   g.grasp = clamp_to_limits(hand, joint_vector(hand, demo.trajectory.back().joints, where));
-  g.squeeze = sim::extrapolate_squeeze(hand, g.pregrasp, g.grasp, squeeze);
+  g.squeeze = motion::extrapolate_squeeze(hand, g.pregrasp, g.grasp, squeeze);
   return sim::run_trial(scene, object, settled, hand, g, scene.seed);
 }
 
@@ -266,12 +266,12 @@ static TeachResult teach_walk(const std::string& spec_path, const std::string& o
   if (options.record) save_demonstration(d);
 
   if (options.run_trial) {
-    sim::Grasp g;
+    motion::Grasp g;
     g.where = spec_path;
     g.wrist_path = {w_t.X_WH, w_g.X_WH};
     g.pregrasp = q_open;
     g.grasp = q_grasp;
-    g.squeeze = sim::extrapolate_squeeze(hand, q_open, q_grasp, squeeze);
+    g.squeeze = motion::extrapolate_squeeze(hand, q_open, q_grasp, squeeze);
     const sim::TrialOutcome out = sim::run_trial(scene, object, settled, hand, g, scene.seed);
     result.trial = out;
     result.trial_run = true;

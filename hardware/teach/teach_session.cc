@@ -8,7 +8,7 @@
 #include "core/common/error.h"
 #include "core/common/pose_json.h"
 #include "core/hand/kinematics.h"
-#include "hardware/sim/grasp.h"
+#include "hardware/motion/grasp.h"
 
 namespace gengrasp::hardware {
 namespace fs = std::filesystem;
@@ -225,13 +225,13 @@ const sim::PhysicsCloseResult& TeachSession::close() {
 
 sim::TrialOutcome TeachSession::try_lift(double frame_period) {
   const Eigen::VectorXd q_grasp = close().q;
-  sim::Grasp g;
+  motion::Grasp g;
   g.where = scene_path_;
   const Eigen::Vector3d& axis = approach_axis_H_;
   g.wrist_path = {X_WH() * make_pose(axis * params_.approach_distance, Eigen::Quaterniond::Identity()), X_WH()};
   g.pregrasp = q_open_;
   g.grasp = q_grasp;
-  g.squeeze = sim::extrapolate_squeeze(hand_, q_open_, q_grasp, params_.squeeze);
+  g.squeeze = motion::extrapolate_squeeze(hand_, q_open_, q_grasp, params_.squeeze);
   sim::TrialParams tp;  // teach's trial
   tp.record_snapshots = true;
   tp.frame_period = frame_period;

@@ -1,5 +1,5 @@
 // A candidate's reach-to-grasp motion as the trial runs it with the open reach
-// (the default; hardware/sim/motion.h has the law the hand follows): the wrist
+// (the default; hardware/motion/motion.h has the law the hand follows): the wrist
 // moves along the trajectory's pre-grasp -> grasp poses with the fingers in
 // their pre-shape, then the fingers shape to the grasp, then close to the
 // squeeze. `view candidates` plays it (m); pictures can draw any moment of it.

@@ -4,7 +4,7 @@
 #include "fuzz_util.h"
 #include "core/inference/grasp_io.h"
 #include "hardware/gate/approval.h"
-#include "hardware/sim/grasp.h"
+#include "hardware/motion/grasp.h"
 
 #ifndef GENGRASP_FUZZ_HAND
 #error "GENGRASP_FUZZ_HAND (the bundled hand's URDF) must be defined"
@@ -16,8 +16,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const nlohmann::json g = gengrasp::hardware::read_grasps_file(path);
     for (int rank = 1; rank <= 2; ++rank) {
-      const nlohmann::json content = gengrasp::sim::grasp_content(gengrasp::sim::grasps_candidate(g, rank, path));
-      gengrasp::sim::grasp_from_candidate(content, hand, path);
+      const nlohmann::json content = gengrasp::motion::grasp_content(gengrasp::motion::grasps_candidate(g, rank, path));
+      gengrasp::motion::grasp_from_candidate(content, hand, path);
     }
     gengrasp::table_plane_of(g, path);
   } catch (const gengrasp::InputError&) {

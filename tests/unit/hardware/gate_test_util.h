@@ -16,7 +16,7 @@
 #include "core/common/atomic_file.h"
 #include "core/hand/hand_model.h"
 #include "core/inference/grasp_io.h"
-#include "hardware/sim/grasp.h"
+#include "hardware/motion/grasp.h"
 
 namespace gengrasp::hardware::test {
 
@@ -101,7 +101,7 @@ inline TestGrasp book_grasp(const HandModel& hand) {
     g.grasp[hand.dof_index(std::string(f) + "_mcp")] = 0.5;
     g.grasp[hand.dof_index(std::string(f) + "_pip")] = 0.45;
   }
-  g.squeeze = sim::extrapolate_squeeze(hand, g.pregrasp, g.grasp);
+  g.squeeze = motion::extrapolate_squeeze(hand, g.pregrasp, g.grasp);
   return g;
 }
 

@@ -21,7 +21,7 @@ using nlohmann::json;
 static_assert(!std::is_default_constructible_v<GateTicket>);
 static_assert(!std::is_copy_constructible_v<GateTicket>);
 static_assert(!std::is_copy_assignable_v<GateTicket>);
-static_assert(!std::is_constructible_v<GateTicket, const sim::Grasp&>);
+static_assert(!std::is_constructible_v<GateTicket, const motion::Grasp&>);
 static_assert(!std::is_constructible_v<GateTicket, const json&>);
 
 namespace {

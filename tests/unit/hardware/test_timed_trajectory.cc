@@ -14,8 +14,8 @@ using namespace gengrasp::hardware;
 
 namespace {
 
-sim::Grasp to_grasp(const test::TestGrasp& g) {
-  sim::Grasp s;
+motion::Grasp to_grasp(const test::TestGrasp& g) {
+  motion::Grasp s;
   s.where = "test";
   s.wrist_path = {g.X_pre, g.X_grasp};
   s.pregrasp = g.pregrasp;
@@ -41,7 +41,7 @@ TEST(TimedTrajectory, DefaultsAreTheSimulatedTrialsTiming) {
 
 TEST(TimedTrajectory, PhasesTimesAndVelocities) {
   const HandModel& hand = test::five_finger();
-  const sim::Grasp g = to_grasp(test::book_grasp(hand));
+  const motion::Grasp g = to_grasp(test::book_grasp(hand));
   const TrajectoryTiming timing;
   const TimedTrajectory m = time_parametrise(hand, g, timing);
   // 10 cm of straight reach at 0.15 m/s with the fingers at the pre-shape, then
@@ -102,7 +102,7 @@ TEST(TimedTrajectory, TimingRoundTripsThroughJsonAndRejectsBadValues) {
 
 TEST(Safety, TheBookGraspIsSafe) {
   const HandModel& hand = test::five_finger();
-  const sim::Grasp g = to_grasp(test::book_grasp(hand));
+  const motion::Grasp g = to_grasp(test::book_grasp(hand));
   const SafetyReport r = check_safety(hand, HandCollision(hand), g, time_parametrise(hand, g, {}));
   EXPECT_TRUE(r.ok) << r.message;
   EXPECT_GT(r.peak_velocity_ratio, 0.5);  // the close: 1.0 rad in 0.6 s, 2.5 of 3 rad/s
@@ -116,7 +116,7 @@ TEST(Safety, JointLimitVelocityLimitAndTableAreEachRefused) {
   const HandModel& hand = test::five_finger();
   const int mcp = hand.dof_index("index_mcp");
   {
-    sim::Grasp g = to_grasp(test::book_grasp(hand));
+    motion::Grasp g = to_grasp(test::book_grasp(hand));
     g.squeeze[mcp] = hand.upper_limits()[mcp] + 0.05;
     const SafetyReport r = check_safety(hand, HandCollision(hand), g, time_parametrise(hand, g, {}));
     EXPECT_FALSE(r.ok);
@@ -125,7 +125,7 @@ TEST(Safety, JointLimitVelocityLimitAndTableAreEachRefused) {
     EXPECT_NE(r.message.find("squeeze"), std::string::npos) << r.message;
   }
   {
-    sim::Grasp g = to_grasp(test::book_grasp(hand));
+    motion::Grasp g = to_grasp(test::book_grasp(hand));
     TrajectoryTiming fast;
     fast.close_time = 0.1;            // 1.0 rad in 0.1 s: 15 rad/s at the peak,
     fast.joint_speed_fraction = 10.0;  // which a timing allowing 10x the limit does not stretch
@@ -138,7 +138,7 @@ TEST(Safety, JointLimitVelocityLimitAndTableAreEachRefused) {
   {
     test::TestGrasp tg = test::book_grasp(hand);
     tg.X_pre.translation().z() = 0.0;  // the reach starts in the table
-    const sim::Grasp g = to_grasp(tg);
+    const motion::Grasp g = to_grasp(tg);
     const SafetyReport r = check_safety(hand, HandCollision(hand), g, time_parametrise(hand, g, {}));
     EXPECT_FALSE(r.ok);
     EXPECT_EQ(r.reason, "table_collision");
@@ -156,7 +156,7 @@ TEST(Safety, DefaultVelocityLimitWhereTheUrdfGivesNone) {
   SafetyParams p;
   EXPECT_EQ(joint_velocity_limit(hand, hand.joint_index("index_mcp"), p), p.default_velocity_limit);
   // The book grasp's close (2.5 rad/s), timed for a 3 rad/s default, is over the gate's 1 rad/s.
-  const sim::Grasp g = to_grasp(test::book_grasp(hand));
+  const motion::Grasp g = to_grasp(test::book_grasp(hand));
   TrajectoryTiming timed_for_3;
   timed_for_3.default_velocity_limit = 3.0;
   const SafetyReport r = check_safety(hand, HandCollision(hand), g, time_parametrise(hand, g, timed_for_3), p);
@@ -166,7 +166,7 @@ TEST(Safety, DefaultVelocityLimitWhereTheUrdfGivesNone) {
 
 TEST(TimedTrajectory, ReachAndCloseStretchToKeepJointsWithinTheirLimits) {
   const HandModel& hand = test::five_finger();
-  const sim::Grasp g = to_grasp(test::book_grasp(hand));
+  const motion::Grasp g = to_grasp(test::book_grasp(hand));
   TrajectoryTiming quick;
   quick.close_time = 0.1;  // would be 15 rad/s; stretched to 1.5 * 1.0 rad / (0.9 * 3 rad/s)
   const TimedTrajectory m = time_parametrise(hand, g, quick);
@@ -176,7 +176,7 @@ TEST(TimedTrajectory, ReachAndCloseStretchToKeepJointsWithinTheirLimits) {
   const SafetyReport r = check_safety(hand, HandCollision(hand), g, m);
   EXPECT_TRUE(r.ok) << r.message;
   EXPECT_NEAR(r.peak_velocity_ratio, 0.9, 0.02);
-  EXPECT_NEAR(sim::min_segment_time(hand, g.grasp, g.squeeze, 0.9, 1.0), close.t1 - close.t0, 1e-9);
+  EXPECT_NEAR(motion::min_segment_time(hand, g.grasp, g.squeeze, 0.9, 1.0), close.t1 - close.t0, 1e-9);
   // The default timing is itself within the limits: nothing to stretch.
   EXPECT_NEAR(time_parametrise(hand, g, {}).segments[3].t1 - time_parametrise(hand, g, {}).segments[3].t0, 0.6, 1e-12);
 }
@@ -185,14 +185,14 @@ TEST(TimedTrajectory, ReachAndCloseStretchToKeepJointsWithinTheirLimits) {
 // the style round-trips through JSON.
 TEST(TimedTrajectory, BlendedReachForOldRecordsAndTheStyleRoundTrips) {
   const HandModel& hand = test::five_finger();
-  const sim::Grasp g = to_grasp(test::book_grasp(hand));
+  const motion::Grasp g = to_grasp(test::book_grasp(hand));
   nlohmann::json j = timing_to_json(TrajectoryTiming{});
   EXPECT_EQ(j["reach_style"], "open");
-  EXPECT_EQ(timing_from_json(j, "t").reach_style, sim::ReachStyle::kOpenReach);
+  EXPECT_EQ(timing_from_json(j, "t").reach_style, motion::ReachStyle::kOpenReach);
   j.erase("reach_style");
   j.erase("shape_time");
   const TrajectoryTiming old = timing_from_json(j, "t");
-  EXPECT_EQ(old.reach_style, sim::ReachStyle::kBlendedReach);
+  EXPECT_EQ(old.reach_style, motion::ReachStyle::kBlendedReach);
   const TimedTrajectory m = time_parametrise(hand, g, old);
   ASSERT_EQ(m.segments.size(), 4u);
   EXPECT_EQ(m.segments[2].phase, "close");

@@ -12,7 +12,7 @@
 #include "core/common/pose_json.h"
 #include "core/hand/hand_model.h"
 #include "core/learning/learner.h"
-#include "hardware/sim/grasp.h"
+#include "hardware/motion/grasp.h"
 #include "hardware/sim/grasp_trial.h"
 #include "hardware/sim/physics_close.h"
 #include "hardware/sim/scene.h"
@@ -68,12 +68,12 @@ PhysicsCloseResult close(const Taught& t, const Pose& X_WH, PhysicsCloseParams p
 
 // The taught grasp tried as teaching tries it: approached 10 cm along the hand's -x.
 TrialOutcome try_grasp(const Taught& t, const Eigen::VectorXd& q_grasp, bool pushes = false) {
-  Grasp g;
+  motion::Grasp g;
   g.where = "test";
   g.wrist_path = {t.X_WH * make_pose(Eigen::Vector3d(-0.10, 0, 0), Eigen::Quaterniond::Identity()), t.X_WH};
   g.pregrasp = t.open;
   g.grasp = q_grasp;
-  g.squeeze = extrapolate_squeeze(t.hand, t.open, q_grasp, t.squeeze);
+  g.squeeze = motion::extrapolate_squeeze(t.hand, t.open, q_grasp, t.squeeze);
   TrialParams p;
   p.pushes = pushes;
   return run_trial(t.scene, t.object, t.settled, t.hand, g, t.scene.seed, p);

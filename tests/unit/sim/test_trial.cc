@@ -10,7 +10,7 @@
 #include "core/cloud/view_prep.h"
 #include "core/hand/hand_model.h"
 #include "hardware/camera/sim_capture.h"
-#include "hardware/sim/grasp.h"
+#include "hardware/motion/grasp.h"
 #include "hardware/sim/grasp_trial.h"
 #include "hardware/sim/scene.h"
 #include "hardware/sim/settle.h"
@@ -67,7 +67,7 @@ Fixture& fixture() {
 
 TEST(Grasp, HandOrientationOfTheTestGrasp) {
   // q = (cos 45, sin 45, 0, 0), 90 degrees about x: hand x = world +x, hand y = world +z, hand z = world -y.
-  const Grasp g = parse_grasp(box_grasp_json(0), "g.json", five_finger());
+  const motion::Grasp g = motion::parse_grasp(box_grasp_json(0), "g.json", five_finger());
   const Eigen::Matrix3d R = g.wrist_path[0].rotation();
   EXPECT_NEAR((R.col(0) - Eigen::Vector3d::UnitX()).norm(), 0, 1e-9);
   EXPECT_NEAR((R.col(1) - Eigen::Vector3d::UnitZ()).norm(), 0, 1e-9);
@@ -80,20 +80,20 @@ TEST(Grasp, HandOrientationOfTheTestGrasp) {
 
 TEST(Grasp, BadGraspsAreInputErrors) {
   const HandModel& hand = five_finger();
-  EXPECT_THROW(parse_grasp(R"({"hand": "allegro", "wrist_path": [{"p": [0,0,0]}], "grasp": {}})", "g", hand),
+  EXPECT_THROW(motion::parse_grasp(R"({"hand": "allegro", "wrist_path": [{"p": [0,0,0]}], "grasp": {}})", "g", hand),
                InputError);
-  EXPECT_THROW(parse_grasp(R"({"wrist_path": [{"p": [0,0,0]}], "grasp": {"joint_0.0": 0.1}})", "g", hand),
+  EXPECT_THROW(motion::parse_grasp(R"({"wrist_path": [{"p": [0,0,0]}], "grasp": {"joint_0.0": 0.1}})", "g", hand),
                InputError);
-  EXPECT_THROW(parse_grasp(R"({"wrist_path": [], "grasp": {}})", "g", hand), InputError);
-  EXPECT_THROW(parse_grasp(R"({"wrist_path": [{"p": [0,0,0]}], "grasp": [0.1, 0.2]})", "g", hand), InputError);
-  EXPECT_THROW(parse_grasp(R"({"wrist_path": [{"p": [0,0,0]}], "grasp": {"index_mcp": 3.0}})", "g", hand),
+  EXPECT_THROW(motion::parse_grasp(R"({"wrist_path": [], "grasp": {}})", "g", hand), InputError);
+  EXPECT_THROW(motion::parse_grasp(R"({"wrist_path": [{"p": [0,0,0]}], "grasp": [0.1, 0.2]})", "g", hand), InputError);
+  EXPECT_THROW(motion::parse_grasp(R"({"wrist_path": [{"p": [0,0,0]}], "grasp": {"index_mcp": 3.0}})", "g", hand),
                InputError);
-  EXPECT_THROW(load_grasp("/nonexistent/g.json", hand), InputError);
+  EXPECT_THROW(motion::load_grasp("/nonexistent/g.json", hand), InputError);
 }
 
 TEST(Trial, PowerGraspLiftsTheBoxAndSurvivesThePushes) {
   Fixture& f = fixture();
-  const Grasp g = parse_grasp(box_grasp_json(0), "g.json", five_finger());
+  const motion::Grasp g = motion::parse_grasp(box_grasp_json(0), "g.json", five_finger());
   const auto t0 = std::chrono::steady_clock::now();
   const TrialOutcome o = run_trial(f.scene, f.object, f.settled, five_finger(), g, 1);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -120,7 +120,7 @@ TEST(Trial, PowerGraspLiftsTheBoxAndSurvivesThePushes) {
 TEST(Trial, PowerGraspHoldsWhenTheBoxIsPerturbed) {
   // Seeded perturbations of the box's pose (5 mm, about 3 degrees): still lifted.
   Fixture& f = fixture();
-  const Grasp g = parse_grasp(box_grasp_json(0), "g.json", five_finger());
+  const motion::Grasp g = motion::parse_grasp(box_grasp_json(0), "g.json", five_finger());
   TrialParams p;
   p.pose_jitter = 0.005;
   p.pushes = false;
@@ -133,7 +133,7 @@ TEST(Trial, PowerGraspHoldsWhenTheBoxIsPerturbed) {
 TEST(Trial, SameGraspTenCentimetresAwayFails) {
   // Backed off 10 cm along the palm normal: the fingers close on air.
   Fixture& f = fixture();
-  const Grasp g = parse_grasp(box_grasp_json(-0.10), "g.json", five_finger());
+  const motion::Grasp g = motion::parse_grasp(box_grasp_json(-0.10), "g.json", five_finger());
   const TrialOutcome o = run_trial(f.scene, f.object, f.settled, five_finger(), g, 1);
   EXPECT_FALSE(o.lift_success);
   EXPECT_FALSE(o.robust_success);
@@ -143,7 +143,7 @@ TEST(Trial, SameGraspTenCentimetresAwayFails) {
 
 TEST(Trial, SameSeedSameOutcome) {
   Fixture& f = fixture();
-  const Grasp g = parse_grasp(box_grasp_json(0), "g.json", five_finger());
+  const motion::Grasp g = motion::parse_grasp(box_grasp_json(0), "g.json", five_finger());
   TrialParams p;
   p.pushes = false;
   const TrialOutcome a = run_trial(f.scene, f.object, f.settled, five_finger(), g, 3, p);
@@ -156,7 +156,7 @@ TEST(Trial, AllegroHandBuildsAndRuns) {
   const std::string urdf = test::shared_dir() + "/assets/hands/allegro_right/allegro_hand_right.urdf";
   if (!std::filesystem::exists(urdf)) GTEST_SKIP() << "no ../shared Allegro hand";
   const HandModel allegro = load_hand(urdf);
-  const Grasp g = parse_grasp(R"({"wrist_path": [{"p": [-0.3, 0.0, 0.2]}], "grasp": {}})", "g.json", allegro);
+  const motion::Grasp g = motion::parse_grasp(R"({"wrist_path": [{"p": [-0.3, 0.0, 0.2]}], "grasp": {}})", "g.json", allegro);
   TrialParams p;
   p.pushes = false;
   Fixture& f = fixture();
@@ -170,7 +170,7 @@ TEST(Trial, AllegroHandBuildsAndRuns) {
 
 TEST(Trial, RecordsTheHandAndObjectAtItsMomentsForTrialJson) {
   Fixture& f = fixture();
-  const Grasp g = parse_grasp(box_grasp_json(0), "g.json", five_finger());
+  const motion::Grasp g = motion::parse_grasp(box_grasp_json(0), "g.json", five_finger());
   TrialParams p;
   p.pushes = false;
   p.record_snapshots = true;
@@ -215,7 +215,7 @@ TEST(Trial, RecordsTheHandAndObjectAtItsMomentsForTrialJson) {
 // up its weight.
 TEST(Trial, RecordsFramesWithTheContactForcesThatHoldTheObjectUp) {
   Fixture& f = fixture();
-  const Grasp g = parse_grasp(box_grasp_json(0), "g.json", five_finger());
+  const motion::Grasp g = motion::parse_grasp(box_grasp_json(0), "g.json", five_finger());
   TrialParams p;
   p.pushes = false;
   p.record_snapshots = true;
@@ -259,9 +259,9 @@ TEST(Trial, RecordsFramesWithTheContactForcesThatHoldTheObjectUp) {
 TEST(Trial, AMotionOfHoursIsRefusedNotRun) {
   // Issue 19: a joint at 2^31 rad, or a wrist path of kilometres, ran a trial until killed.
   const HandModel& hand = five_finger();
-  EXPECT_THROW(parse_grasp(R"({"wrist_path": [{"p": [1e6, 0, 0]}], "grasp": {}})", "g", hand), InputError);
+  EXPECT_THROW(motion::parse_grasp(R"({"wrist_path": [{"p": [1e6, 0, 0]}], "grasp": {}})", "g", hand), InputError);
   Fixture& f = fixture();
-  Grasp g = parse_grasp(box_grasp_json(0), "g.json", hand);
+  motion::Grasp g = motion::parse_grasp(box_grasp_json(0), "g.json", hand);
   Pose far = g.wrist_path.front();
   far.translation().x() += 50.0;  // within the reader's bounds, but 50 m / 0.15 m/s of reach
   g.wrist_path.insert(g.wrist_path.begin(), far);
@@ -387,7 +387,7 @@ TEST(ViewProxy, AGraspThatHoldsTheBoxHoldsItsStandInAndOneThatMissesMissesIt) {
   TrialParams p;
   p.pushes = false;
   for (double shift : {0.0, -0.10}) {
-    Grasp g = parse_grasp(box_grasp_json(shift), "g.json", five_finger());
+    motion::Grasp g = motion::parse_grasp(box_grasp_json(shift), "g.json", five_finger());
     for (Pose& X : g.wrist_path) X = proxy.X_TW * X;
     const TrialOutcome o = run_trial(proxy.scene, proxy.object, proxy.settled, five_finger(), g, 1, p);
     SCOPED_TRACE("shift " + std::to_string(shift) + ": " + outcome_json(o).dump());
@@ -399,7 +399,7 @@ namespace {
 
 // The box grasp (box_grasp_json) as a planner's candidate in the view's frame.
 RankedGrasp ranked_box_grasp(double shift_x) {
-  const Grasp g = parse_grasp(box_grasp_json(shift_x), "g.json", five_finger());
+  const motion::Grasp g = motion::parse_grasp(box_grasp_json(shift_x), "g.json", five_finger());
   RankedGrasp r;
   r.X_WH = g.wrist_path.back();
   r.q = g.grasp;

@@ -1,4 +1,4 @@
-#include "hardware/sim/grasp.h"
+#include "hardware/motion/grasp.h"
 
 #include <cmath>
 #include <filesystem>
@@ -9,7 +9,7 @@
 #include "core/common/error.h"
 #include "core/inference/planner.h"
 
-namespace gengrasp::sim {
+namespace gengrasp::motion {
 namespace {
 
 using nlohmann::json;
@@ -228,9 +228,9 @@ Eigen::VectorXd extrapolate_squeeze(const HandModel& hand, const Eigen::VectorXd
   return clamp_to_limits(hand, grasp + factor * (grasp - pregrasp));
 }
 
-}  // namespace gengrasp::sim
+}  // namespace gengrasp::motion
 
-namespace gengrasp::sim {
+namespace gengrasp::motion {
 
 Grasp grasp_from_ranked(const RankedGrasp& g, const std::string& where) {
   if (g.trajectory.empty()) throw InputError(where, "candidate has no trajectory");
@@ -244,4 +244,4 @@ Grasp grasp_from_ranked(const RankedGrasp& g, const std::string& where) {
   return s;
 }
 
-}  // namespace gengrasp::sim
+}  // namespace gengrasp::motion

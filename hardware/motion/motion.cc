@@ -1,11 +1,11 @@
-#include "hardware/sim/motion.h"
+#include "hardware/motion/motion.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/common/error.h"
 
-namespace gengrasp::sim {
+namespace gengrasp::motion {
 
 double smoothstep(double f) {
   f = std::clamp(f, 0.0, 1.0);
@@ -82,4 +82,4 @@ ReachStyle parse_reach_style(const std::string& name, const std::string& where) 
   throw InputError(where, "reach style '" + name + "' is not 'open' or 'blended'");
 }
 
-}  // namespace gengrasp::sim
+}  // namespace gengrasp::motion

@@ -28,7 +28,7 @@
 #include "core/common/pose.h"
 #include "core/hand/hand_model.h"
 
-namespace gengrasp::sim {
+namespace gengrasp::motion {
 
 // What a grasp read from a file may hold (issue 19: a joint at 2^31 rad ran a trial for ever).
 constexpr double kMaxGraspCoordinate = 100.0;          // m, each wrist coordinate (the gate's workspace is tighter)
@@ -75,17 +75,17 @@ Grasp parse_grasp(const std::string& text, const std::string& where, const HandM
 Eigen::VectorXd extrapolate_squeeze(const HandModel& hand, const Eigen::VectorXd& pregrasp,
                                     const Eigen::VectorXd& grasp, double factor = 2.0);
 
-}  // namespace gengrasp::sim
+}  // namespace gengrasp::motion
 
 namespace gengrasp {
 struct RankedGrasp;
 }
 
-namespace gengrasp::sim {
+namespace gengrasp::motion {
 
 // A planned candidate's grasp: the trajectory's wrists except the squeeze as the path,
 // its first point's joints as the pre-grasp, the candidate's joints as the grasp and the
 // squeeze point's joints as the squeeze.
 Grasp grasp_from_ranked(const RankedGrasp& candidate, const std::string& where);
 
-}  // namespace gengrasp::sim
+}  // namespace gengrasp::motion

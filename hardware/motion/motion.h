@@ -11,9 +11,9 @@
 
 #include "core/common/pose.h"
 #include "core/hand/hand_model.h"
-#include "hardware/sim/grasp.h"
+#include "hardware/motion/grasp.h"
 
-namespace gengrasp::sim {
+namespace gengrasp::motion {
 
 // s(f) = 3f^2 - 2f^3 of the time fraction f (clamped to [0, 1]): every segment
 // starts and ends at rest, and a joint moving by dq in time T peaks at 1.5 |dq| / T.
@@ -88,4 +88,4 @@ ReachAndClose reach_and_close_times(const HandModel& hand, const Grasp& grasp, d
 const char* reach_style_name(ReachStyle style);
 ReachStyle parse_reach_style(const std::string& name, const std::string& where);
 
-}  // namespace gengrasp::sim
+}  // namespace gengrasp::motion
