@@ -83,4 +83,11 @@ HandStructure hand_structure(const HandModel& hand) {
   return s;
 }
 
+Eigen::Vector3d palm_centre_H(const HandModel& hand) {
+  const HandLink& wrist = hand.link(hand.wrist_link());
+  if (!wrist.collision.empty()) return wrist.collision.front().X_LS.translation();
+  if (!wrist.visual.empty()) return wrist.visual.front().X_LS.translation();
+  return Eigen::Vector3d::Zero();
+}
+
 }  // namespace gengrasp

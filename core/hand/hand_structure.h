@@ -33,4 +33,8 @@ struct HandStructure {
 // name, the one whose tip moves most against the others'.
 HandStructure hand_structure(const HandModel& hand);
 
+// The middle of the wrist link's first shape (collision, else visual) in the wrist frame: where
+// the palm is, for drawing its normal and placing it; the wrist's origin when it has no shape.
+Eigen::Vector3d palm_centre_H(const HandModel& hand);
+
 }  // namespace gengrasp

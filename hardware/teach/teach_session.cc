@@ -23,14 +23,6 @@ bool flexes(const HandModel& hand, int d) {
   return hi > 0.0 && hi > 2.0 * std::abs(lo);
 }
 
-// The middle of the wrist link's first shape (the palm) in the wrist frame.
-Eigen::Vector3d palm_centre_H(const HandModel& hand) {
-  const HandLink& wrist = hand.link(hand.wrist_link());
-  if (!wrist.collision.empty()) return wrist.collision.front().X_LS.translation();
-  if (!wrist.visual.empty()) return wrist.visual.front().X_LS.translation();
-  return Eigen::Vector3d::Zero();
-}
-
 // The starting wrist: the palm facing +x of the world at the object's middle height, the fingers
 // pointing along +y (horizontal, so that closing wraps them round the object), `clearance` from
 // the object's -x side.

@@ -68,10 +68,7 @@ Node make_hand_node(const HandModel& model, const HandWorkspace& ws, const Pose&
 Node make_hand_structure_node(const HandModel& model, const HandWorkspace& ws, const Pose& X_W_wrist,
                               const HandStructure& hs, double reach) {
   Node structure("structure", X_W_wrist, "structure");
-  const HandLink& wrist = model.link(model.wrist_link());
-  Eigen::Vector3d from = Eigen::Vector3d::Zero();
-  if (!wrist.collision.empty()) from = wrist.collision.front().X_LS.translation();
-  else if (!wrist.visual.empty()) from = wrist.visual.front().X_LS.translation();
+  const Eigen::Vector3d from = palm_centre_H(model);
   Arrow palm;
   palm.tail = from;
   palm.head = from + reach * hs.palm_normal_H;
