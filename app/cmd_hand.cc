@@ -273,9 +273,9 @@ Eigen::VectorXd parse_joints(const HandModel& m, const std::string& text) {
 void run_fk(const HandArgs& a) {
   const HandModel m = load_hand(a.urdf, load_options(a, false, false));
   const Eigen::VectorXd q = parse_joints(m, a.joints);
-  const Pose X_W_wrist = a.wrist.empty() ? Pose::Identity() : parse_pose(a.wrist, "--wrist");
+  const Pose X_WH = a.wrist.empty() ? Pose::Identity() : parse_pose(a.wrist, "--wrist");
   HandWorkspace ws = make_workspace(m);
-  forward_kinematics(m, X_W_wrist, q, ws);
+  forward_kinematics(m, X_WH, q, ws);
   if (a.json) {
     Json links = Json::object();
     for (int l = 0; l < m.num_links(); ++l) {

@@ -98,20 +98,20 @@ BuiltScene build_hand(const SceneArgs& a) {
   opts.load_visual_meshes = true;
   const HandModel model = load_hand(a.urdf, opts);
   const Eigen::VectorXd q = joint_values(model, a.joints);
-  const Pose X_W_wrist = a.wrist.empty() ? Pose::Identity() : parse_pose(a.wrist, "--wrist");
+  const Pose X_WH = a.wrist.empty() ? Pose::Identity() : parse_pose(a.wrist, "--wrist");
   HandWorkspace ws = make_workspace(model);
-  forward_kinematics(model, X_W_wrist, q, ws);
+  forward_kinematics(model, X_WH, q, ws);
   render::HandStyle style;
   style.frame_length = a.frames;
   style.colour_by_link = a.colour_by_link;
   BuiltScene b;
-  b.scene.root.add_child(render::make_hand_node(model, ws, X_W_wrist, style));
+  b.scene.root.add_child(render::make_hand_node(model, ws, X_WH, style));
   // Which way the palm faces (an arrow from the wrist) and which chain is the thumb (a label at
   // its tip): core/hand/hand_structure.h, as `hand info` says; layer "structure".
   const HandStructure hs = hand_structure(model);
   const Eigen::AlignedBox3d box = hand_bounds(model, ws);
   const double reach = box.isEmpty() ? 0.1 : 0.4 * box.sizes().maxCoeff();
-  b.scene.root.add_child(render::make_hand_structure_node(model, ws, X_W_wrist, hs, reach));
+  b.scene.root.add_child(render::make_hand_structure_node(model, ws, X_WH, hs, reach));
   b.legend.push_back({"palm faces the arrow; thumb: " +
                       (hs.thumb >= 0 ? hs.chains[static_cast<std::size_t>(hs.thumb)].name : std::string("none"))});
   render::FitCameraParams fit;

@@ -73,7 +73,7 @@ TrialSnapshot parse_snapshot(const json& s, const std::string& at) {
   if (!moment.is_string()) throw InputError(at + ".moment: must be a string");
   snap.moment = moment.get<std::string>();
   snap.time = number(member(s, "t", at), at + ".t");
-  snap.X_W_wrist = pose_from_json(member(s, "wrist", at), at + ".wrist");
+  snap.X_WH = pose_from_json(member(s, "wrist", at), at + ".wrist");
   snap.X_WO = pose_from_json(member(s, "object", at), at + ".object");
   if (s.contains("contacts")) snap.hand_object_contacts = static_cast<int>(number(s["contacts"], at + ".contacts"));
   const json& links = member(s, "links", at);
@@ -107,7 +107,7 @@ json snapshot_to_json(const TrialSnapshot& s, bool short_poses) {
   for (const auto& [name, X_WL] : s.links) links[name] = pose(X_WL);
   json j = {{"moment", s.moment},
             {"t", micro(s.time)},
-            {"wrist", pose(s.X_W_wrist)},
+            {"wrist", pose(s.X_WH)},
             {"object", pose(s.X_WO)},
             {"contacts", s.hand_object_contacts},
             {"links", links}};

@@ -44,7 +44,7 @@ struct ContactForce {
 struct TrialSnapshot {
   std::string moment;                 // pregrasp, grasp, closed, lifted, pushed
   double time = 0.0;                  // s of simulated time
-  Pose X_W_wrist = Pose::Identity();  // wrist reached
+  Pose X_WH = Pose::Identity();  // wrist reached
   Pose X_WO = Pose::Identity();       // object
   int hand_object_contacts = 0;       // contact points between hand and object
   std::vector<std::pair<std::string, Pose>> links;  // X_WL of every hand link (read back sorted by name)

@@ -95,12 +95,12 @@ inline void place_child(const HandJoint& joint, const Eigen::VectorXd& q, std::s
 
 }  // namespace
 
-void forward_kinematics(const HandModel& model, const Pose& X_W_wrist, const Eigen::VectorXd& q,
+void forward_kinematics(const HandModel& model, const Pose& X_WH, const Eigen::VectorXd& q,
                         HandWorkspace& ws) {
   GENGRASP_CHECK_ARGUMENT_SIZE(q.size(), model.num_dof(), "forward_kinematics: q");
   GENGRASP_CHECK_ARGUMENT_SIZE(ws.X_WL.size(), model.num_links(), "forward_kinematics: the workspace's link poses");
   GENGRASP_CHECK_ARGUMENT_SIZE(ws.joint_position.size(), model.num_joints(), "forward_kinematics: the workspace's joints");
-  ws.X_WL[0] = X_W_wrist;
+  ws.X_WL[0] = X_WH;
   const std::vector<HandJoint>& joints = model.joints();
   for (std::size_t j = 0; j < joints.size(); ++j) place_child(joints[j], q, j, ws);
 }
@@ -118,11 +118,11 @@ std::vector<int> joints_placing(const HandModel& model, const std::vector<int>& 
   return out;
 }
 
-void forward_kinematics_of(const HandModel& model, const std::vector<int>& joint_list, const Pose& X_W_wrist,
+void forward_kinematics_of(const HandModel& model, const std::vector<int>& joint_list, const Pose& X_WH,
                            const Eigen::VectorXd& q, HandWorkspace& ws) {
   GENGRASP_CHECK_ARGUMENT_SIZE(q.size(), model.num_dof(), "forward_kinematics_of: q");
   GENGRASP_CHECK_ARGUMENT_SIZE(ws.X_WL.size(), model.num_links(), "forward_kinematics_of: the workspace's link poses");
-  ws.X_WL[0] = X_W_wrist;
+  ws.X_WL[0] = X_WH;
   const std::vector<HandJoint>& joints = model.joints();
   for (int j : joint_list) place_child(joints[static_cast<std::size_t>(j)], q, static_cast<std::size_t>(j), ws);
 }
@@ -131,8 +131,8 @@ Pose wrist_pose_for_link(const HandModel& model, int link, const Pose& X_WL,
                          const Eigen::VectorXd& q, HandWorkspace& ws) {
   GENGRASP_CHECK(link >= 0 && link < model.num_links(), "wrist_pose_for_link: no such link");
   forward_kinematics(model, Pose::Identity(), q, ws);
-  const Pose& X_wrist_L = ws.X_WL[link];
-  return X_WL * X_wrist_L.inverse(Eigen::Isometry);
+  const Pose& X_HL = ws.X_WL[link];
+  return X_WL * X_HL.inverse(Eigen::Isometry);
 }
 
 namespace {

@@ -23,9 +23,9 @@ HandWorkspace make_workspace(const HandModel& model);
 // (prismatic) the joint axis; X_PJ for fixed joints.
 Pose joint_transform(const HandJoint& joint, double value);
 
-// Every link's pose in the world for wrist pose X_W_wrist and actuated joint values q
+// Every link's pose in the world for wrist pose X_WH and actuated joint values q
 // (size num_dof, [rad] or [m]); mimic joints follow their joint. Allocates nothing.
-void forward_kinematics(const HandModel& model, const Pose& X_W_wrist, const Eigen::VectorXd& q,
+void forward_kinematics(const HandModel& model, const Pose& X_WH, const Eigen::VectorXd& q,
                         HandWorkspace& ws);
 
 // The joints (indices into HandModel::joints(), in kinematic order) whose child links
@@ -34,10 +34,10 @@ std::vector<int> joints_placing(const HandModel& model, const std::vector<int>& 
 
 // forward_kinematics for the listed joints only (from joints_placing): the poses of
 // their child links and of the wrist are set, the other links' are left as they were.
-void forward_kinematics_of(const HandModel& model, const std::vector<int>& joints, const Pose& X_W_wrist,
+void forward_kinematics_of(const HandModel& model, const std::vector<int>& joints, const Pose& X_WH,
                            const Eigen::VectorXd& q, HandWorkspace& ws);
 
-// The wrist pose that puts link `link` at X_WL for joint values q: X_W_wrist = X_WL * X_wrist_L^-1
+// The wrist pose that puts link `link` at X_WL for joint values q: X_WH = X_WL * X_HL^-1
 // (method.md, generation step 3: a link pose sampled from a query density gives the wrist).
 // Uses ws as scratch (its link poses are for the wrist at the identity afterwards).
 Pose wrist_pose_for_link(const HandModel& model, int link, const Pose& X_WL,

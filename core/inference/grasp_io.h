@@ -31,6 +31,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/common/pose_json.h"
 #include "core/inference/planner.h"
@@ -49,6 +50,66 @@ void apply_plan_json(const nlohmann::json& j, PlanParams& p, const std::string& 
 
 nlohmann::json grasps_to_json(const PlanResult& result, const GraspModel& model, const HandModel& hand,
                               const PlanParams& params, const PlanSources& sources);
+
+// --- Reading GRASPS.json back (every reader: the pictures, the simulator, the approval gate) ---
+
+// What a grasp read from a file may hold (issue 19: a joint at 2^31 rad ran a trial for ever).
+constexpr double kMaxGraspCoordinate = 100.0;          // m, each wrist coordinate (the gate's workspace is tighter)
+constexpr double kMaxWrappingJointValue = 4 * 3.14159265358979;  // rad: two turns of a continuous joint
+constexpr double kJointLimitSlack = 0.5;               // rad past a limit (a squeeze may be extrapolated past it)
+
+// A candidate's "links" entry: one link's query term of Eq. 36 and the prototype that scored it.
+struct GraspRecordLink {
+  std::string link;
+  int prototype = -1;
+  double log_query = 0.0;
+};
+
+// A candidate's "experts": log L_W, log L_C, log L_Q of Eq. 36, L_Q's exponent, the deepest
+// penetration found along the path.
+struct GraspRecordExperts {
+  double collision = 0.0, hand_config = 0.0, query = 0.0, query_exponent = 1.0;
+  double max_penetration_m = 0.0;
+};
+
+// One candidate of a GRASPS.json as grasps_to_json wrote it.
+struct GraspRecord {
+  int rank = 0;
+  double log_likelihood = 0.0;
+  Pose X_WH = Pose::Identity();
+  Eigen::VectorXd q;  // in the hand's dof order
+  // What older or hand-written files may leave out.
+  std::optional<GraspRecordExperts> experts;
+  std::string demonstration;  // the grasp-view pair it came from: demonstration, view, grasp
+  int view = -1, grasp = -1;
+  std::string seed_link;
+  std::vector<GraspRecordLink> links;
+  std::vector<TrajectoryPoint> trajectory;  // pregrasp -> grasp -> squeeze
+};
+
+// The file itself: read, and checked to be a GRASPS.json of version 1 with a "candidates" list.
+// Throws InputError naming `path`.
+nlohmann::json read_grasps_file(const std::string& path);
+
+// The part of a candidate that moves the hand ({"wrist", "joints", "trajectory"}), what an
+// approval binds. Every joint of `hand` must be named, finite and within kJointLimitSlack of its
+// limits (two turns for a continuous joint); wrist coordinates within kMaxGraspCoordinate; a
+// trajectory of at most 1000 points, each {"label", "wrist", "joints"}. Values are not clamped.
+// Throws InputError naming `where` and the field.
+struct GraspMotionRecord {
+  Pose X_WH = Pose::Identity();
+  Eigen::VectorXd q;
+  std::vector<TrajectoryPoint> trajectory;
+};
+GraspMotionRecord read_grasp_motion(const nlohmann::json& candidate, const HandModel& hand, const std::string& where);
+
+// A wrist pose {"p": [x, y, z], "q": [w, x, y, z]} ("q" optional), finite, each coordinate
+// within kMaxGraspCoordinate; the same rule for hand-written grasp files. Throws InputError naming `at`.
+Pose read_grasp_wrist(const nlohmann::json& j, const std::string& at);
+
+// Every candidate of a parsed GRASPS.json for `hand`, sorted by rank (the motion as
+// read_grasp_motion reads it; experts, links, grasp view and seed link checked when present).
+std::vector<GraspRecord> read_grasps(const nlohmann::json& grasps, const HandModel& hand, const std::string& where);
 
 // The table plane (n.p + d = 0, unit n towards the object) of a GRASPS.json or an approval
 // record (which copies it): its "table" when it holds a plane (GRASPS.json: when "found"),

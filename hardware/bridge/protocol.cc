@@ -62,7 +62,7 @@ json execute_request(const GateTicket& ticket, const std::string& token) {
   for (const TimedPoint& p : ticket.motion().points) {
     points.push_back(
         {{"positions", vector_json(p.q)}, {"velocities", vector_json(p.qd)}, {"time_from_start", ros_duration(p.t)}});
-    poses.push_back({{"pose", ros_pose(p.X_W_wrist)}, {"time_from_start", ros_duration(p.t)}});
+    poses.push_back({{"pose", ros_pose(p.X_WH)}, {"time_from_start", ros_duration(p.t)}});
   }
   const json& r = ticket.record();
   json request = {

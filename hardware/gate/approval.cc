@@ -149,16 +149,6 @@ std::string approval_record_mac(const json& record, const ApprovalKey& key) {
   return hmac_sha256_hex(key, r.dump());
 }
 
-json read_grasps_file(const std::string& path) {
-  if (!fs::is_regular_file(path)) throw InputError(path, "grasps file not found");
-  const json j = read_json_file(path);
-  if (!j.is_object() || j.value("format", std::string()) != "gengrasp-grasps")
-    throw InputError(path, "is not a GRASPS.json (format 'gengrasp-grasps')");
-  if (j.value("version", 0) != 1) throw InputError(path, "is a grasps file of a version other than 1");
-  if (!j.contains("candidates") || !j["candidates"].is_array()) throw InputError(path, "has no 'candidates' list");
-  return j;
-}
-
 HandModel load_gate_hand(const std::string& urdf) {
   HandLoadOptions o;
   o.load_visual_meshes = false;

@@ -71,8 +71,7 @@ std::string approval_record_hash(const nlohmann::json& record);
 // HMAC-SHA-256 under `key` of the record's fields other than "record_mac" (approval_key.h).
 std::string approval_record_mac(const nlohmann::json& record, const ApprovalKey& key);
 
-// Reads and checks a GRASPS.json; throws InputError naming the file.
-nlohmann::json read_grasps_file(const std::string& path);
+// Reading and checking a GRASPS.json: read_grasps_file (core/inference/grasp_io.h).
 // Its candidates: motion::grasps_candidate and motion::grasp_content (hardware/motion/grasp.h).
 
 // The table plane of a GRASPS.json or an approval record: table_plane_of (core/inference/grasp_io.h).

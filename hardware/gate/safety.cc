@@ -76,7 +76,7 @@ bool check_velocities(const HandModel& hand, const TimedTrajectory& motion, cons
   for (size_t i = 1; i < motion.points.size(); ++i) {
     const double dt = motion.points[i].t - motion.points[i - 1].t;
     if (dt <= 0) continue;
-    const double d = (motion.points[i].X_W_wrist.translation() - motion.points[i - 1].X_W_wrist.translation()).norm();
+    const double d = (motion.points[i].X_WH.translation() - motion.points[i - 1].X_WH.translation()).norm();
     r.peak_wrist_speed = std::max(r.peak_wrist_speed, d / dt);
   }
   return r.ok;
@@ -139,7 +139,7 @@ namespace {
 
 bool check_workspace(const TimedTrajectory& motion, const SafetyParams& p, SafetyReport& r) {
   for (const TimedPoint& pt : motion.points) {
-    const Eigen::Vector3d w = pt.X_W_wrist.translation();
+    const Eigen::Vector3d w = pt.X_WH.translation();
     if ((w.array() >= p.workspace_min.array()).all() && (w.array() <= p.workspace_max.array()).all()) continue;
     r.ok = false;
     r.reason = "workspace";

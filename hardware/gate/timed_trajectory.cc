@@ -24,7 +24,7 @@ void sample_segment(const TrajectorySegment& seg, const WristPathInterpolator& p
     TimedPoint p;
     p.t = seg.t0 + f * T;
     p.phase = seg.phase;
-    p.X_W_wrist = seg.wrist_moves ? path.at(s) : X_hold;
+    p.X_WH = seg.wrist_moves ? path.at(s) : X_hold;
     p.q = seg.q0 + s * (seg.q1 - seg.q0);
     p.qd = rate * (seg.q1 - seg.q0);
     out.points.push_back(std::move(p));
@@ -111,7 +111,7 @@ TimedTrajectory time_parametrise(const HandModel& hand, const motion::Grasp& gra
 
   TimedPoint start;
   start.phase = "pregrasp";
-  start.X_W_wrist = grasp.wrist_path.front();
+  start.X_WH = grasp.wrist_path.front();
   start.q = grasp.pregrasp;
   start.qd = Eigen::VectorXd::Zero(n);
   out.points.push_back(start);

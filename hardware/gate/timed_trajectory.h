@@ -71,7 +71,7 @@ struct TrajectorySegment {
 struct TimedPoint {
   double t = 0.0;  // s from the start
   std::string phase;
-  Pose X_W_wrist = Pose::Identity();  // commanded wrist pose, world frame
+  Pose X_WH = Pose::Identity();  // commanded wrist pose, world frame
   Eigen::VectorXd q;                  // joint values (size num_dof)
   Eigen::VectorXd qd;                 // joint velocities [rad/s] (size num_dof)
 };

@@ -7,6 +7,7 @@
 #include "core/common/json_input.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/inference/grasp_io.h"
 #include "core/inference/planner.h"
 
 namespace gengrasp::motion {
@@ -57,60 +58,7 @@ Eigen::VectorXd joint_values(const json& j, const std::string& key, const std::s
 }
 
 Pose read_pose(const json& j, const std::string& where, const std::string& what) {
-  if (!j.is_object() || !j.contains("p")) throw InputError(where, what + " needs \"p\" (and \"q\")");
-  auto vec = [&](const char* key, int n) {
-    const json& v = j.at(key);
-    if (!v.is_array() || static_cast<int>(v.size()) != n)
-      throw InputError(where, what + "." + key + " must be an array of " + std::to_string(n) + " numbers");
-    Eigen::VectorXd out(n);
-    for (int i = 0; i < n; ++i) {
-      if (!v[i].is_number()) throw InputError(where, what + "." + key + " must hold numbers");
-      out[i] = v[i].get<double>();
-    }
-    if (!out.allFinite()) throw InputError(where, what + "." + key + " must be finite");
-    return out;
-  };
-  const Eigen::VectorXd p = vec("p", 3);
-  if (p.cwiseAbs().maxCoeff() > kMaxGraspCoordinate)
-    throw InputError(where, what + ".p lies " + std::to_string(p.cwiseAbs().maxCoeff()) + " m out (at most " +
-                                std::to_string(kMaxGraspCoordinate) + " m from the origin in each axis)");
-  Eigen::Vector4d q(1, 0, 0, 0);
-  if (j.contains("q")) q = vec("q", 4);
-  if (q.norm() < 1e-9) throw InputError(where, what + ".q is a zero quaternion");
-  return make_pose(Eigen::Vector3d(p), Eigen::Quaterniond(q[0], q[1], q[2], q[3]));
-}
-
-// A GRASPS.json candidate's joints: every actuated joint named, values as given.
-Eigen::VectorXd candidate_joints(const json& j, const HandModel& hand, const std::string& where,
-                                 const std::string& what) {
-  if (!j.is_object()) throw InputError(where, what + " must be an object {joint: value}");
-  Eigen::VectorXd q(hand.num_dof());
-  std::vector<bool> seen(static_cast<size_t>(hand.num_dof()), false);
-  for (const auto& [name, value] : j.items()) {
-    const int d = hand.dof_index(name);
-    if (d < 0)
-      throw InputError(where, what + " names joint '" + name + "', which hand '" + hand.name() +
-                                  "' does not actuate (a grasp for another hand?)");
-    if (!value.is_number() || !std::isfinite(value.get<double>()))
-      throw InputError(where, what + "." + name + " must be a finite number");
-    q[d] = value.get<double>();
-    const double lo = hand.lower_limits()[d], hi = hand.upper_limits()[d];
-    const bool out_of_range = hand.dof_wraps()[d] ? std::abs(q[d]) > kMaxWrappingJointValue
-                                                  : q[d] < lo - kJointLimitSlack || q[d] > hi + kJointLimitSlack;
-    if (out_of_range)
-      throw InputError(where, what + "." + name + " = " + std::to_string(q[d]) + " is far outside the joint's limits [" +
-                                  std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    seen[static_cast<size_t>(d)] = true;
-  }
-  for (int d = 0; d < hand.num_dof(); ++d)
-    if (!seen[static_cast<size_t>(d)])
-      throw InputError(where, what + " gives no value for joint '" + hand.dof_names()[static_cast<size_t>(d)] + "'");
-  return q;
-}
-
-const json& member(const json& j, const char* key, const std::string& where, const std::string& what) {
-  if (!j.is_object() || !j.contains(key)) throw InputError(where, what + " has no '" + key + "'");
-  return j[key];
+  return read_grasp_wrist(j, where + ": " + what);
 }
 
 Grasp grasp_from_json(const json& j, const std::string& where, const HandModel& hand) {
@@ -144,33 +92,30 @@ Grasp grasp_from_json(const json& j, const std::string& where, const HandModel& 
 }  // namespace
 
 Grasp grasp_from_candidate(const json& content, const HandModel& hand, const std::string& where) {
+  const GraspMotionRecord m = read_grasp_motion(content, hand, where);
   Grasp g;
   g.where = where;
-  const json traj = content.value("trajectory", json::array());
-  if (!traj.is_array()) throw InputError(where, "'trajectory' must be a list of points");
-  if (traj.empty()) {
-    g.wrist_path = {read_pose(member(content, "wrist", where, "the grasp"), where, "wrist")};
-    g.grasp = candidate_joints(member(content, "joints", where, "the grasp"), hand, where, "joints");
+  if (m.trajectory.empty()) {
+    g.wrist_path = {m.X_WH};
+    g.grasp = m.q;
     g.pregrasp = g.squeeze = g.grasp;
     return g;
   }
   int at_grasp = -1;
-  for (size_t i = 0; i < traj.size(); ++i) {
-    const std::string at = where + " trajectory[" + std::to_string(i) + "]";
-    const std::string label = traj[i].is_object() ? traj[i].value("label", std::string()) : std::string();
-    const Pose X = read_pose(member(traj[i], "wrist", at, "the point"), at, "wrist");
-    const Eigen::VectorXd q = candidate_joints(member(traj[i], "joints", at, "the point"), hand, at, "joints");
+  for (size_t i = 0; i < m.trajectory.size(); ++i) {
+    const std::string at = where + ".trajectory[" + std::to_string(i) + "]";
+    const TrajectoryPoint& t = m.trajectory[i];
     if (at_grasp < 0) {
-      g.wrist_path.push_back(X);
-      if (i == 0) g.pregrasp = q;
-      if (label == "grasp") at_grasp = static_cast<int>(i), g.grasp = q;
-    } else if (label == "squeeze" && g.squeeze.size() == 0) {
-      if ((X.translation() - g.wrist_path.back().translation()).norm() > 1e-6 ||
-          !X.rotation().isApprox(g.wrist_path.back().rotation(), 1e-6))
+      g.wrist_path.push_back(t.X_WH);
+      if (i == 0) g.pregrasp = t.q;
+      if (t.label == "grasp") at_grasp = static_cast<int>(i), g.grasp = t.q;
+    } else if (t.label == "squeeze" && g.squeeze.size() == 0) {
+      if ((t.X_WH.translation() - g.wrist_path.back().translation()).norm() > 1e-6 ||
+          !t.X_WH.rotation().isApprox(g.wrist_path.back().rotation(), 1e-6))
         throw InputError(at, "the squeeze moves the wrist; the hand squeezes at the grasp pose");
-      g.squeeze = q;
+      g.squeeze = t.q;
     } else {
-      throw InputError(at, "only one 'squeeze' point may follow the 'grasp' point (found '" + label + "')");
+      throw InputError(at, "only one 'squeeze' point may follow the 'grasp' point (found '" + t.label + "')");
     }
   }
   if (at_grasp < 0) throw InputError(where, "the trajectory has no 'grasp' point");

@@ -30,14 +30,12 @@
 
 namespace gengrasp::motion {
 
-// What a grasp read from a file may hold (issue 19: a joint at 2^31 rad ran a trial for ever).
-constexpr double kMaxGraspCoordinate = 100.0;          // m, each wrist coordinate (the gate's workspace is tighter)
-constexpr double kMaxWrappingJointValue = 4 * 3.14159265358979;  // rad: two turns of a continuous joint
-constexpr double kJointLimitSlack = 0.5;               // rad past a limit (a squeeze may be extrapolated past it)
+// What a grasp read from a file may hold: kMaxGraspCoordinate, kMaxWrappingJointValue,
+// kJointLimitSlack (core/inference/grasp_io.h, the one reader of GRASPS.json).
 
 struct Grasp {
   std::string where;              // file (and rank) it came from, for messages
-  std::vector<Pose> wrist_path;   // X_W_wrist waypoints, pre-grasp first, grasp last
+  std::vector<Pose> wrist_path;   // X_WH waypoints, pre-grasp first, grasp last
   Eigen::VectorXd pregrasp;       // joint values, size hand.num_dof()
   Eigen::VectorXd grasp;
   Eigen::VectorXd squeeze;
@@ -64,7 +62,8 @@ nlohmann::json grasp_content(const nlohmann::json& candidate);
 // wrists up to its "grasp" point, pre-grasp = the first point's joints, grasp =
 // the "grasp" point's joints (the candidate's "joints" without a trajectory),
 // squeeze = the "squeeze" point's (or grasp + 2 (grasp - pregrasp), clamped).
-// Joint values are taken as they are (not clamped): the gate judges them.
+// Joint values are taken as they are (not clamped): the gate judges them. The candidate is read by
+// core's read_grasp_motion (core/inference/grasp_io.h), as every reader of GRASPS.json does.
 // Throws InputError naming `where` for a malformed grasp or one for another hand.
 Grasp grasp_from_candidate(const nlohmann::json& content, const HandModel& hand, const std::string& where);
 

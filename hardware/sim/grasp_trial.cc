@@ -130,9 +130,9 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
   run_for("grip", params.close_hold, [&](double) { w.command(X_grasp, grasp.squeeze); });
   snapshot("closed");
   out.closed_contact_links = static_cast<int>(w.contacts().object_links.size());
-  out.X_W_wrist_reached = w.wrist_pose();
+  out.X_WH_reached = w.wrist_pose();
   out.q_closed = clamp_to_limits(hand, w.measured_q());
-  out.wrist_error_m = (out.X_W_wrist_reached.translation() - X_grasp.translation()).norm();
+  out.wrist_error_m = (out.X_WH_reached.translation() - X_grasp.translation()).norm();
   const Pose X_PO_closed = object_in_palm(w);
 
   // Lift, then hold; table contacts from here on are expected (the object leaves it).
@@ -203,14 +203,14 @@ nlohmann::json outcome_json(const TrialOutcome& o, bool trace) {
           {"reach_displacement_m", o.reach_displacement_m},
           {"reach_rotation_deg", o.reach_rotation_deg},
           {"closed_contact_links", o.closed_contact_links},
-          {"wrist_reached", pose_to_json(o.X_W_wrist_reached)},
+          {"wrist_reached", pose_to_json(o.X_WH_reached)},
           {"wrist_error_m", o.wrist_error_m},
           {"simulated_time_s", o.simulated_time_s},
           {"warnings", o.warnings}};
   if (trace) {
     nlohmann::json t = nlohmann::json::array();
     for (const TrialSample& s : o.trace)
-      t.push_back({{"t", s.time}, {"phase", s.phase}, {"wrist", pose_to_json(s.X_W_wrist)},
+      t.push_back({{"t", s.time}, {"phase", s.phase}, {"wrist", pose_to_json(s.X_WH)},
                    {"object", pose_to_json(s.X_WO)}, {"contacts", s.hand_object_contacts}});
     j["trace"] = t;
   }

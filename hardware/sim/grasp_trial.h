@@ -68,7 +68,7 @@ struct TrialParams {
 struct TrialSample {
   double time = 0.0;                  // s
   std::string phase;                  // pregrasp, reach, close, settle_grip, lift, hold, push+x, ...
-  Pose X_W_wrist = Pose::Identity();  // wrist reached
+  Pose X_WH = Pose::Identity();  // wrist reached
   Pose X_WO = Pose::Identity();       // object
   int hand_object_contacts = 0;       // contact points between hand and object
 };
@@ -90,7 +90,7 @@ struct TrialOutcome {
   double reach_displacement_m = 0.0;     // the object's motion in the world from the start to the
   double reach_rotation_deg = 0.0;       //   end of the reach (the hand should not push it)
   int closed_contact_links = 0;          // hand links touching the object once the grip is built
-  Pose X_W_wrist_reached = Pose::Identity();  // wrist pose reached at the end of closing
+  Pose X_WH_reached = Pose::Identity();  // wrist pose reached at the end of closing
   Eigen::VectorXd q_closed;              // joint values measured then (within the limits): where the fingers stopped
   double wrist_error_m = 0.0;            // its distance from the commanded grasp pose
   double simulated_time_s = 0.0;

@@ -112,10 +112,10 @@ std::string hand_actuator_name(const HandModel& hand, int dof) {
   return "hand/act/" + hand.joint(hand.dof_joints()[dof]).name;
 }
 
-void add_hand(const HandModel& hand, const Pose& X_W_wrist, const HandMjcfOptions& o, MjcfParts& parts) {
+void add_hand(const HandModel& hand, const Pose& X_WH, const HandMjcfOptions& o, MjcfParts& parts) {
   std::ostringstream body, asset, equality, actuator;
-  body << "<body name=\"" << kHandMocapBody << "\" mocap=\"true\" " << pose_attributes(X_W_wrist) << "/>\n";
-  add_link(hand, hand.wrist_link(), o, X_W_wrist, body, asset, parts.notes);
+  body << "<body name=\"" << kHandMocapBody << "\" mocap=\"true\" " << pose_attributes(X_WH) << "/>\n";
+  add_link(hand, hand.wrist_link(), o, X_WH, body, asset, parts.notes);
   equality << "<weld name=\"hand/wrist_weld\" body1=\"" << kHandMocapBody << "\" body2=\""
            << hand_body_name(hand, hand.wrist_link()) << "\" solref=\"" << mjcf_numbers(&o.weld_timeconst, 1)
            << " 1\"/>\n";

@@ -36,8 +36,8 @@ std::string hand_joint_name(const HandModel& hand, int joint);
 std::string hand_actuator_name(const HandModel& hand, int dof);
 inline constexpr const char* kHandMocapBody = "hand_mocap";
 
-// Adds the hand, its wrist and the mocap body at X_W_wrist, its joints at
+// Adds the hand, its wrist and the mocap body at X_WH, its joints at
 // zero (set qpos and ctrl after loading), to `parts`.
-void add_hand(const HandModel& hand, const Pose& X_W_wrist, const HandMjcfOptions& options, MjcfParts& parts);
+void add_hand(const HandModel& hand, const Pose& X_WH, const HandMjcfOptions& options, MjcfParts& parts);
 
 }  // namespace gengrasp::sim

@@ -6,12 +6,12 @@
 namespace gengrasp::sim {
 
 std::string hand_world_mjcf(const Scene& scene, const ObjectModel& object, const Pose& X_WO, const HandModel& hand,
-                            const Pose& X_W_wrist, const HandMjcfOptions& hand_options,
+                            const Pose& X_WH, const HandMjcfOptions& hand_options,
                             const PhysicsOptions& physics, const std::string& model_name,
                             std::vector<std::string>* notes) {
   MjcfParts parts;
   add_table_and_object(scene, object, X_WO, parts);
-  add_hand(hand, X_W_wrist, hand_options, parts);
+  add_hand(hand, X_WH, hand_options, parts);
   if (notes) notes->insert(notes->end(), parts.notes.begin(), parts.notes.end());
   return assemble_mjcf(parts, physics, model_name);
 }
@@ -38,8 +38,8 @@ TrialWorld::TrialWorld(const std::string& xml, const std::string& where, const H
     if (link_of_body_[b] >= 0) w_.d->xfrc_applied[6 * b + 2] = w_.m->body_mass[b] * gravity;
 }
 
-void TrialWorld::place(const Pose& X_W_wrist, const Eigen::VectorXd& q, const Pose& X_WO) {
-  w_.set_free_pose(wrist_joint_, X_W_wrist);
+void TrialWorld::place(const Pose& X_WH, const Eigen::VectorXd& q, const Pose& X_WO) {
+  w_.set_free_pose(wrist_joint_, X_WH);
   w_.set_free_pose(object_joint_, X_WO);
   for (int j = 0; j < hand_.num_joints(); ++j) {
     const HandJoint& J = hand_.joint(j);
@@ -47,13 +47,13 @@ void TrialWorld::place(const Pose& X_W_wrist, const Eigen::VectorXd& q, const Po
     w_.d->qpos[w_.m->jnt_qposadr[joint_id_[j]]] = J.q_multiplier * q[J.q_source] + J.q_offset;
     w_.d->qvel[w_.m->jnt_dofadr[joint_id_[j]]] = 0;
   }
-  command(X_W_wrist, q);
+  command(X_WH, q);
   mj_forward(w_.m, w_.d);
 }
 
-void TrialWorld::command(const Pose& X_W_wrist, const Eigen::VectorXd& q) {
-  const Eigen::Vector3d p = X_W_wrist.translation();
-  Eigen::Quaterniond r(X_W_wrist.rotation());
+void TrialWorld::command(const Pose& X_WH, const Eigen::VectorXd& q) {
+  const Eigen::Vector3d p = X_WH.translation();
+  Eigen::Quaterniond r(X_WH.rotation());
   r.normalize();
   mjtNum* mp = w_.d->mocap_pos + 3 * mocap_;
   mjtNum* mq = w_.d->mocap_quat + 4 * mocap_;
@@ -87,7 +87,7 @@ TrialSnapshot TrialWorld::snapshot(const std::string& moment) const {
   TrialSnapshot s;
   s.moment = moment;
   s.time = time();
-  s.X_W_wrist = wrist_pose();
+  s.X_WH = wrist_pose();
   s.X_WO = object_pose();
   s.hand_object_contacts = contacts().object_points;
   for (int l = 0; l < hand_.num_links(); ++l) s.links.emplace_back(hand_.link(l).name, w_.body_pose(body_of_link_[l]));

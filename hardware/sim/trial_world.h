@@ -23,10 +23,10 @@
 namespace gengrasp::sim {
 
 // The MJCF of the table, the object at X_WO and the hand with its wrist at
-// X_W_wrist (joints at zero). What the writers changed or noticed (balanced
+// X_WH (joints at zero). What the writers changed or noticed (balanced
 // inertias) is appended to `notes`.
 std::string hand_world_mjcf(const Scene& scene, const ObjectModel& object, const Pose& X_WO, const HandModel& hand,
-                            const Pose& X_W_wrist, const HandMjcfOptions& hand_options,
+                            const Pose& X_WH, const HandMjcfOptions& hand_options,
                             const PhysicsOptions& physics, const std::string& model_name,
                             std::vector<std::string>* notes);
 
@@ -42,9 +42,9 @@ class TrialWorld {
 
   // Puts hand, fingers (q, size hand.num_dof()) and object at rest where given,
   // commands them to stay there.
-  void place(const Pose& X_W_wrist, const Eigen::VectorXd& q, const Pose& X_WO);
+  void place(const Pose& X_WH, const Eigen::VectorXd& q, const Pose& X_WO);
   // Targets: the wrist's mocap pose and the actuated joints' positions (q, size hand.num_dof()).
-  void command(const Pose& X_W_wrist, const Eigen::VectorXd& q);
+  void command(const Pose& X_WH, const Eigen::VectorXd& q);
   void step() { mj_step(w_.m, w_.d); }
   // A constant force [N] on the object's centre of mass (zero: none).
   void push(const Eigen::Vector3d& f);

@@ -251,7 +251,7 @@ TrialRecord TeachSession::snapshot_record() const {
   sim::TrialOutcome o;
   TrialSnapshot s;
   s.moment = close_ ? "closed" : (editing_ == TeachPosture::kPreshape ? "pre-shape" : "closed posture");
-  s.X_W_wrist = X_WH();
+  s.X_WH = X_WH();
   s.X_WO = settled_.X_WO;
   s.links = link_poses();
   o.frames.push_back(s);

@@ -39,118 +39,14 @@ std::string path_field(const json& j, const std::string& object, const std::stri
 
 }  // namespace
 
-namespace {
-
-double number_at(const json& j, const char* key, const std::string& at) {
-  const json& v = member(j, key, at);
-  if (!v.is_number() || !std::isfinite(v.get<double>())) throw InputError(at, std::string("\"") + key + "\" is not a finite number");
-  return v.get<double>();
-}
-
-std::string string_at(const json& j, const char* key, const std::string& at) {
-  const json& v = member(j, key, at);
-  if (!v.is_string()) throw InputError(at, std::string("\"") + key + "\" is not a string");
-  return v.get<std::string>();
-}
-
-int index_at(const json& j, const char* key, const std::string& at) {
-  const json& v = member(j, key, at);
-  if (!v.is_number_integer() || v.get<long long>() < -1 || v.get<long long>() > 1000000)
-    throw InputError(at, std::string("\"") + key + "\" is not an index");
-  return v.get<int>();
-}
-
-Eigen::VectorXd joints_at(const json& j, const HandModel& hand, const std::string& at) {
-  if (!j.is_object()) throw InputError(at, "is not an object of NAME: value");
-  std::map<std::string, double> joints;
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    if (!it.value().is_number()) throw InputError(at, "'" + it.key() + "' is not a number");
-    joints[it.key()] = it.value().get<double>();
-  }
-  return joint_vector(hand, joints, at);
-}
-
-// The optional reasons of a candidate (experts, links, grasp view, trajectory), checked when present.
-void parse_reasons(const json& c, const HandModel& hand, const std::string& at, Candidate& k) {
-  constexpr std::size_t kMaxEntries = 1000;  // links and waypoints: a hand has tens
-  if (c.contains("experts")) {
-    const json& e = c["experts"];
-    const std::string ea = at + ".experts";
-    if (!e.is_object()) throw InputError(ea, "is not an object");
-    CandidateExperts x;
-    x.collision = number_at(e, "collision", ea);
-    x.hand_config = number_at(e, "hand_config", ea);
-    x.query = number_at(e, "query", ea);
-    if (e.contains("query_exponent")) x.query_exponent = number_at(e, "query_exponent", ea);
-    if (e.contains("max_penetration_m")) x.max_penetration_m = number_at(e, "max_penetration_m", ea);
-    k.experts = x;
-  }
-  if (c.contains("grasp_view")) {
-    const json& g = c["grasp_view"];
-    const std::string ga = at + ".grasp_view";
-    if (!g.is_object()) throw InputError(ga, "is not an object");
-    k.demonstration = string_at(g, "demonstration", ga);
-    k.view = index_at(g, "view", ga);
-    k.grasp = index_at(g, "grasp", ga);
-  }
-  if (c.contains("seed_link")) k.seed_link = string_at(c, "seed_link", at);
-  if (c.contains("links")) {
-    const json& l = c["links"];
-    if (!l.is_array() || l.size() > kMaxEntries) throw InputError(at + ".links", "is not an array of at most 1000 links");
-    for (std::size_t i = 0; i < l.size(); ++i) {
-      const std::string la = at + ".links[" + std::to_string(i) + "]";
-      CandidateLinkTerm t;
-      t.link = string_at(l[i], "link", la);
-      if (hand.link_index(t.link) < 0) throw InputError(la, "names no link of hand '" + hand.name() + "': '" + t.link + "'");
-      t.prototype = index_at(l[i], "prototype", la);
-      t.log_query = number_at(l[i], "log_query", la);
-      k.links.push_back(std::move(t));
-    }
-  }
-  if (c.contains("trajectory")) {
-    const json& t = c["trajectory"];
-    if (!t.is_array() || t.size() > kMaxEntries) throw InputError(at + ".trajectory", "is not an array of at most 1000 waypoints");
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      const std::string ta = at + ".trajectory[" + std::to_string(i) + "]";
-      CandidateWaypoint w;
-      w.label = string_at(t[i], "label", ta);
-      w.X_WH = pose_from_json(member(t[i], "wrist", ta), ta + ".wrist");
-      w.q = joints_at(member(t[i], "joints", ta), hand, ta + ".joints");
-      k.trajectory.push_back(std::move(w));
-    }
-  }
-}
-
-}  // namespace
-
 std::vector<Candidate> parse_candidates(const json& j, const HandModel& hand, const std::string& where) {
-  const json& list = member(j, "candidates", where);
-  if (!list.is_array()) throw InputError(where, "\"candidates\" is not an array");
-  std::vector<Candidate> out;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::string at = where + ": candidates[" + std::to_string(i) + "]";
-    const json& c = list[i];
-    Candidate k;
-    const json& rank = member(c, "rank", at);
-    const json& ll = member(c, "log_likelihood", at);
-    if (!rank.is_number_integer() || !ll.is_number()) throw InputError(at, "\"rank\" or \"log_likelihood\" is not a number");
-    k.rank = rank.get<int>();
-    k.log_likelihood = ll.get<double>();
-    k.X_WH = pose_from_json(member(c, "wrist", at), at + ".wrist");
-    k.q = joints_at(member(c, "joints", at), hand, at + ".joints");
-    parse_reasons(c, hand, at, k);
-    out.push_back(std::move(k));
-  }
-  std::stable_sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.rank < b.rank; });
-  return out;
+  return read_grasps(j, hand, where);
 }
 
 static CandidateInputs load_candidate_inputs_walk(const std::string& grasps_json) {
   CandidateInputs in;
   in.path = grasps_json;
-  const json j = read_json_file(grasps_json);
-  if (!j.is_object() || j.value("format", std::string()) != "gengrasp-grasps")
-    throw InputError(grasps_json, "is not a GRASPS.json (\"format\" is not \"gengrasp-grasps\")");
+  const json j = read_grasps_file(grasps_json);
   in.hand = load_hand(path_field(j, "hand", "urdf", grasps_json));
   CloudLoadOptions co;
   const json& cloud = member(j, "cloud", grasps_json);

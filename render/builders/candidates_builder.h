@@ -11,44 +11,17 @@
 #include "core/cloud/point_cloud.h"
 #include "core/common/pose.h"
 #include "core/hand/hand_model.h"
+#include "core/inference/grasp_io.h"
 #include "render/builders/picture.h"
 
 namespace gengrasp::render {
 
-// A point of the reach-to-grasp motion ("pregrasp", "grasp", "squeeze").
-struct CandidateWaypoint {
-  std::string label;
-  Pose X_WH = Pose::Identity();
-  Eigen::VectorXd q;  // in the hand's q order
-};
-
-// One link's query term of Eq. 36: the prototype whose query density scored it.
-struct CandidateLinkTerm {
-  std::string link;
-  int prototype = -1;
-  double log_query = 0.0;
-};
-
-// Why a candidate ranks where it does (GRASPS.json "experts"): log L_W, log L_C, log L_Q of
-// Eq. 36 (Kopicki 2019), the exponent normalising L_Q, and the deepest penetration found.
-struct CandidateExperts {
-  double collision = 0.0, hand_config = 0.0, query = 0.0, query_exponent = 1.0;
-  double max_penetration_m = 0.0;
-};
-
-struct Candidate {
-  int rank = 0;
-  double log_likelihood = 0.0;
-  Pose X_WH = Pose::Identity();
-  Eigen::VectorXd q;  // in the hand's q order
-  // What older or hand-written files may leave out (then not shown).
-  std::optional<CandidateExperts> experts;
-  std::string demonstration;  // the grasp-view pair it came from: demonstration, view, grasp
-  int view = -1, grasp = -1;
-  std::string seed_link;
-  std::vector<CandidateLinkTerm> links;
-  std::vector<CandidateWaypoint> trajectory;  // pregrasp -> grasp -> squeeze
-};
+// The candidates as core reads them back (core/inference/grasp_io.h: read_grasps), under the
+// names the pictures and the viewer use.
+using CandidateWaypoint = TrajectoryPoint;       // "pregrasp", "grasp", "squeeze"
+using CandidateLinkTerm = GraspRecordLink;       // one link's query term of Eq. 36 and its prototype
+using CandidateExperts = GraspRecordExperts;     // log L_W, log L_C, log L_Q of Eq. 36 (Kopicki 2019)
+using Candidate = GraspRecord;
 
 struct CandidateInputs {
   std::string path;  // the GRASPS.json
@@ -66,7 +39,7 @@ struct CandidateInputs {
 // InputError naming the file and the field when anything is wrong.
 CandidateInputs load_candidate_inputs(const std::string& grasps_json);
 
-// The candidates of `j` (a parsed GRASPS.json) for `hand`, sorted by rank.
+// The candidates of `j` (a parsed GRASPS.json) for `hand`, sorted by rank: core's read_grasps.
 std::vector<Candidate> parse_candidates(const nlohmann::json& j, const HandModel& hand, const std::string& where);
 
 struct CandidateStyle {

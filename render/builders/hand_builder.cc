@@ -42,13 +42,13 @@ TriangleMesh shape_mesh(const Shape& shape, const Color& color, const Tessellati
   return transformed(m_S, shape.X_LS);
 }
 
-Node make_hand_node(const HandModel& model, const HandWorkspace& ws, const Pose& X_W_wrist,
+Node make_hand_node(const HandModel& model, const HandWorkspace& ws, const Pose& X_WH,
                     const HandStyle& style) {
-  Node hand(model.name().empty() ? std::string("hand") : model.name(), X_W_wrist, style.layer);
-  const Pose X_wrist_W = X_W_wrist.inverse();
+  Node hand(model.name().empty() ? std::string("hand") : model.name(), X_WH, style.layer);
+  const Pose X_HW = X_WH.inverse();
   for (int i = 0; i < model.num_links(); ++i) {
     const HandLink& link = model.link(i);
-    Node node(link.name, X_wrist_W * ws.X_WL[i]);
+    Node node(link.name, X_HW * ws.X_WL[i]);
     const Color color = style.colour_by_link ? categorical_color(i) : style.color;
     bool has_visual = false;
     for (const Shape& s : link.visual) has_visual = has_visual || s.has_geometry();
@@ -65,9 +65,9 @@ Node make_hand_node(const HandModel& model, const HandWorkspace& ws, const Pose&
   return hand;
 }
 
-Node make_hand_structure_node(const HandModel& model, const HandWorkspace& ws, const Pose& X_W_wrist,
+Node make_hand_structure_node(const HandModel& model, const HandWorkspace& ws, const Pose& X_WH,
                               const HandStructure& hs, double reach) {
-  Node structure("structure", X_W_wrist, "structure");
+  Node structure("structure", X_WH, "structure");
   const Eigen::Vector3d from = palm_centre_H(model);
   Arrow palm;
   palm.tail = from;
@@ -82,7 +82,7 @@ Node make_hand_structure_node(const HandModel& model, const HandWorkspace& ws, c
   if (hs.thumb >= 0) {
     const int tip = hs.chains[static_cast<std::size_t>(hs.thumb)].tip;
     TextLabel thumb;
-    thumb.position = X_W_wrist.inverse() * ws.X_WL[static_cast<std::size_t>(tip)].translation();
+    thumb.position = X_WH.inverse() * ws.X_WL[static_cast<std::size_t>(tip)].translation();
     thumb.text = "thumb";
     thumb.color = colors::kRed;
     structure.add(thumb);

@@ -23,17 +23,17 @@ struct HandStyle {
 };
 
 // The hand for link poses ws.X_WL (from forward_kinematics) with the wrist at
-// X_W_wrist: node "hand" at X_W_wrist, children named after the links at
-// X_wrist_L = X_W_wrist^-1 * X_WL. Links without geometry are kept (empty) so
+// X_WH: node "hand" at X_WH, children named after the links at
+// X_HL = X_WH^-1 * X_WL. Links without geometry are kept (empty) so
 // that a link's node can always be found by name.
-Node make_hand_node(const HandModel& model, const HandWorkspace& ws, const Pose& X_W_wrist,
+Node make_hand_node(const HandModel& model, const HandWorkspace& ws, const Pose& X_WH,
                     const HandStyle& style = {});
 
 // Which way the palm faces (a blue arrow from the middle of the wrist link's first shape, `reach`
 // long) and which chain is the thumb (a red label at its tip), as `hand info` says
-// (core/hand/hand_structure.h): node "structure" at X_W_wrist, layer "structure"; ws from
+// (core/hand/hand_structure.h): node "structure" at X_WH, layer "structure"; ws from
 // forward_kinematics at that wrist.
-Node make_hand_structure_node(const HandModel& model, const HandWorkspace& ws, const Pose& X_W_wrist,
+Node make_hand_structure_node(const HandModel& model, const HandWorkspace& ws, const Pose& X_WH,
                               const HandStructure& structure, double reach);
 
 // One URDF shape as a render mesh in its link's frame (empty for a missing mesh).

@@ -189,8 +189,8 @@ TEST(Kinematics, WristPoseForLinkInvertsForwardKinematics) {
     const int link = 1 + static_cast<int>(rng.index(m.num_links() - 1));
     const Pose X_WL = make_pose(rng.normal(), rng.normal(), rng.normal(), rng.normal(), rng.normal(),
                                 rng.normal(), rng.normal());
-    const Pose X_W_wrist = wrist_pose_for_link(m, link, X_WL, q, ws);
-    forward_kinematics(m, X_W_wrist, q, ws);
+    const Pose X_WH = wrist_pose_for_link(m, link, X_WL, q, ws);
+    forward_kinematics(m, X_WH, q, ws);
     expect_pose_near(ws.X_WL[link], X_WL, 1e-12, m.link(link).name);
   }
 }

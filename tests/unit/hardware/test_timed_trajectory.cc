@@ -59,7 +59,7 @@ TEST(TimedTrajectory, PhasesTimesAndVelocities) {
       EXPECT_TRUE(p.q.isApprox(g.pregrasp)) << "the fingers stay open on the reach, t = " << p.t;
     }
     if (p.phase == "shape") {
-      EXPECT_TRUE(p.X_W_wrist.isApprox(g.wrist_path.back())) << "the wrist holds the grasp pose, t = " << p.t;
+      EXPECT_TRUE(p.X_WH.isApprox(g.wrist_path.back())) << "the wrist holds the grasp pose, t = " << p.t;
     }
   }
   ASSERT_GE(m.points.size(), 2u);
@@ -70,7 +70,7 @@ TEST(TimedTrajectory, PhasesTimesAndVelocities) {
     EXPECT_LE(m.points[i].t - m.points[i - 1].t, timing.sample_period + 1e-9);
   }
   EXPECT_TRUE(m.points.back().q.isApprox(g.squeeze));
-  EXPECT_TRUE(m.points.back().X_W_wrist.isApprox(g.wrist_path.back()));
+  EXPECT_TRUE(m.points.back().X_WH.isApprox(g.wrist_path.back()));
   // The sampled velocities peak at 1.5 |dq| / T, the bound the gate checks.
   const int mcp = hand.dof_index("index_mcp");
   double peak_close = 0.0;

@@ -184,7 +184,7 @@ TEST(Trial, RecordsTheHandAndObjectAtItsMomentsForTrialJson) {
     // The wrist link's pose is the wrist's.
     const auto& wrist = s.links[static_cast<std::size_t>(five_finger().wrist_link())];
     EXPECT_EQ(wrist.first, five_finger().link(five_finger().wrist_link()).name);
-    EXPECT_TRUE(wrist.second.isApprox(s.X_W_wrist, 1e-9));
+    EXPECT_TRUE(wrist.second.isApprox(s.X_WH, 1e-9));
     if (i > 0) {
       EXPECT_GT(s.time, o.snapshots[static_cast<std::size_t>(i - 1)].time);
     }

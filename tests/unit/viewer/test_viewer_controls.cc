@@ -297,8 +297,8 @@ TrialInputs player_inputs() {
     s.time = 0.1 * i;
     const double rise = i < 10 ? 0.0 : 0.01 * (i - 10);
     s.X_WO = make_pose(0, 0, rise, 1, 0, 0, 0);
-    s.X_W_wrist = make_pose(0, 0, 0.12 + rise, 1, 0, 0, 0);
-    forward_kinematics(in.hand, s.X_W_wrist, Eigen::VectorXd::Constant(in.hand.num_dof(), 0.01), ws);
+    s.X_WH = make_pose(0, 0, 0.12 + rise, 1, 0, 0, 0);
+    forward_kinematics(in.hand, s.X_WH, Eigen::VectorXd::Constant(in.hand.num_dof(), 0.01), ws);
     for (int l = 0; l < in.hand.num_links(); ++l) s.links.emplace_back(in.hand.link(l).name, ws.X_WL[l]);
     if (i >= 10) s.forces = {{Eigen::Vector3d(h, 0, h + rise), Eigen::Vector3d(-3, 0, 2)}, {Eigen::Vector3d(-h, 0, h + rise), Eigen::Vector3d(3, 0, 2)}};
     r.snapshots.push_back(s);  // (the moments are not what the player shows)
