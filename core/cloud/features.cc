@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/cloud/parallel.h"
+#include "core/common/parallel.h"
 #include "core/cloud/spatial_grid.h"
 #include "core/common/error.h"
 

@@ -15,7 +15,7 @@
 #include <cmath>
 
 #include "core/cloud/features.h"
-#include "core/cloud/parallel.h"
+#include "core/common/parallel.h"
 #include "core/cloud/spatial_grid.h"
 
 namespace gengrasp {

@@ -56,4 +56,11 @@ nlohmann::json read_json_file(const std::string& path, const JsonLimits& limits)
   return parse_json_input(read_file(path), path, limits);
 }
 
+const nlohmann::json& json_member(const nlohmann::json& j, const std::string& key, const std::string& where,
+                                  const std::string& what) {
+  if (!j.is_object() || !j.contains(key))
+    throw InputError(where, (what.empty() ? std::string() : what + " ") + "has no \"" + key + "\"");
+  return j[key];
+}
+
 }  // namespace gengrasp

@@ -35,6 +35,11 @@ nlohmann::json parse_json_input(std::string_view text, const std::string& source
 // read_file + parse_json_input; the file's size is checked before it is read.
 nlohmann::json read_json_file(const std::string& path, const JsonLimits& limits = {});
 
+// j[key] when `j` is an object that holds `key`; otherwise InputError(where, "WHAT has no \"KEY\"")
+// (`what` says which part of the file, e.g. "the grasp"; empty: the file itself).
+const nlohmann::json& json_member(const nlohmann::json& j, const std::string& key, const std::string& where,
+                                  const std::string& what = "");
+
 // Runs `interpret` (a reader's walk over parsed JSON) and turns the nlohmann errors it throws
 // (a key of the wrong type, a missing key read with at()) into InputError naming `source`.
 template <class F>

@@ -24,10 +24,6 @@ constexpr std::size_t kMaxFrames = 100000;  // 83 minutes at 20 frames per secon
 // Micrometres are plenty for a picture and keep the file short.
 double micro(double v) { return std::round(v * 1e6) / 1e6; }
 
-const json& member(const json& j, const std::string& key, const std::string& where) {
-  if (!j.is_object() || !j.contains(key)) throw InputError(where + ": missing \"" + key + "\"");
-  return j.at(key);
-}
 
 double number(const json& j, const std::string& where) {
   if (!j.is_number()) throw InputError(where + ": must be a number");
@@ -47,8 +43,8 @@ Eigen::Matrix<double, N, 1> vector_of(const json& j, const std::string& where) {
 
 void parse_object(const json& o, const std::string& where, TrialRecord& r) {
   r.object_name = o.value("name", std::string());
-  const json& vs = member(o, "vertices", where);
-  const json& fs_ = member(o, "faces", where);
+  const json& vs = json_member(o, "vertices", where);
+  const json& fs_ = json_member(o, "faces", where);
   if (!vs.is_array() || !fs_.is_array()) throw InputError(where + ": vertices and faces must be arrays");
   for (std::size_t i = 0; i < vs.size(); ++i)
     r.object_vertices.push_back(vector_of<3>(vs[i], where + ".vertices[" + std::to_string(i) + "]"));
@@ -69,14 +65,14 @@ void parse_object(const json& o, const std::string& where, TrialRecord& r) {
 
 TrialSnapshot parse_snapshot(const json& s, const std::string& at) {
   TrialSnapshot snap;
-  const json& moment = member(s, "moment", at);
+  const json& moment = json_member(s, "moment", at);
   if (!moment.is_string()) throw InputError(at + ".moment: must be a string");
   snap.moment = moment.get<std::string>();
-  snap.time = number(member(s, "t", at), at + ".t");
-  snap.X_WH = pose_from_json(member(s, "wrist", at), at + ".wrist");
-  snap.X_WO = pose_from_json(member(s, "object", at), at + ".object");
+  snap.time = number(json_member(s, "t", at), at + ".t");
+  snap.X_WH = pose_from_json(json_member(s, "wrist", at), at + ".wrist");
+  snap.X_WO = pose_from_json(json_member(s, "object", at), at + ".object");
   if (s.contains("contacts")) snap.hand_object_contacts = static_cast<int>(number(s["contacts"], at + ".contacts"));
-  const json& links = member(s, "links", at);
+  const json& links = json_member(s, "links", at);
   if (!links.is_object()) throw InputError(at + ".links: must map link names to poses");
   if (links.size() > kMaxLinks) throw InputError(at + ".links: more than " + std::to_string(kMaxLinks) + " links");
   for (auto it = links.begin(); it != links.end(); ++it)
@@ -156,14 +152,14 @@ static TrialRecord parse_trial_record_walk(const std::string& text, const std::s
                                 std::to_string(kVersion) + ")");
   TrialRecord r;
   r.path = where;
-  const json& hand = member(j, "hand", where);
+  const json& hand = json_member(j, "hand", where);
   r.hand_name = hand.value("name", std::string());
-  const json& urdf = member(hand, "urdf", where + ": hand");
+  const json& urdf = json_member(hand, "urdf", where + ": hand");
   if (!urdf.is_string() || urdf.get<std::string>().empty())
     throw InputError(where + ": hand.urdf must be a path");
   const fs::path p(urdf.get<std::string>());
   r.hand_urdf = p.is_absolute() || base_dir.empty() ? p.string() : (fs::path(base_dir) / p).lexically_normal().string();
-  parse_object(member(j, "object", where), where + ": object", r);
+  parse_object(json_member(j, "object", where), where + ": object", r);
   if (j.contains("table")) {
     const json& t = j["table"];
     if (t.contains("size")) r.table_size = vector_of<2>(t["size"], where + ": table.size");
@@ -176,7 +172,7 @@ static TrialRecord parse_trial_record_walk(const std::string& text, const std::s
     r.robust_success = o.value("robust_success", false);
     r.object_rise_m = o.value("object_rise_m", 0.0);
   }
-  const json& snaps = member(j, "snapshots", where);
+  const json& snaps = json_member(j, "snapshots", where);
   if (!snaps.is_array() || snaps.empty()) throw InputError(where + ": snapshots must be a non-empty array");
   for (std::size_t i = 0; i < snaps.size(); ++i)
     r.snapshots.push_back(parse_snapshot(snaps[i], where + ": snapshots[" + std::to_string(i) + "]"));

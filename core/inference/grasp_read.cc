@@ -14,26 +14,22 @@ using nlohmann::json;
 
 constexpr std::size_t kMaxEntries = 1000;  // links and waypoints: a hand has tens
 
-const json& member(const json& j, const char* key, const std::string& where) {
-  if (!j.is_object() || !j.contains(key)) throw InputError(where, std::string("has no \"") + key + "\"");
-  return j[key];
-}
 
 double number_at(const json& j, const char* key, const std::string& at) {
-  const json& v = member(j, key, at);
+  const json& v = json_member(j, key, at);
   if (!v.is_number() || !std::isfinite(v.get<double>()))
     throw InputError(at, std::string("\"") + key + "\" is not a finite number");
   return v.get<double>();
 }
 
 std::string string_at(const json& j, const char* key, const std::string& at) {
-  const json& v = member(j, key, at);
+  const json& v = json_member(j, key, at);
   if (!v.is_string()) throw InputError(at, std::string("\"") + key + "\" is not a string");
   return v.get<std::string>();
 }
 
 int index_at(const json& j, const char* key, const std::string& at) {
-  const json& v = member(j, key, at);
+  const json& v = json_member(j, key, at);
   if (!v.is_number_integer() || v.get<long long>() < -1 || v.get<long long>() > 1000000)
     throw InputError(at, std::string("\"") + key + "\" is not an index");
   return v.get<int>();
@@ -147,8 +143,8 @@ json read_grasps_file(const std::string& path) {
 
 GraspMotionRecord read_grasp_motion(const json& c, const HandModel& hand, const std::string& where) {
   GraspMotionRecord m;
-  m.X_WH = read_grasp_wrist(member(c, "wrist", where), where + ".wrist");
-  m.q = joints_at(member(c, "joints", where), hand, where + ".joints");
+  m.X_WH = read_grasp_wrist(json_member(c, "wrist", where), where + ".wrist");
+  m.q = joints_at(json_member(c, "joints", where), hand, where + ".joints");
   if (c.contains("trajectory")) {
     const json& t = c["trajectory"];
     if (!t.is_array() || t.size() > kMaxEntries)
@@ -157,8 +153,8 @@ GraspMotionRecord read_grasp_motion(const json& c, const HandModel& hand, const 
       const std::string ta = where + ".trajectory[" + std::to_string(i) + "]";
       TrajectoryPoint w;
       w.label = string_at(t[i], "label", ta);
-      w.X_WH = read_grasp_wrist(member(t[i], "wrist", ta), ta + ".wrist");
-      w.q = joints_at(member(t[i], "joints", ta), hand, ta + ".joints");
+      w.X_WH = read_grasp_wrist(json_member(t[i], "wrist", ta), ta + ".wrist");
+      w.q = joints_at(json_member(t[i], "joints", ta), hand, ta + ".joints");
       m.trajectory.push_back(std::move(w));
     }
   }
@@ -166,15 +162,15 @@ GraspMotionRecord read_grasp_motion(const json& c, const HandModel& hand, const 
 }
 
 std::vector<GraspRecord> read_grasps(const json& j, const HandModel& hand, const std::string& where) {
-  const json& list = member(j, "candidates", where);
+  const json& list = json_member(j, "candidates", where);
   if (!list.is_array()) throw InputError(where, "\"candidates\" is not an array");
   std::vector<GraspRecord> out;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string at = where + ": candidates[" + std::to_string(i) + "]";
     const json& c = list[i];
     GraspRecord k;
-    const json& rank = member(c, "rank", at);
-    const json& ll = member(c, "log_likelihood", at);
+    const json& rank = json_member(c, "rank", at);
+    const json& ll = json_member(c, "log_likelihood", at);
     if (!rank.is_number_integer() || !ll.is_number() || !std::isfinite(ll.get<double>()))
       throw InputError(at, "\"rank\" or \"log_likelihood\" is not a number");
     if (rank.get<long long>() < 1 || rank.get<long long>() > 1000000) throw InputError(at, "\"rank\" is not a rank (1, 2, ...)");

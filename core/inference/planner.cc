@@ -1,13 +1,12 @@
+#include "core/common/parallel.h"
 #include "core/inference/planner.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cassert>
 #include <chrono>
 #include <cmath>
 #include <map>
 #include <numeric>
-#include <thread>
 
 #include <time.h>
 
@@ -47,26 +46,15 @@ double process_cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-int thread_count(int requested, std::size_t work) {
-  int t = requested > 0 ? requested : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  return std::max(1, std::min<int>(t, static_cast<int>(std::max<std::size_t>(work, 1))));
-}
+int thread_count(int requested, std::size_t work) { return parallel::worker_count(requested, work); }
 
 // Items handed out in blocks of `block` to whichever thread is free: which
 // thread does which item never changes a result, because every item carries
 // its own random stream and each thread its own workspace.
 template <class Worker, class F>
 void parallel_for(std::size_t n, std::vector<Worker>& workers, F&& f, std::size_t block = 64) {
-  std::atomic<std::size_t> next{0};
-  auto run = [&](std::size_t t) {
-    for (std::size_t b = next.fetch_add(block); b < n; b = next.fetch_add(block))
-      for (std::size_t i = b, e = std::min(n, b + block); i < e; ++i) f(i, workers[t]);
-  };
-  const std::size_t T = std::min(workers.size(), std::max<std::size_t>(1, (n + block - 1) / block));
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < T; ++t) pool.emplace_back(run, t);
-  run(0);
-  for (auto& th : pool) th.join();
+  parallel::for_each_index(n, static_cast<int>(workers.size()), [&](std::size_t i, std::size_t t) { f(i, workers[t]); },
+                           block);
 }
 
 struct Chain {

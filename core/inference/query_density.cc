@@ -1,9 +1,8 @@
+#include "core/common/parallel.h"
 #include "core/inference/query_density.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <thread>
 
 #include "core/common/random.h"
 #include "core/density/vmf.h"
@@ -142,17 +141,8 @@ std::vector<QueryDensity> build_query_densities(const GraspModel& model, const O
                                                 const SurfaceLookup& lookup, const PlanParams& params) {
   const int n = static_cast<int>(model.prototypes.size());
   std::vector<QueryDensity> out(static_cast<size_t>(n));
-  int threads = params.threads > 0 ? params.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::max(1, std::min(threads, n));
-  std::atomic<int> next{0};
-  auto work = [&] {
-    for (int l = next++; l < n; l = next++)
-      out[static_cast<size_t>(l)] = build_one(model, l, test, lookup, params);
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
+  parallel::for_each_index(static_cast<std::size_t>(n), parallel::worker_count(params.threads, static_cast<std::size_t>(n)),
+                           [&](std::size_t l, std::size_t) { out[l] = build_one(model, static_cast<int>(l), test, lookup, params); });
   return out;
 }
 

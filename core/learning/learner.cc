@@ -1,13 +1,12 @@
+#include "core/common/parallel.h"
 #include "core/learning/learner.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <exception>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <thread>
 #include <unordered_set>
 
 #include "core/cloud/cloud_io.h"
@@ -215,26 +214,19 @@ std::vector<std::vector<LearnedView>> learn_views(const std::vector<Demonstratio
     views[g].resize(demos[g].views.size());
     for (size_t m = 0; m < demos[g].views.size(); ++m) jobs.emplace_back(g, m);
   }
-  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int threads = std::max(1, std::min(params.threads > 0 ? params.threads : hw, static_cast<int>(jobs.size())));
+  const int threads = parallel::worker_count(params.threads, jobs.size());
   // With one worker the features use all threads; with several, one each.
   const int feature_threads = threads == 1 ? params.threads : 1;
   std::vector<std::exception_ptr> errors(jobs.size());
-  std::atomic<size_t> next{0};
-  auto work = [&] {
-    for (size_t k = next++; k < jobs.size(); k = next++) {
-      const auto [g, m] = jobs[k];
-      try {
-        views[g][m] = learn_view(demos[g].views[m], params, feature_threads);
-      } catch (...) {
-        errors[k] = std::current_exception();
-      }
+  // Every job's error is kept, and the first by job order rethrown: the same message whatever the threads.
+  parallel::for_each_index(jobs.size(), threads, [&](std::size_t k, std::size_t) {
+    const auto [g, m] = jobs[k];
+    try {
+      views[g][m] = learn_view(demos[g].views[m], params, feature_threads);
+    } catch (...) {
+      errors[k] = std::current_exception();
     }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
+  });
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
   return views;

@@ -1,11 +1,10 @@
+#include "core/common/parallel.h"
 #include "core/learning/model_distance.h"
 
 #include <emmintrin.h>
 
 #include <algorithm>
-#include <atomic>
 #include <limits>
-#include <thread>
 
 namespace gengrasp {
 
@@ -83,22 +82,14 @@ Eigen::MatrixXd all_pairs_distances(const std::vector<const SurfacePatch*>& mode
                                     const ModelDistanceParams& params) {
   const int n = static_cast<int>(models.size());
   Eigen::MatrixXd D = Eigen::MatrixXd::Zero(n, n);  // D(i, j) = d_dd(M_i, M_j)
-  int threads = params.threads > 0 ? params.threads
-                                   : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::max(1, std::min(threads, n));
-  std::atomic<int> next{0};
   // Each row is one task; every entry is computed by exactly one thread, so
   // the result does not depend on the thread count.
-  auto work = [&] {
-    for (int i = next++; i < n; i = next++)
-      for (int j = 0; j < n; ++j)
-        if (i != j) D(i, j) = patch_divergence(*models[static_cast<size_t>(i)],
-                                               *models[static_cast<size_t>(j)], params);
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
+  parallel::for_each_index(static_cast<std::size_t>(n), parallel::worker_count(params.threads, static_cast<std::size_t>(n)),
+                           [&](std::size_t row, std::size_t) {
+                             const int i = static_cast<int>(row);
+                             for (int j = 0; j < n; ++j)
+                               if (i != j) D(i, j) = patch_divergence(*models[row], *models[static_cast<size_t>(j)], params);
+                           });
   Eigen::MatrixXd S(n, n);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) S(i, j) = std::max(D(i, j), D(j, i));  // Eq. 22

@@ -18,13 +18,9 @@ using nlohmann::json;
 
 namespace {
 
-const json& member(const json& j, const char* key, const std::string& where, const std::string& what) {
-  if (!j.is_object() || !j.contains(key)) throw InputError(where, what + " has no '" + key + "'");
-  return j[key];
-}
 
 std::string string_member(const json& j, const char* key, const std::string& where, const std::string& what) {
-  const json& v = member(j, key, where, what);
+  const json& v = json_member(j, key, where, what);
   if (!v.is_string() || v.get<std::string>().empty())
     throw InputError(where, what + "." + key + " must be a non-empty string");
   return v.get<std::string>();
@@ -35,17 +31,17 @@ std::string string_member(const json& j, const char* key, const std::string& whe
 void check_record_fields(const json& r, const std::string& path) {
   auto bad = [&](const std::string& what) { throw GateRefusal("bad_record", path, what); };
   try {
-    string_member(member(r, "grasps", path, "the record"), "path", path, "grasps");
+    string_member(json_member(r, "grasps", path, "the record"), "path", path, "grasps");
     string_member(r["grasps"], "hash", path, "grasps");
-    string_member(member(r, "view", path, "the record"), "hash", path, "view");
-    string_member(member(r, "hand", path, "the record"), "urdf", path, "hand");
+    string_member(json_member(r, "view", path, "the record"), "hash", path, "view");
+    string_member(json_member(r, "hand", path, "the record"), "urdf", path, "hand");
     string_member(r["hand"], "hash", path, "hand");
     string_member(r, "grasp_hash", path, "the record");
     string_member(r, "operator", path, "the record");
     string_member(r, "approved_at", path, "the record");
-    if (!member(r, "grasp", path, "the record").is_object()) bad("'grasp' must be an object");
-    timing_from_json(member(r, "timing", path, "the record"), path);
-    const json& rank = member(r, "rank", path, "the record");
+    if (!json_member(r, "grasp", path, "the record").is_object()) bad("'grasp' must be an object");
+    timing_from_json(json_member(r, "timing", path, "the record"), path);
+    const json& rank = json_member(r, "rank", path, "the record");
     if (!rank.is_number_integer() || rank.get<int>() < 1) bad("'rank' must be an integer from 1");
     if (r.contains("controller")) {
       if (!r["controller"].is_string()) bad("'controller' must be a string");
@@ -71,14 +67,14 @@ json make_record(const ApprovalRequest& req, const ApprovalKey& key) {
   const std::string where = req.grasps_path + " (rank " + std::to_string(req.rank) + ")";
   if (!fs::is_regular_file(req.view_path)) throw InputError(req.view_path, "view file not found");
   const std::string view_hash = file_hash(req.view_path);
-  const json& cloud = member(grasps, "cloud", req.grasps_path, "the grasps file");
+  const json& cloud = json_member(grasps, "cloud", req.grasps_path, "the grasps file");
   const std::string planned_view = string_member(cloud, "hash", req.grasps_path, "cloud");
   if (planned_view != view_hash)
     throw GateRefusal("stale_view", req.view_path,
                       "this view (hash " + view_hash + ") is not the one the grasps were planned on (" +
                           req.grasps_path + " names cloud " + cloud.value("path", std::string("?")) + ", hash " +
                           planned_view + ")");
-  const json& hand_j = member(grasps, "hand", req.grasps_path, "the grasps file");
+  const json& hand_j = json_member(grasps, "hand", req.grasps_path, "the grasps file");
   const std::string urdf = string_member(hand_j, "urdf", req.grasps_path, "hand");
   const std::string hand_hash = string_member(hand_j, "hash", req.grasps_path, "hand");
   if (!fs::is_regular_file(urdf)) throw InputError(req.grasps_path, "names hand " + urdf + ", which is not there");

@@ -23,13 +23,9 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-const json& member(const json& j, const std::string& key, const std::string& where) {
-  if (!j.is_object() || !j.contains(key)) throw InputError(where, "has no \"" + key + "\"");
-  return j[key];
-}
 
 std::string path_field(const json& j, const std::string& object, const std::string& key, const std::string& where) {
-  const json& v = member(member(j, object, where), key, where);
+  const json& v = json_member(json_member(j, object, where), key, where);
   if (!v.is_string() || v.get<std::string>().empty())
     throw InputError(where, "\"" + object + "." + key + "\" is not a file path");
   fs::path p(v.get<std::string>());
@@ -49,7 +45,7 @@ static CandidateInputs load_candidate_inputs_walk(const std::string& grasps_json
   const json j = read_grasps_file(grasps_json);
   in.hand = load_hand(path_field(j, "hand", "urdf", grasps_json));
   CloudLoadOptions co;
-  const json& cloud = member(j, "cloud", grasps_json);
+  const json& cloud = json_member(j, "cloud", grasps_json);
   if (cloud.contains("camera")) co.X_WC = pose_from_json(cloud["camera"], grasps_json + ": cloud.camera");
   in.cloud = load_cloud(path_field(j, "cloud", "path", grasps_json), co);
   in.candidates = parse_candidates(j, in.hand, grasps_json);
