@@ -12,6 +12,7 @@
 #include "app/commands.h"
 #include "app/common_flags.h"
 #include "app/param_args.h"
+#include "core/common/stopwatch.h"
 #include "core/cloud/cloud_io.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -41,7 +42,7 @@ void run_capture(const CaptureArgs& a) {
   options.noise.enabled = !a.exact;
   const hardware::Capture c = hardware::capture_scene(scene, a.camera, options);
   save_pcd(a.out, c.cloud);
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double secs = seconds_since(t0);
   std::size_t finite = 0;
   for (const auto& p : c.cloud.points) finite += is_finite_point(p);
   const auto X_WO = pose_to_array(c.settled.X_WO);
@@ -143,7 +144,7 @@ void run_trial_command(const TrialArgs& a) {
   params.frame_period = a.frame_period;  // frames for `view trial`'s player
   const std::uint64_t seed = a.seed_given ? a.seed : scene.seed;
   const sim::TrialOutcome o = sim::run_trial(scene, object, settled, hand, grasp, seed, params);
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double secs = seconds_since(t0);
   nlohmann::json j = sim::outcome_json(o);
   j["scene"] = a.scene;
   j["grasps"] = a.grasps;

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "core/common/stopwatch.h"
 #include "core/learning/cluster_report.h"
 #include "app/common_flags.h"
 #include "app/param_args.h"
@@ -71,7 +72,7 @@ int run_train(const TrainArgs& a) {
     r["variant"] = describe(params.variant);
     write_file_atomic(a.report, r.dump(1) + "\n");
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds = seconds_since(t0);
   if (a.flags.json) {
     nlohmann::json j = model_metadata(model);
     j["output"] = a.output;

@@ -32,6 +32,7 @@
 #include "app/execute_approved.h"
 #include "app/review_window.h"
 #include "app/scene_kinds.h"
+#include "core/common/stopwatch.h"
 #include "core/common/json_input.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -218,7 +219,7 @@ void run_view(const std::string& kind, const SceneArgs& args, const ViewOptions&
   }
   viewer.set_help_visible(o.help);
   viewer.grab();  // the first frame
-  const double open_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double open_s = seconds_since(t0);
   info_stream(o.flags.talk()) << "view " << kind << ": " << built.camera.width << "x" << built.camera.height << " window, first frame after "
             << render::fixed(open_s, 2) << " s (h: help, q: quit)" << std::endl;
   for (const std::string& k : split_keys(o.keys)) viewer.press_key({k});

@@ -1,6 +1,7 @@
 #include "core/hand/hand_model.h"
 
 #include "core/common/check.h"
+#include "core/common/error.h"
 
 #include <algorithm>
 #include <cassert>
@@ -85,6 +86,17 @@ bool within_limits(const HandModel& model, const Eigen::VectorXd& q, double tole
 
 Eigen::VectorXd reference_configuration(const HandModel& model) {
   return clamp_to_limits(model, Eigen::VectorXd::Zero(model.num_dof()));
+}
+
+Eigen::VectorXd joint_vector(const HandModel& hand, const std::map<std::string, double>& joints,
+                             const std::string& where) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(hand.num_dof());
+  for (const auto& [name, value] : joints) {
+    const int i = hand.dof_index(name);
+    if (i < 0) throw InputError(where, "joint '" + name + "' is not an actuated joint of hand '" + hand.name() + "'");
+    q[i] = value;
+  }
+  return q;
 }
 
 }  // namespace gengrasp

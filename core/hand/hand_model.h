@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -158,5 +159,10 @@ bool within_limits(const HandModel& model, const Eigen::VectorXd& q, double tole
 
 // Zero clamped into the limits: the configuration used for bounds and collision filtering.
 Eigen::VectorXd reference_configuration(const HandModel& model);
+
+// Actuated joint values given by name, in the hand's q order (unnamed joints 0).
+// Throws InputError naming `where` for a joint the hand does not have.
+Eigen::VectorXd joint_vector(const HandModel& hand, const std::map<std::string, double>& joints,
+                             const std::string& where);
 
 }  // namespace gengrasp

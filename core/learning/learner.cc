@@ -25,17 +25,6 @@ LearnParams::LearnParams() {
   prep.remove_plane = true;
 }
 
-Eigen::VectorXd joint_vector(const HandModel& hand, const std::map<std::string, double>& joints,
-                             const std::string& where) {
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(hand.num_dof());
-  for (const auto& [name, value] : joints) {
-    const int i = hand.dof_index(name);
-    if (i < 0) throw InputError(where, "joint '" + name + "' is not an actuated joint of hand '" + hand.name() + "'");
-    q[i] = value;
-  }
-  return q;
-}
-
 namespace {
 
 // One feature per voxel of the registered cloud of all views (A1): the views

@@ -69,9 +69,4 @@ GraspModel learn_grasp_model_from_views(const HandModel& hand,
                                         const LearnParams& params, const LearnProgress& progress = {},
                                         LearnReport* report = nullptr);
 
-// Actuated joint values of a waypoint in the hand's q order (unnamed joints 0).
-// Throws InputError naming `where` for a joint the hand does not have.
-Eigen::VectorXd joint_vector(const HandModel& hand, const std::map<std::string, double>& joints,
-                             const std::string& where);
-
 }  // namespace gengrasp

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "core/common/stopwatch.h"
 #include "hardware/gate/gate_error.h"
 
 namespace gengrasp::hardware {
@@ -44,7 +45,7 @@ nlohmann::json HandDriver::execute(GateTicket ticket_in) {
   const auto t0 = std::chrono::steady_clock::now();
   try {
     nlohmann::json result = run(ticket);
-    fields["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    fields["wall_s"] = seconds_since(t0);
     fields["result"] = summarise(result);
     ticket.audit_log().append("execution", fields);
     return result;

@@ -7,7 +7,7 @@
 // it), as in the trial (grasp_trial.h). Every actuated dof that
 // differs between `q_open` and `q_closed` has its position target moved from
 // open towards closed, all in proportion (the straight line in joint space
-// that kinematic closing, core/learning/close_to_contact.h, also follows), the
+// that kinematic closing, hardware/teach/close_to_contact.h, also follows), the
 // fastest at `joint_speed`. A dof stops as soon as any link its joint(s) move
 // (the subtrees below them, mimic joints included) is pressed by the object
 // with a normal force above `touch_force`: its target is then held where the

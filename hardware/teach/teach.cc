@@ -12,7 +12,7 @@
 #include "core/common/pose_json.h"
 #include "core/common/random.h"
 #include "core/hand/hand_model.h"
-#include "core/learning/close_to_contact.h"
+#include "hardware/teach/close_to_contact.h"
 #include "core/learning/learner.h"
 #include "hardware/camera/sim_capture.h"
 #include "hardware/sim/grasp_trial.h"

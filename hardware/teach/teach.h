@@ -24,7 +24,7 @@
 // wrist moved in along the approach and held at the grasp pose, the object free on the table, each
 // finger stopping when one of its links touches the object with a small force (the object's
 // motion and the forces are reported). Any other value is an InputError naming the spec. "kinematic" closes the hand model against
-// points sampled on the object's surface instead (core/learning/close_to_contact.h), no physics.
+// points sampled on the object's surface instead (hardware/teach/close_to_contact.h), no physics.
 #pragma once
 
 #include <nlohmann/json_fwd.hpp>

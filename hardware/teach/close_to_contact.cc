@@ -1,4 +1,4 @@
-#include "core/learning/close_to_contact.h"
+#include "hardware/teach/close_to_contact.h"
 
 #include <algorithm>
 
