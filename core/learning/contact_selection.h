@@ -8,6 +8,10 @@ namespace gengrasp {
 struct SelectionParams {
   double eta = 0.2;  // Eq. 15 threshold on the normalised contact-model norm
   int zeta = 3;      // Eq. 16: a view is kept when it has MORE than zeta kept contact models
+  // A grasp none of whose views has more than zeta (a rim held by the thumb and one finger)
+  // would lose the demonstration whole; its views are kept when they have more than
+  // zeta_fallback instead (< 0: off, Eq. 16 as written for every grasp).
+  int zeta_fallback = -1;
 };
 
 // The norm of one candidate contact model with its indices.
@@ -23,7 +27,8 @@ struct SelectionResult {
 };
 
 // Eq. 15: b_img = [N_L N_Vg N_G ||M_img|| / sum ||M|| > eta]; Eq. 16:
-// c_mg = [sum_i b_img > zeta]; Eq. 17: keep (i, m, g) when both hold.
+// c_mg = [sum_i b_img > zeta] (zeta_fallback for a grasp where no view passes);
+// Eq. 17: keep (i, m, g) when both hold.
 // num_links is N_L; views_per_grasp[g] is N_Vg.
 SelectionResult select_contact_models(const std::vector<NormEntry>& entries, int num_links,
                                       const std::vector<int>& views_per_grasp,

@@ -24,6 +24,8 @@ std::vector<ParamField> learn_fields(LearnParams& p) {
       field("contact.min_points", p.contact.min_points, "fewest features for a contact model", 1, 100000),
       field("selection.eta", p.selection.eta, "Eq. 15 threshold", 0.0, 1.0),
       field("selection.zeta", p.selection.zeta, "Eq. 16: views need more kept models than this", 0, 1000),
+      field("selection.zeta_fallback", p.selection.zeta_fallback,
+            "Eq. 16 for a grasp none of whose views passes zeta (< 0: off)", -1, 1000),
       field("clustering.damping", p.clustering.damping, "affinity propagation damping", 0.5, 0.999),
       field("clustering.max_iterations", p.clustering.max_iterations, "affinity propagation iterations", 1, 100000),
       field("clustering.convergence_iterations", p.clustering.convergence_iterations,

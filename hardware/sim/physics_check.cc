@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <set>
 #include <nlohmann/json.hpp>
 
+#include "core/common/stopwatch.h"
 #include "core/common/error.h"
 #include "core/common/random.h"
 #include "hardware/motion/grasp.h"
@@ -16,6 +18,7 @@ namespace gengrasp::sim {
 std::vector<ParamField> physics_check_fields(PhysicsCheckParams& p) {
   ViewProxyParams& v = p.proxy;
   return {field("candidates", p.candidates, "best candidates tried on the stand-in (0: off)", 0, 100),
+          field("per_demonstration", p.per_demonstration, "at most this many of one demonstration among the candidates tried (0: no limit)", 0, 100),
           field("other_demonstrations", p.other_demonstrations, "when none of the best holds, the best of each demonstration not tried, at most this many more", 0, 100),
           field("jitter_trials", p.jitter_trials, "tries of a candidate that held, with the stand-in moved by `jitter`; chosen only if it held in all", 0, 20),
           field("jitter", p.jitter, "how far the stand-in is moved in those tries [m in x and y, rad / 10 about z]", 0.0, 0.05),
@@ -49,6 +52,28 @@ std::vector<ParamField> physics_check_fields(PhysicsCheckParams& p) {
           field("proxy.fit.max_box_side", v.fit.max_box_side, "longest side of a fitted box [m]", 0.01, 2.0),
           field("proxy.fit.box_yaws", v.fit.box_yaws, "box orientations tried over a quarter turn", 1, 360)};
 }
+
+namespace {
+
+// The first `n` candidates to try, in rank order: with a cap per demonstration, a candidate whose
+// demonstration already has `cap` before it waits until every other has been taken.
+std::vector<int> check_order(const PlanResult& plan, int n, int cap) {
+  std::vector<int> order, waiting;
+  std::map<std::string, int> taken;
+  for (int k = 0; k < static_cast<int>(plan.candidates.size()) && static_cast<int>(order.size()) < n; ++k) {
+    int& count = taken[plan.candidates[static_cast<size_t>(k)].demonstration];
+    if (cap > 0 && count >= cap) {
+      waiting.push_back(k);
+      continue;
+    }
+    ++count;
+    order.push_back(k);
+  }
+  for (std::size_t i = 0; i < waiting.size() && static_cast<int>(order.size()) < n; ++i) order.push_back(waiting[i]);
+  return order;
+}
+
+}  // namespace
 
 PhysicsCheck physics_check(const PlanResult& plan, const HandModel& hand, const Eigen::Vector3d& p_WCamera,
                            const TrialParams& trial, const PhysicsCheckParams& params, std::uint64_t seed) {
@@ -103,12 +128,18 @@ PhysicsCheck physics_check(const PlanResult& plan, const HandModel& hand, const 
   // Without pushes nothing tells held grasps apart: the first that held.
   const int wanted = params.require_robust ? params.held_wanted : 1;
   auto enough = [&] { return static_cast<int>(held_tries.size()) >= wanted && !params.try_all; };
-  for (int k = 0; k < n && !enough(); ++k) try_candidate(k);
+  const std::vector<int> order = check_order(plan, n, params.per_demonstration);
+  for (int k : order) {
+    if (enough()) break;
+    try_candidate(k);
+  }
   if (held_tries.empty() || params.try_all) {
     std::set<std::string> demonstrations;
-    for (int k = 0; k < n; ++k) demonstrations.insert(plan.candidates[static_cast<size_t>(k)].demonstration);
+    std::set<int> in_order(order.begin(), order.end());
+    for (int k : order) demonstrations.insert(plan.candidates[static_cast<size_t>(k)].demonstration);
     int more = 0;
-    for (int k = n; k < static_cast<int>(plan.candidates.size()) && more < params.other_demonstrations; ++k) {
+    for (int k = 0; k < static_cast<int>(plan.candidates.size()) && more < params.other_demonstrations; ++k) {
+      if (in_order.count(k)) continue;
       if (!demonstrations.insert(plan.candidates[static_cast<size_t>(k)].demonstration).second) continue;
       ++more;
       try_candidate(k);
@@ -131,7 +162,7 @@ PhysicsCheck physics_check(const PlanResult& plan, const HandModel& hand, const 
   if (!check.held && first_held >= 0) check.held = true, check.chosen = first_held;
   // None held: rank 1. (Falling back on the first that lifted there was worse on the tuning split:
   // 35 lifts of 48 against 38.)
-  check.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  check.seconds = seconds_since(t0);
   return check;
 }
 

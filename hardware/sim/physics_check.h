@@ -26,6 +26,9 @@ struct PhysicsCheckParams {
   // When none of those holds: the best candidate of each demonstration not yet tried, in rank
   // order, at most this many more (the planner writes them with candidates_per_demonstration).
   int other_demonstrations = 0;
+  // At most this many of one demonstration among the `candidates` tried (0: no limit): the
+  // best of each grasp type are tried before a type's lower-ranked ones, in rank order.
+  int per_demonstration = 0;
   bool require_robust = true;  // choose the first that holds through the pushes there (else: lifts)
   bool try_all = false;        // try all `candidates` even after one held (to record them)
   // Candidates are tried, best first, until this many held (or none is left); of those, the one

@@ -52,6 +52,25 @@ TEST(ContactSelection, HandComputedThresholds) {
   EXPECT_EQ(r.kept_count, 2);
 }
 
+
+// zeta_fallback: a grasp none of whose views passes zeta keeps the views passing the fallback;
+// a grasp with a view that passes zeta keeps Eq. 16 as written.
+TEST(ContactSelection, AGraspNoViewOfWhichPassesUsesTheFallback) {
+  // 3 links, 2 grasps of 2 views. Grasp 0: views with 3 and 1 models; grasp 1: 2 and 1.
+  std::vector<NormEntry> e = {{0, 0, 0, 1}, {1, 0, 0, 1}, {2, 0, 0, 1}, {0, 1, 0, 1},
+                              {0, 0, 1, 1}, {1, 0, 1, 1}, {0, 1, 1, 1}};
+  SelectionParams p;
+  p.eta = 0.0;
+  p.zeta = 2;
+  auto r = select_contact_models(e, 3, {2, 2}, p);
+  EXPECT_EQ(r.kept, std::vector<char>({1, 1, 1, 0, 0, 0, 0}));  // grasp 1 lost whole
+  p.zeta_fallback = 1;
+  r = select_contact_models(e, 3, {2, 2}, p);
+  EXPECT_EQ(r.kept, std::vector<char>({1, 1, 1, 0, 1, 1, 0}));  // grasp 1's view 0 (2 > 1); grasp 0 unchanged
+  p.zeta_fallback = 0;
+  r = select_contact_models(e, 3, {2, 2}, p);
+  EXPECT_EQ(r.kept, std::vector<char>({1, 1, 1, 0, 1, 1, 1}));
+}
 TEST(ContactModels, KernelsLieAtTheLinkSurface) {
   const LearningWorld w = make_learning_world(1);
   HandWorkspace ws = make_workspace(w.hand);

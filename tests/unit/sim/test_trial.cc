@@ -494,6 +494,30 @@ TEST(PhysicsCheck, WhenNoneOfTheBestHoldsItTriesTheBestOfEachOtherDemonstration)
   EXPECT_EQ(top.tried, (std::vector<int>{0, 1}));
 }
 
+TEST(PhysicsCheck, WithACapPerDemonstrationOtherTypesAreTriedFirst) {
+  PhysicsCheckParams p;
+  p.candidates = 2;
+  p.held_wanted = 1;
+  p.per_demonstration = 1;
+  TrialParams tp;
+  // Ranks 1-2 are "a" (rank 1 misses, rank 2 would hold); rank 3 is "b" and holds: with one of
+  // each demonstration among the two tried, rank 2 waits and rank 3 is tried second.
+  PlanResult plan = box_plan({-0.10, 0.0, 0.0});
+  plan.candidates[0].demonstration = plan.candidates[1].demonstration = "a";
+  plan.candidates[2].demonstration = "b";
+  const PhysicsCheck c = physics_check(plan, five_finger(), seen_box().camera, tp, p, 1);
+  EXPECT_EQ(c.tried, (std::vector<int>{0, 2}));
+  EXPECT_EQ(c.chosen, 2);
+  // No cap (the default): rank order.
+  p.per_demonstration = 0;
+  EXPECT_EQ(physics_check(plan, five_finger(), seen_box().camera, tp, p, 1).tried, (std::vector<int>{0, 1}));
+  // Too few other types: the waiting ones fill the ten in rank order.
+  p.per_demonstration = 1;
+  p.candidates = 3;
+  p.try_all = true;
+  EXPECT_EQ(physics_check(plan, five_finger(), seen_box().camera, tp, p, 1).tried, (std::vector<int>{0, 2, 1}));
+}
+
 TEST(PhysicsCheck, ItsParametersAreNamedFields) {
   PhysicsCheckParams p;
   apply_field_assignment(physics_check_fields(p), "proxy.density=300");
