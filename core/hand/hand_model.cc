@@ -94,6 +94,13 @@ Eigen::VectorXd joint_vector(const HandModel& hand, const std::map<std::string, 
   for (const auto& [name, value] : joints) {
     const int i = hand.dof_index(name);
     if (i < 0) throw InputError(where, "joint '" + name + "' is not an actuated joint of hand '" + hand.name() + "'");
+    const double lo = hand.lower_limits()[i], hi = hand.upper_limits()[i];
+    const bool out_of_range = !std::isfinite(value) ||
+                              (hand.dof_wraps()[i] ? std::abs(value) > kMaxWrappingJointValue
+                                                   : value < lo - kJointLimitSlack || value > hi + kJointLimitSlack);
+    if (out_of_range)
+      throw InputError(where, "joint '" + name + "' = " + std::to_string(value) + " is far outside its limits [" +
+                                  std::to_string(lo) + ", " + std::to_string(hi) + "]");
     q[i] = value;
   }
   return q;

@@ -160,8 +160,13 @@ bool within_limits(const HandModel& model, const Eigen::VectorXd& q, double tole
 // Zero clamped into the limits: the configuration used for bounds and collision filtering.
 Eigen::VectorXd reference_configuration(const HandModel& model);
 
+// What a joint value read from a file may be (issue 19: a joint at 2^31 rad ran a trial for ever).
+constexpr double kMaxWrappingJointValue = 4 * 3.14159265358979;  // rad: two turns of a continuous joint
+constexpr double kJointLimitSlack = 0.5;  // rad past a limit (a squeeze may be extrapolated past it)
+
 // Actuated joint values given by name, in the hand's q order (unnamed joints 0).
-// Throws InputError naming `where` for a joint the hand does not have.
+// Throws InputError naming `where` for a joint the hand does not have, or a value that is not
+// finite or lies more than kJointLimitSlack outside the joint's limits (two turns: continuous).
 Eigen::VectorXd joint_vector(const HandModel& hand, const std::map<std::string, double>& joints,
                              const std::string& where);
 

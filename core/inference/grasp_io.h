@@ -55,8 +55,7 @@ nlohmann::json grasps_to_json(const PlanResult& result, const GraspModel& model,
 
 // What a grasp read from a file may hold (issue 19: a joint at 2^31 rad ran a trial for ever).
 constexpr double kMaxGraspCoordinate = 100.0;          // m, each wrist coordinate (the gate's workspace is tighter)
-constexpr double kMaxWrappingJointValue = 4 * 3.14159265358979;  // rad: two turns of a continuous joint
-constexpr double kJointLimitSlack = 0.5;               // rad past a limit (a squeeze may be extrapolated past it)
+// (Joint values: kJointLimitSlack and kMaxWrappingJointValue, core/hand/hand_model.h.)
 
 // A candidate's "links" entry: one link's query term of Eq. 36 and the prototype that scored it.
 struct GraspRecordLink {

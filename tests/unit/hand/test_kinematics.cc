@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <new>
 
+#include "core/common/error.h"
 #include "core/common/random.h"
 #include "core/hand/hand_model.h"
 #include "core/hand/kinematics.h"
@@ -275,4 +276,22 @@ TEST(Kinematics, WrongArgumentSizesAreCaughtInEveryBuild) {
   }
   HandWorkspace empty;
   EXPECT_THROW(forward_kinematics(m, Pose::Identity(), reference_configuration(m), empty), std::logic_error);
+}
+
+// Joint values read from demonstrations and teaching specs are bounded (issue 19): a value far
+// outside its limits, or not finite, names the file and the joint.
+TEST(HandModel, JointVectorRefusesValuesFarOutsideTheLimits) {
+  const HandModel m = load_hand(test::bundled_hand_path());
+  const std::string j = m.dof_names()[0];
+  const double hi = m.upper_limits()[0];
+  EXPECT_NEAR(joint_vector(m, {{j, hi + 0.4}}, "demo.json")[0], hi + 0.4, 1e-12);  // within the slack
+  for (double bad : {hi + 0.6, 1e300, std::nan("")}) {
+    try {
+      joint_vector(m, {{j, bad}}, "demo.json");
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("demo.json"), std::string::npos);
+      EXPECT_NE(std::string(e.what()).find(j), std::string::npos);
+    }
+  }
 }
