@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 
 namespace gengrasp {
 
@@ -88,19 +90,31 @@ Eigen::VectorXd reference_configuration(const HandModel& model) {
   return clamp_to_limits(model, Eigen::VectorXd::Zero(model.num_dof()));
 }
 
+bool joint_value_in_range(const HandModel& hand, int dof, double value, double slack) {
+  if (dof < 0 || dof >= hand.num_dof()) throw std::invalid_argument("joint_value_in_range: no such joint");
+  if (!std::isfinite(value)) return false;
+  if (hand.dof_wraps()[dof]) return std::abs(value) <= kMaxWrappingJointValue;
+  return value >= hand.lower_limits()[dof] - slack && value <= hand.upper_limits()[dof] + slack;
+}
+
+std::string joint_range_message(const HandModel& hand, int dof, double value) {
+  char text[256];
+  const std::string& name = hand.dof_names()[static_cast<size_t>(dof)];
+  if (hand.dof_wraps()[dof])
+    std::snprintf(text, sizeof text, "joint '%s' = %.6g is more than two turns (or not finite)", name.c_str(), value);
+  else
+    std::snprintf(text, sizeof text, "joint '%s' = %.6g is far outside its limits [%.6g, %.6g]", name.c_str(), value,
+                  hand.lower_limits()[dof], hand.upper_limits()[dof]);
+  return text;
+}
+
 Eigen::VectorXd joint_vector(const HandModel& hand, const std::map<std::string, double>& joints,
                              const std::string& where) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(hand.num_dof());
   for (const auto& [name, value] : joints) {
     const int i = hand.dof_index(name);
     if (i < 0) throw InputError(where, "joint '" + name + "' is not an actuated joint of hand '" + hand.name() + "'");
-    const double lo = hand.lower_limits()[i], hi = hand.upper_limits()[i];
-    const bool out_of_range = !std::isfinite(value) ||
-                              (hand.dof_wraps()[i] ? std::abs(value) > kMaxWrappingJointValue
-                                                   : value < lo - kJointLimitSlack || value > hi + kJointLimitSlack);
-    if (out_of_range)
-      throw InputError(where, "joint '" + name + "' = " + std::to_string(value) + " is far outside its limits [" +
-                                  std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    if (!joint_value_in_range(hand, i, value)) throw InputError(where, joint_range_message(hand, i, value));
     q[i] = value;
   }
   return q;

@@ -164,6 +164,13 @@ Eigen::VectorXd reference_configuration(const HandModel& model);
 constexpr double kMaxWrappingJointValue = 4 * 3.14159265358979;  // rad: two turns of a continuous joint
 constexpr double kJointLimitSlack = 0.5;  // rad past a limit (a squeeze may be extrapolated past it)
 
+// Whether `value` may stand for actuated joint `dof`: finite, within `slack` of its limits, within
+// two turns for a continuous joint. The one rule every reader of joint values applies.
+bool joint_value_in_range(const HandModel& hand, int dof, double value, double slack = kJointLimitSlack);
+
+// "joint 'NAME' = V is far outside its limits [lo, hi]", numbers in short form (V may be 1e300).
+std::string joint_range_message(const HandModel& hand, int dof, double value);
+
 // Actuated joint values given by name, in the hand's q order (unnamed joints 0).
 // Throws InputError naming `where` for a joint the hand does not have, or a value that is not
 // finite or lies more than kJointLimitSlack outside the joint's limits (two turns: continuous).

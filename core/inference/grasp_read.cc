@@ -77,12 +77,7 @@ Eigen::VectorXd joints_at(const json& j, const HandModel& hand, const std::strin
     if (!value.is_number() || !std::isfinite(value.get<double>()))
       throw InputError(at, "'" + name + "' must be a finite number");
     q[d] = value.get<double>();
-    const double lo = hand.lower_limits()[d], hi = hand.upper_limits()[d];
-    const bool out_of_range = hand.dof_wraps()[d] ? std::abs(q[d]) > kMaxWrappingJointValue
-                                                  : q[d] < lo - kJointLimitSlack || q[d] > hi + kJointLimitSlack;
-    if (out_of_range)
-      throw InputError(at, "'" + name + "' = " + std::to_string(q[d]) + " is far outside the joint's limits [" +
-                               std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    if (!joint_value_in_range(hand, d, q[d])) throw InputError(at, joint_range_message(hand, d, q[d]));
     seen[static_cast<size_t>(d)] = true;
   }
   for (int d = 0; d < hand.num_dof(); ++d)

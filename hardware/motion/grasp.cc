@@ -44,16 +44,10 @@ Eigen::VectorXd joint_values(const json& j, const std::string& key, const std::s
   } else {
     throw InputError(where, "'" + key + "' must be an object {joint: value} or an array");
   }
-  for (int i = 0; i < n; ++i) {
-    if (!std::isfinite(q[i])) throw InputError(where, "'" + key + "' holds a non-finite value");
-    if (hand.dof_wraps()[i] && std::abs(q[i]) > kMaxWrappingJointValue)
-      throw InputError(where, "'" + key + "': joint '" + hand.dof_names()[i] + "' = " + std::to_string(q[i]) +
-                                  " is more than two turns");
-    if (!hand.dof_wraps()[i] && (q[i] < hand.lower_limits()[i] - 1e-6 || q[i] > hand.upper_limits()[i] + 1e-6))
-      throw InputError(where, "'" + key + "': joint '" + hand.dof_names()[i] + "' = " + std::to_string(q[i]) +
-                                  " is outside its limits [" + std::to_string(hand.lower_limits()[i]) + ", " +
-                                  std::to_string(hand.upper_limits()[i]) + "]");
-  }
+  // The pre-shape, grasp and squeeze of a hand-written grasp file lie within the limits (1e-6).
+  for (int i = 0; i < n; ++i)
+    if (!joint_value_in_range(hand, i, q[i], 1e-6))
+      throw InputError(where, "'" + key + "': " + joint_range_message(hand, i, q[i]));
   return clamp_to_limits(hand, q);
 }
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <filesystem>
 
 #include "core/common/json_input.h"
@@ -11,7 +10,6 @@
 #include "core/common/error.h"
 #include "core/hand/kinematics.h"
 #include "core/inference/grasp_io.h"
-#include "core/learning/learner.h"
 #include "render/builders/demo_builder.h"
 #include "render/builders/hand_builder.h"
 #include "render/scene/point_set.h"

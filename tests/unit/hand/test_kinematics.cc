@@ -292,6 +292,10 @@ TEST(HandModel, JointVectorRefusesValuesFarOutsideTheLimits) {
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find("demo.json"), std::string::npos);
       EXPECT_NE(std::string(e.what()).find(j), std::string::npos);
+      EXPECT_LT(std::string(e.what()).size(), 200u) << "a huge value is printed in short form";
     }
   }
+  EXPECT_TRUE(joint_value_in_range(m, 0, hi + 0.4));
+  EXPECT_FALSE(joint_value_in_range(m, 0, hi + 0.4, 1e-6));  // a stricter reader's slack
+  EXPECT_NE(joint_range_message(m, 0, 1e300).find("1e+300"), std::string::npos);
 }

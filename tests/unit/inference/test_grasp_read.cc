@@ -97,7 +97,7 @@ TEST(GraspRead, OneSetOfRefusalsNamingTheField) {
             std::string::npos);
   EXPECT_NE(edited([&](nlohmann::json& c) { c["joints"]["no_such_joint"] = 0.1; }).find("does not actuate"),
             std::string::npos);
-  EXPECT_NE(edited([&](nlohmann::json& c) { c["joints"][joint] = 2147483648.0; }).find("far outside the joint's limits"),
+  EXPECT_NE(edited([&](nlohmann::json& c) { c["joints"][joint] = 2147483648.0; }).find("far outside its limits"),
             std::string::npos);
   EXPECT_NE(edited([&](nlohmann::json& c) { c["wrist"]["p"][0] = 1e6; }).find("m out"), std::string::npos);
   EXPECT_NE(edited([&](nlohmann::json& c) { c["trajectory"][1]["joints"].erase(joint); }).find("trajectory[1].joints"),
