@@ -76,6 +76,12 @@ Eigen::VectorXd clamp_to_limits(const HandModel& model, const Eigen::VectorXd& q
   return out;
 }
 
+Eigen::VectorXd squeeze_configuration(const HandModel& model, const Eigen::VectorXd& q_grasp,
+                                      const Eigen::VectorXd& delta_open, double gamma) {
+  GENGRASP_CHECK_ARGUMENT_SIZE(delta_open.size(), q_grasp.size(), "delta_open");
+  return clamp_to_limits(model, q_grasp + gamma * delta_open);
+}
+
 bool within_limits(const HandModel& model, const Eigen::VectorXd& q, double tolerance) {
   GENGRASP_CHECK_ARGUMENT_SIZE(q.size(), model.num_dof(), "q");
   for (int i = 0; i < q.size(); ++i) {

@@ -157,6 +157,16 @@ double joint_distance(const HandModel& model, const Eigen::VectorXd& a, const Ei
 Eigen::VectorXd clamp_to_limits(const HandModel& model, const Eigen::VectorXd& q);
 bool within_limits(const HandModel& model, const Eigen::VectorXd& q, double tolerance = 0.0);
 
+// The squeeze's gamma past the grasp (Eq. 25; see ExpertParams::squeeze_gamma, which it is the
+// default of): the planner's, and that of a hand-written grasp that gives no squeeze.
+constexpr double kDefaultSqueezeGamma = -1.0;
+
+// The squeeze configuration, Eq. 25 continued past the grasp: q_grasp + gamma * delta_open, with
+// delta_open = pre-shape - grasp (gamma < 0 drives the fingers past the grasp, where they stop on
+// the object), clamped to the limits.
+Eigen::VectorXd squeeze_configuration(const HandModel& model, const Eigen::VectorXd& q_grasp,
+                                      const Eigen::VectorXd& delta_open, double gamma);
+
 // Zero clamped into the limits: the configuration used for bounds and collision filtering.
 Eigen::VectorXd reference_configuration(const HandModel& model);
 

@@ -47,6 +47,8 @@ std::vector<ParamField> plan_fields(PlanParams& p) {
       field("experts.squeeze_gamma", p.experts.squeeze_gamma, "squeeze: gamma past the grasp (Eq. 25)", -5.0, 5.0),
       field("candidates_out", p.candidates_out, "ranked candidates written", 1, 10000),
       field("candidates_per_demonstration", p.candidates_per_demonstration, "beyond candidates_out, the best of each demonstration until it has this many written", 0, 1000),
+      field("reserve_max_contacts", p.reserve_max_contacts, "grasp-view pairs of at most this many contact models rank after all others, as a reserve (0: none)", 0, 1000),
+      field("reserve_candidates", p.reserve_candidates, "reserve candidates written, beyond the others", 0, 1000),
       field("seed", p.seed, "random seed"),
   });
   return fields;
@@ -126,6 +128,7 @@ json grasps_to_json(const PlanResult& result, const GraspModel& model, const Han
                      {"links", links},
                      {"grasp_view", {{"index", g.grasp_view}, {"grasp", gv.grasp}, {"demonstration", demo}, {"view", gv.view}}},
                      {"seed_link", g.seed_link >= 0 ? hand.link(g.seed_link).name : ""}});
+    if (g.reserve) cands.back()["reserve"] = true;
   }
   const PlanTiming& t = result.timing;
   const PlanStats& s = result.stats;

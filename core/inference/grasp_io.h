@@ -84,6 +84,7 @@ struct GraspRecord {
   std::string seed_link;
   std::vector<GraspRecordLink> links;
   std::vector<TrajectoryPoint> trajectory;  // pregrasp -> grasp -> squeeze
+  bool reserve = false;  // from a reserve grasp-view pair (PlanParams::reserve_max_contacts)
 };
 
 // The file itself: read, and checked to be a GRASPS.json of version 1 with a "candidates" list.

@@ -176,6 +176,10 @@ std::vector<GraspRecord> read_grasps(const json& j, const HandModel& hand, const
     k.q = std::move(m.q);
     k.trajectory = std::move(m.trajectory);
     read_reasons(c, hand, at, k);
+    if (c.contains("reserve")) {
+      if (!c["reserve"].is_boolean()) throw InputError(at, "\"reserve\" is not true or false");
+      k.reserve = c["reserve"].get<bool>();
+    }
     out.push_back(std::move(k));
   }
   std::stable_sort(out.begin(), out.end(), [](const GraspRecord& a, const GraspRecord& b) { return a.rank < b.rank; });

@@ -92,7 +92,7 @@ RankedGrasp Optimiser::describe(const Chain& c, Worker& w) const {
   TrajectoryPoint pre{"pregrasp", c.best_X * model_.approach_offsets[static_cast<std::size_t>(gv.grasp)],
                       (c.best_q + dq).cwiseMax(lo).cwiseMin(hi)};
   TrajectoryPoint grasp{"grasp", c.best_X, c.best_q};
-  TrajectoryPoint squeeze{"squeeze", c.best_X, (c.best_q + p_.experts.squeeze_gamma * dq).cwiseMax(lo).cwiseMin(hi)};
+  TrajectoryPoint squeeze{"squeeze", c.best_X, squeeze_configuration(hand_, c.best_q, dq, p_.experts.squeeze_gamma)};
   g.trajectory = {pre, grasp, squeeze};
   return g;
 }

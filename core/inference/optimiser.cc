@@ -229,10 +229,17 @@ std::vector<RankedGrasp> Optimiser::run(PlanTiming* timing, PlanStats* stats, co
   // the likelihood) the best of each demonstration that has fewer than
   // candidates_per_demonstration among them: a later check in physics can
   // then try grasp types the likelihood ranks low.
+  // Reserve grasp-view pairs (reserve_max_contacts) come after all others: the best
+  // reserve_candidates of them, flagged.
   std::map<std::string, int> per_demo;
+  std::vector<const Chain*> reserve;
   for (const Chain& c : chains) {
     if (c.pruned) {
       ++pruned;
+      continue;
+    }
+    if (is_reserve(c)) {
+      reserve.push_back(&c);
       continue;
     }
     const std::string& demo = demonstration_of(c);
@@ -240,6 +247,11 @@ std::vector<RankedGrasp> Optimiser::run(PlanTiming* timing, PlanStats* stats, co
     ++per_demo[demo];
     out.push_back(describe(c, workers_[0]));
     out.back().rank = static_cast<int>(out.size());
+  }
+  for (std::size_t i = 0; i < reserve.size() && static_cast<int>(i) < p_.reserve_candidates; ++i) {
+    out.push_back(describe(*reserve[i], workers_[0]));
+    out.back().rank = static_cast<int>(out.size());
+    out.back().reserve = true;
   }
   if (timing) timing->optimisation = seconds_since(t1), timing->cpu_optimisation = process_cpu_seconds() - c1;
   if (stats) {

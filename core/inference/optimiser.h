@@ -132,6 +132,11 @@ class Optimiser {
     const std::string* name = model_.demonstration_name(model_.grasp_views[static_cast<std::size_t>(c.gv)].grasp);
     return name ? *name : none;
   }
+  // Whether a chain's grasp-view pair is a reserve one (PlanParams::reserve_max_contacts).
+  bool is_reserve(const Chain& c) const {
+    return p_.reserve_max_contacts > 0 &&
+           static_cast<int>(model_.grasp_views[static_cast<std::size_t>(c.gv)].links.size()) <= p_.reserve_max_contacts;
+  }
   const Eigen::VectorXd& approach_delta(int grasp) const { return approach_delta_[static_cast<std::size_t>(grasp)]; }
 
   const InferenceInputs& in_;

@@ -8,6 +8,7 @@
 
 #include "core/cloud/features.h"
 #include "core/cloud/view_prep.h"
+#include "core/hand/hand_model.h"
 #include "core/inference/surface_lookup.h"
 #include "core/learning/model_distance.h"
 
@@ -80,7 +81,7 @@ struct ExpertParams {
   // rather than 46% (README); power grasps slipped on the lift when the thumb
   // stopped short of the object.
   // Deeper (-1.5, -2.5) drove more fingers into the table and lifted fewer.
-  double squeeze_gamma = -1.0;
+  double squeeze_gamma = kDefaultSqueezeGamma;  // -1.0
 };
 
 struct PlanParams {
@@ -95,6 +96,14 @@ struct PlanParams {
   // ... and beyond them, in rank order, the best of each demonstration until
   // it has this many written (0: none; gives the physics check other types).
   int candidates_per_demonstration = 0;
+  // Grasp-view pairs of at most this many contact models are a reserve (0: none): Eq. 16 keeps
+  // such views only through selection.zeta_fallback, for a grasp none of whose views has more
+  // (the bundled `rim`). Their likelihood is not comparable (Eq. 36's exponent N_max / N_gm
+  // inflates few-contact views), so their candidates rank after every other one, and only the
+  // best reserve_candidates of them are written, flagged "reserve": the physics check tries them
+  // when none of the best held.
+  int reserve_max_contacts = 0;
+  int reserve_candidates = 3;
   std::uint64_t seed = 1;
   int threads = 0;                 // 0: all hardware threads
   PlanParams();

@@ -48,6 +48,7 @@ struct RankedGrasp {
   double log_query = 0.0;           // log L_Q = sum of link terms
   double query_exponent = 1.0;      // N_max / N_gm
   double max_penetration = 0.0;     // m, along the path
+  bool reserve = false;             // from a reserve grasp-view pair (PlanParams::reserve_max_contacts)
   std::vector<LinkTerm> links;
   std::vector<TrajectoryPoint> trajectory;
 };

@@ -164,7 +164,7 @@ Grasp parse_grasp(const std::string& text, const std::string& where, const HandM
 
 Eigen::VectorXd extrapolate_squeeze(const HandModel& hand, const Eigen::VectorXd& pregrasp,
                                     const Eigen::VectorXd& grasp, double factor) {
-  return clamp_to_limits(hand, grasp + factor * (grasp - pregrasp));
+  return squeeze_configuration(hand, grasp, pregrasp - grasp, -factor);
 }
 
 }  // namespace gengrasp::motion

@@ -61,7 +61,7 @@ nlohmann::json grasp_content(const nlohmann::json& candidate);
 // A GRASPS.json candidate's grasp ({"wrist", "joints", "trajectory"}): wrist path = the trajectory's
 // wrists up to its "grasp" point, pre-grasp = the first point's joints, grasp =
 // the "grasp" point's joints (the candidate's "joints" without a trajectory),
-// squeeze = the "squeeze" point's (or grasp + 2 (grasp - pregrasp), clamped).
+// squeeze = the "squeeze" point's (or grasp + 2 (grasp - pregrasp), clamped: extrapolate_squeeze).
 // Joint values are taken as they are (not clamped): the gate judges them. The candidate is read by
 // core's read_grasp_motion (core/inference/grasp_io.h), as every reader of GRASPS.json does.
 // Throws InputError naming `where` for a malformed grasp or one for another hand.
@@ -70,9 +70,16 @@ Grasp grasp_from_candidate(const nlohmann::json& content, const HandModel& hand,
 // As load_grasp, from JSON text of one grasp.
 Grasp parse_grasp(const std::string& text, const std::string& where, const HandModel& hand);
 
-// grasp + factor (grasp - pregrasp), clamped to the limits.
+// The squeeze of a hand-written grasp that gives none: factor 2 past the grasp. Not the planner's
+// gamma (kDefaultSqueezeGamma, -1.0), because the delta differs: a hand-written grasp's pre-shape
+// defaults to the relaxed hand, so grasp - pregrasp is the whole closing, while the planner's is
+// the demonstrated approach delta. At factor 1 the bundled test power grasp lets the box slip.
+constexpr double kHandWrittenSqueezeFactor = 2.0;
+
+// grasp + factor (grasp - pregrasp), clamped to the limits: squeeze_configuration (Eq. 25) with
+// gamma = -factor.
 Eigen::VectorXd extrapolate_squeeze(const HandModel& hand, const Eigen::VectorXd& pregrasp,
-                                    const Eigen::VectorXd& grasp, double factor = 2.0);
+                                    const Eigen::VectorXd& grasp, double factor = kHandWrittenSqueezeFactor);
 
 }  // namespace gengrasp::motion
 

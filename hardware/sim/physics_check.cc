@@ -19,6 +19,7 @@ std::vector<ParamField> physics_check_fields(PhysicsCheckParams& p) {
   ViewProxyParams& v = p.proxy;
   return {field("candidates", p.candidates, "best candidates tried on the stand-in (0: off)", 0, 100),
           field("per_demonstration", p.per_demonstration, "at most this many of one demonstration among the candidates tried (0: no limit)", 0, 100),
+          field("reserve", p.reserve, "when none of the best holds, the plan's reserve candidates tried, at most this many", 0, 100),
           field("other_demonstrations", p.other_demonstrations, "when none of the best holds, the best of each demonstration not tried, at most this many more", 0, 100),
           field("jitter_trials", p.jitter_trials, "tries of a candidate that held, with the stand-in moved by `jitter`; chosen only if it held in all", 0, 20),
           field("jitter", p.jitter, "how far the stand-in is moved in those tries [m in x and y, rad / 10 about z]", 0.0, 0.05),
@@ -61,6 +62,7 @@ std::vector<int> check_order(const PlanResult& plan, int n, int cap) {
   std::vector<int> order, waiting;
   std::map<std::string, int> taken;
   for (int k = 0; k < static_cast<int>(plan.candidates.size()) && static_cast<int>(order.size()) < n; ++k) {
+    if (plan.candidates[static_cast<size_t>(k)].reserve) continue;  // tried only when none held
     int& count = taken[plan.candidates[static_cast<size_t>(k)].demonstration];
     if (cap > 0 && count >= cap) {
       waiting.push_back(k);
@@ -139,8 +141,19 @@ PhysicsCheck physics_check(const PlanResult& plan, const HandModel& hand, const 
     for (int k : order) demonstrations.insert(plan.candidates[static_cast<size_t>(k)].demonstration);
     int more = 0;
     for (int k = 0; k < static_cast<int>(plan.candidates.size()) && more < params.other_demonstrations; ++k) {
-      if (in_order.count(k)) continue;
+      if (in_order.count(k) || plan.candidates[static_cast<size_t>(k)].reserve) continue;
       if (!demonstrations.insert(plan.candidates[static_cast<size_t>(k)].demonstration).second) continue;
+      ++more;
+      try_candidate(k);
+      if (enough()) break;
+    }
+  }
+  // None held: the planner's reserve candidates (grasp types whose likelihood is not comparable
+  // with the others'), best first, at most params.reserve.
+  if (held_tries.empty()) {
+    int more = 0;
+    for (int k = 0; k < static_cast<int>(plan.candidates.size()) && more < params.reserve; ++k) {
+      if (!plan.candidates[static_cast<size_t>(k)].reserve) continue;
       ++more;
       try_candidate(k);
       if (enough()) break;

@@ -26,6 +26,9 @@ struct PhysicsCheckParams {
   // When none of those holds: the best candidate of each demonstration not yet tried, in rank
   // order, at most this many more (the planner writes them with candidates_per_demonstration).
   int other_demonstrations = 0;
+  // When none of those holds either: the plan's reserve candidates (PlanParams::reserve_max_contacts),
+  // best first, at most this many. A reserve candidate is never tried before.
+  int reserve = 3;
   // At most this many of one demonstration among the `candidates` tried (0: no limit): the
   // best of each grasp type are tried before a type's lower-ranked ones, in rank order.
   int per_demonstration = 0;

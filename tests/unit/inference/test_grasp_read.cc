@@ -71,7 +71,22 @@ TEST(GraspRead, ReadsBackWhatTheWriterWrote) {
     EXPECT_NEAR(r.experts->query, g.log_query, 1e-9);
     EXPECT_EQ(r.demonstration, g.demonstration);
     EXPECT_EQ(r.links.size(), g.links.size());
+    EXPECT_EQ(r.reserve, g.reserve);
   }
+}
+
+TEST(GraspRead, TheReserveFlagIsWrittenOnlyWhenSetAndReadBack) {
+  Written& w = written();
+  for (const auto& c : w.grasps["candidates"]) EXPECT_FALSE(c.contains("reserve"));
+  PlanResult flagged = w.plan;
+  flagged.candidates.back().reserve = true;
+  const nlohmann::json j = grasps_to_json(flagged, w.model, w.learn.hand, PlanParams{}, PlanSources{});
+  const std::vector<GraspRecord> read = read_grasps(j, w.learn.hand, "GRASPS.json");
+  EXPECT_TRUE(read.back().reserve);
+  EXPECT_FALSE(read.front().reserve);
+  nlohmann::json bad = j;
+  bad["candidates"][0]["reserve"] = "yes";
+  EXPECT_NE(refusal(bad, w.learn.hand).find("\"reserve\" is not true or false"), std::string::npos);
 }
 
 TEST(GraspRead, SortsByRank) {

@@ -262,3 +262,38 @@ TEST(Planner, CandidatesPerDemonstrationAddsTheBestOfTheOthersInRankOrder) {
   // Both demonstrations of the world reach the list (each has unpruned chains on the cube).
   EXPECT_EQ(seen.size(), w.model.demonstrations.size());
 }
+
+// Few-contact grasp-view pairs (those Eq. 16 keeps only through zeta_fallback) are a reserve:
+// ranked after every other candidate, at most reserve_candidates of them, flagged.
+TEST(Planner, ReserveGraspViewsRankAfterAllOthersAndAreFlagged) {
+  World& w = world();
+  PlanParams p = small_params();
+  p.candidates_out = 4;
+  // The gripper's views all have two contact models: give the first demonstration's views one.
+  GraspModel model = w.model;
+  for (GraspView& gv : model.grasp_views)
+    if (gv.grasp == 0) gv.links.pop_back(), gv.prototypes.pop_back();
+  const PlanResult plain = plan_grasps(model, w.learn.hand, w.test_view, p);
+  for (const RankedGrasp& g : plain.candidates) EXPECT_FALSE(g.reserve);
+  p.reserve_max_contacts = 1;
+  p.reserve_candidates = 2;
+  const PlanResult r = plan_grasps(model, w.learn.hand, w.test_view, p);
+  int reserves = 0;
+  bool reserve_seen = false;
+  for (std::size_t i = 0; i < r.candidates.size(); ++i) {
+    const RankedGrasp& g = r.candidates[i];
+    EXPECT_EQ(g.reserve, model.grasp_views[static_cast<std::size_t>(g.grasp_view)].grasp == 0) << "rank " << g.rank;
+    EXPECT_EQ(g.rank, static_cast<int>(i) + 1);
+    if (g.reserve) ++reserves, reserve_seen = true;
+    else EXPECT_FALSE(reserve_seen) << "a reserve candidate ranked above rank " << g.rank;
+  }
+  EXPECT_GE(reserves, 1);
+  EXPECT_LE(reserves, 2);
+  EXPECT_LE(static_cast<int>(r.candidates.size()) - reserves, p.candidates_out);
+  // Off (0), the same list as without the field.
+  p.reserve_max_contacts = 0;
+  const PlanResult off = plan_grasps(model, w.learn.hand, w.test_view, p);
+  ASSERT_EQ(off.candidates.size(), plain.candidates.size());
+  for (std::size_t i = 0; i < off.candidates.size(); ++i)
+    EXPECT_EQ(off.candidates[i].X_WH.matrix(), plain.candidates[i].X_WH.matrix());
+}

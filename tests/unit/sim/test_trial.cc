@@ -9,6 +9,7 @@
 #include "core/common/error.h"
 #include "core/cloud/view_prep.h"
 #include "core/hand/hand_model.h"
+#include "core/inference/plan_params.h"
 #include "hardware/camera/sim_capture.h"
 #include "hardware/motion/grasp.h"
 #include "hardware/sim/grasp_trial.h"
@@ -72,10 +73,12 @@ TEST(Grasp, HandOrientationOfTheTestGrasp) {
   EXPECT_NEAR((R.col(0) - Eigen::Vector3d::UnitX()).norm(), 0, 1e-9);
   EXPECT_NEAR((R.col(1) - Eigen::Vector3d::UnitZ()).norm(), 0, 1e-9);
   EXPECT_NEAR((R.col(2) + Eigen::Vector3d::UnitY()).norm(), 0, 1e-9);
-  // Default squeeze: past the grasp, within the limits.
+  // Default squeeze: Eq. 25 continued 2 past the grasp (from the relaxed hand), within the limits.
   const int mcp = five_finger().dof_index("index_mcp");
-  EXPECT_NEAR(g.squeeze[mcp], 1.5, 1e-9);
+  EXPECT_NEAR(g.squeeze[mcp], 0.5 + 2.0 * (0.5 - 0.0), 1e-9);
   EXPECT_NEAR(g.squeeze[five_finger().dof_index("thumb_mcp")], 0.0, 1e-9);
+  EXPECT_EQ(g.squeeze, squeeze_configuration(five_finger(), g.grasp, g.pregrasp - g.grasp, -motion::kHandWrittenSqueezeFactor));
+  EXPECT_EQ(ExpertParams{}.squeeze_gamma, kDefaultSqueezeGamma);
 }
 
 TEST(Grasp, BadGraspsAreInputErrors) {
@@ -516,6 +519,33 @@ TEST(PhysicsCheck, WithACapPerDemonstrationOtherTypesAreTriedFirst) {
   p.candidates = 3;
   p.try_all = true;
   EXPECT_EQ(physics_check(plan, five_finger(), seen_box().camera, tp, p, 1).tried, (std::vector<int>{0, 2, 1}));
+}
+
+// Reserve candidates (PlanParams::reserve_max_contacts) are tried only once none of the best held.
+TEST(PhysicsCheck, ReserveCandidatesAreTriedOnlyWhenNoneOfTheBestHeld) {
+  PhysicsCheckParams p;
+  p.candidates = 2;
+  p.held_wanted = 1;
+  TrialParams tp;
+  // Ranks 1-2 miss the box; rank 3, a reserve candidate, holds it; rank 4 (not reserve) too.
+  PlanResult plan = box_plan({-0.10, -0.12, 0.0, 0.0});
+  plan.candidates[2].reserve = true;
+  const PhysicsCheck c = physics_check(plan, five_finger(), seen_box().camera, tp, p, 1);
+  EXPECT_EQ(c.tried, (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(c.chosen, 2);
+  EXPECT_TRUE(c.held);
+  // A reserve candidate among the best is skipped: the best two are the others.
+  p.candidates = 3;
+  EXPECT_EQ(physics_check(plan, five_finger(), seen_box().camera, tp, p, 1).tried, (std::vector<int>{0, 1, 3}));
+  // One of the best holds: the reserve is not tried. reserve = 0: never.
+  PlanResult good = box_plan({0.0, -0.12, 0.0});
+  good.candidates[2].reserve = true;
+  p.candidates = 2;
+  EXPECT_EQ(physics_check(good, five_finger(), seen_box().camera, tp, p, 1).tried, (std::vector<int>{0}));
+  p.reserve = 0;
+  const PhysicsCheck none = physics_check(plan, five_finger(), seen_box().camera, tp, p, 1);
+  EXPECT_EQ(none.tried, (std::vector<int>{0, 1}));
+  EXPECT_EQ(none.chosen, 0);
 }
 
 TEST(PhysicsCheck, ItsParametersAreNamedFields) {
