@@ -1,6 +1,7 @@
 #include "core/common/pose_json.h"
 
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.h"
@@ -36,6 +37,13 @@ Pose pose_from_json(const json& j, const std::string& where) {
   double v[7];
   read_numbers(j, "p", 3, "[x, y, z]", where, v);
   read_numbers(j, "q", 4, "[w, x, y, z]", where, v + 3);
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(v[i]) > kMaxPoseCoordinate) {
+      char text[160];
+      std::snprintf(text, sizeof text, ".p: coordinate %.6g m is out of range (within %g m of the origin)", v[i],
+                    kMaxPoseCoordinate);
+      throw InputError(where + text);
+    }
   const double n = std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5] + v[6] * v[6]);
   if (std::abs(n - 1.0) > 1e-3)
     throw InputError(where + ".q: not a unit quaternion (norm " + std::to_string(n) + ")");

@@ -104,4 +104,8 @@ TEST(PoseJson, RoundTripAndMessages) {
   EXPECT_NE(message(json::parse(R"({"p": [0, 0, 0], "q": [2, 0, 0, 0]})")).find("not a unit quaternion"),
             std::string::npos);
   EXPECT_NE(message(json::parse("[1, 2]")).find("expected {"), std::string::npos);
+  // Positions are bounded (a camera at 1e300 m): the coordinate in short form, the bound.
+  EXPECT_EQ(message(json::parse(R"({"p": [0, 1e300, 0], "q": [1, 0, 0, 0]})")),
+            "f.json: wrist.p: coordinate 1e+300 m is out of range (within 1000 m of the origin)");
+  EXPECT_EQ(message(json::parse(R"({"p": [-999, 0, 0], "q": [1, 0, 0, 0]})")), "no error");
 }

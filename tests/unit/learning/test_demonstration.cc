@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -97,6 +98,17 @@ TEST_F(DemoFixture, BadFieldsNameTheFileAndField) {
   save_demonstration(demo);
   edit("\"trajectory\"", "\"trajectoryX\"");
   EXPECT_NE(load_error().find("missing \"trajectory\""), std::string::npos);
+
+  // A camera 1e300 m away (issue 19): refused, naming the view's camera.
+  save_demonstration(demo);
+  {
+    nlohmann::json j = nlohmann::json::parse(read_file(json_path()));
+    j["views"][0]["camera"]["p"][1] = 1e300;
+    write_file_atomic(json_path(), j.dump());
+  }
+  e = load_error();
+  EXPECT_NE(e.find("views[0].camera.p"), std::string::npos) << e;
+  EXPECT_NE(e.find("out of range"), std::string::npos) << e;
 
   write_file_atomic(json_path(), "{not json");
   EXPECT_NE(load_error().find("not valid JSON"), std::string::npos);
