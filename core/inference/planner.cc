@@ -5,8 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/cloud/features.h"
-#include "core/cloud/view_prep.h"
+#include "core/cloud/view_description.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/density/object_view_model.h"
@@ -55,16 +54,12 @@ PlanResult plan_grasps(const GraspModel& model, const HandModel& hand, const Poi
     throw InputError(hand.source_path(), "has other actuated joints than the model's hand");
   PlanResult result;
   // 1. The test view: object points, features, object-view model (Eq. 8).
-  ViewPrepParams prep = params.prep;
-  prep.seed = params.seed;
-  const PreparedView pv = prepare_view(view, prep);
+  DescribedView described = describe_view(view, params.prep, params.features, model.variant.descriptor, params.seed, params.threads);
+  const PreparedView& pv = described.prepared;
   result.object = pv.object;
   result.table = pv.plane;
   result.warnings = pv.stats.warnings;
-  FeatureParams fp = params.features;
-  fp.descriptor = model.variant.descriptor;
-  fp.threads = params.threads;
-  SurfaceFeatures features = compute_features(pv.object, view.viewpoint(), fp);
+  SurfaceFeatures& features = described.features;
   result.stats.view_points = view.size();
   result.stats.object_points = pv.object.size();
   result.stats.features = features.size();

@@ -1,4 +1,3 @@
-#include "core/common/parallel.h"
 #include "core/learning/learner.h"
 
 #include <algorithm>
@@ -10,8 +9,10 @@
 #include <unordered_set>
 
 #include "core/cloud/cloud_io.h"
+#include "core/cloud/view_description.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/parallel.h"
 #include "core/common/random.h"
 #include "core/common/stopwatch.h"
 #include "core/hand/hand_model.h"
@@ -179,15 +180,9 @@ LearnedView learn_view(const DemonstrationView& v, const LearnParams& params, in
   CloudLoadOptions opts;
   if (v.X_WC) opts.X_WC = *v.X_WC;
   const PointCloud cloud = load_cloud(v.cloud_path, opts);
-  ViewPrepParams prep = params.prep;
-  prep.seed = params.seed;
-  const PreparedView pv = prepare_view(cloud, prep);
-  FeatureParams fp = params.features;
-  fp.descriptor = params.variant.descriptor;
-  fp.threads = threads;
   LearnedView lv;
   lv.camera = cloud.viewpoint();
-  lv.features = compute_features(pv.object, lv.camera, fp);
+  lv.features = describe_view(cloud, params.prep, params.features, params.variant.descriptor, params.seed, threads).features;
   return lv;
 }
 
