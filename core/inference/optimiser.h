@@ -70,16 +70,17 @@ struct Worker {
 
 class Optimiser {
  public:
-  Optimiser(const InferenceInputs& in, const PlanParams& p)
-      : in_(in), p_(p), model_(*in.model), hand_(*in.hand), qds_(*in.query_densities),
-        penetration_(hand_, in.object_points), collision_(hand_) {
+  Optimiser(const GraspModel& model, const HandModel& hand, const std::vector<QueryDensity>& query_densities,
+            const SeenObject& seen, const PlanParams& p)
+      : p_(p), model_(model), hand_(hand), qds_(query_densities),
+        penetration_(hand_, seen.object_points), collision_(hand_) {
     for (const auto& gv : model_.grasp_views) n_max_ = std::max(n_max_, static_cast<int>(gv.links.size()));
     for (const auto& h : model_.hand_configs) approach_delta_.push_back(h.approach() - h.grasp());
     for (const auto& gv : model_.grasp_views) gv_joints_.push_back(joints_placing(hand_, gv.links));
-    if (in.table) {
+    if (seen.table) {
       // Frame P with the table plane as z = 0 and +z on the side the view keeps (towards the camera, or along --up).
-      const Eigen::Vector3d n = in.table->coefficients.head<3>();
-      const Eigen::Vector3d o = -in.table->coefficients[3] * n;
+      const Eigen::Vector3d n = seen.table->coefficients.head<3>();
+      const Eigen::Vector3d o = -seen.table->coefficients[3] * n;
       Eigen::Matrix3d R;
       R.col(2) = n;
       R.col(0) = n.unitOrthogonal();
@@ -139,7 +140,6 @@ class Optimiser {
   }
   const Eigen::VectorXd& approach_delta(int grasp) const { return approach_delta_[static_cast<std::size_t>(grasp)]; }
 
-  const InferenceInputs& in_;
   const PlanParams& p_;
   const GraspModel& model_;
   const HandModel& hand_;

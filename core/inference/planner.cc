@@ -30,16 +30,20 @@ using planning::Clock;
 using planning::Optimiser;
 using planning::process_cpu_seconds;
 
-std::vector<RankedGrasp> generate_and_optimise(const InferenceInputs& in, const PlanParams& params,
+std::vector<RankedGrasp> generate_and_optimise(const GraspModel& model, const HandModel& hand,
+                                               const std::vector<QueryDensity>& query_densities,
+                                               const SeenObject& seen, const PlanParams& params,
                                                PlanTiming* timing, PlanStats* stats, const PlanProgress& progress) {
-  if (in.model->grasp_views.empty()) throw InputError("model", "has no grasp-view pair to plan with");
-  Optimiser opt(in, params);
+  if (model.grasp_views.empty()) throw InputError("model", "has no grasp-view pair to plan with");
+  Optimiser opt(model, hand, query_densities, seen, params);
   return opt.run(timing, stats, progress);
 }
 
-RankedGrasp evaluate_grasp(const InferenceInputs& in, const PlanParams& params, int grasp_view,
-                           const Pose& X_WH, const Eigen::VectorXd& q, bool* table_collision) {
-  Optimiser opt(in, params);
+RankedGrasp evaluate_grasp(const GraspModel& model, const HandModel& hand,
+                           const std::vector<QueryDensity>& query_densities, const SeenObject& seen,
+                           const PlanParams& params, int grasp_view, const Pose& X_WH, const Eigen::VectorXd& q,
+                           bool* table_collision) {
+  Optimiser opt(model, hand, query_densities, seen, params);
   return opt.evaluate(grasp_view, X_WH, q, table_collision);
 }
 
@@ -86,18 +90,16 @@ PlanResult plan_grasps(const GraspModel& model, const HandModel& hand, const Poi
     throw InputError(view.name(), "no query density has kernels: the object's surface matches none of the model's contacts");
 
   // 3-5. Generation, annealing, selection.
-  InferenceInputs in;
-  in.model = &model;
-  in.hand = &hand;
-  in.query_densities = &result.query_densities;
-  for (const auto& p : pv.object.points) in.object_points.push_back(p.cast<double>());
+  SeenObject seen;
+  for (const auto& p : pv.object.points) seen.object_points.push_back(p.cast<double>());
   if (params.experts.mirror_unseen && pv.plane) {
     const std::vector<Eigen::Vector3d> back =
-        mirror_unseen_side(in.object_points, view.viewpoint(), pv.plane->coefficients.head<3>());
-    in.object_points.insert(in.object_points.end(), back.begin(), back.end());
+        mirror_unseen_side(seen.object_points, view.viewpoint(), pv.plane->coefficients.head<3>());
+    seen.object_points.insert(seen.object_points.end(), back.begin(), back.end());
   }
-  in.table = pv.plane;
-  result.candidates = generate_and_optimise(in, params, &result.timing, &result.stats, progress);
+  seen.table = pv.plane;
+  result.candidates =
+      generate_and_optimise(model, hand, result.query_densities, seen, params, &result.timing, &result.stats, progress);
   say("optimisation: " + std::to_string(params.annealing.steps) + " steps in " + std::to_string(result.timing.optimisation) +
       " s, " + std::to_string(result.candidates.size()) + " candidates (" + std::to_string(result.stats.table_pruned) +
       " pruned by the table)");

@@ -89,24 +89,29 @@ using PlanProgress = std::function<void(const std::string&)>;
 PlanResult plan_grasps(const GraspModel& model, const HandModel& hand, const PointCloud& view,
                        const PlanParams& params, const PlanProgress& progress = {});
 
-// The stage of plan_grasps after query densities, for tests and benchmarks:
-// generation and optimisation against given query densities and test points.
-struct InferenceInputs {
-  const GraspModel* model = nullptr;
-  const HandModel* hand = nullptr;
-  const std::vector<QueryDensity>* query_densities = nullptr;
-  std::vector<Eigen::Vector3d> object_points;  // for the collision expert
+// What the test view gives the stages after the query densities: the object's points (the
+// collision expert's) and the supporting plane (table pruning).
+struct SeenObject {
+  std::vector<Eigen::Vector3d> object_points;  // W
   std::optional<PlaneFit> table;
 };
+
+// The stage of plan_grasps after query densities, for tests and benchmarks:
+// generation and optimisation of `model`'s grasps for `hand` against given query densities
+// (one per prototype and link, Alg. 2) and the seen object.
 // `progress` hears of the generation and of each annealing segment (at every selection step).
-std::vector<RankedGrasp> generate_and_optimise(const InferenceInputs& in, const PlanParams& params,
+std::vector<RankedGrasp> generate_and_optimise(const GraspModel& model, const HandModel& hand,
+                                               const std::vector<QueryDensity>& query_densities,
+                                               const SeenObject& seen, const PlanParams& params,
                                                PlanTiming* timing = nullptr, PlanStats* stats = nullptr,
                                                const PlanProgress& progress = {});
 
 // Scores one given grasp exactly as the final ranking does (experts, path,
 // table), without optimising it. For tests and for re-checking a stored grasp.
-RankedGrasp evaluate_grasp(const InferenceInputs& in, const PlanParams& params, int grasp_view,
-                           const Pose& X_WH, const Eigen::VectorXd& q, bool* table_collision = nullptr);
+RankedGrasp evaluate_grasp(const GraspModel& model, const HandModel& hand,
+                           const std::vector<QueryDensity>& query_densities, const SeenObject& seen,
+                           const PlanParams& params, int grasp_view, const Pose& X_WH, const Eigen::VectorXd& q,
+                           bool* table_collision = nullptr);
 
 // Eq. 36: log ||L|| = log L_W + log L_C + (N_max / N_gm) log L_Q.
 double normalised_log_likelihood(double log_collision, double log_hand_config, double log_query,

@@ -119,18 +119,15 @@ TEST(Planner, PenetratingGraspRanksBelowTheSameGraspMovedClear) {
   const SurfaceFeatures f = compute_features(cube, cube.viewpoint(), {});
   const SurfaceLookup lookup(f, p.distance);
   const auto qds = build_query_densities(w.model, build_object_view_model(f), lookup, p);
-  InferenceInputs in;
-  in.model = &w.model;
-  in.hand = &w.learn.hand;
-  in.query_densities = &qds;
+  SeenObject in;  // the points the collision expert sees
   for (const auto& pt : cube.points) in.object_points.push_back(pt.cast<double>());
   Eigen::VectorXd q(2);
   q << 0.01, 0.01;
   const Pose clear = w.learn.demos[0].grasp().X_WH;
   Pose inside = clear;
   inside.translation().z() -= 0.012;  // the palm pushed 12 mm into the cube's top
-  const RankedGrasp a = evaluate_grasp(in, p, 0, clear, q);
-  const RankedGrasp b = evaluate_grasp(in, p, 0, inside, q);
+  const RankedGrasp a = evaluate_grasp(w.model, w.learn.hand, qds, in, p, 0, clear, q);
+  const RankedGrasp b = evaluate_grasp(w.model, w.learn.hand, qds, in, p, 0, inside, q);
   EXPECT_LT(a.max_penetration, 0.003);
   EXPECT_GT(b.max_penetration, 0.008);
   EXPECT_LT(b.log_collision, a.log_collision);
@@ -215,10 +212,7 @@ TEST(Planner, OpenReachIsCheckedAsItRunsWithTheFingersOpenAtTheGraspPose) {
   const SurfaceLookup lookup(f, p.distance);
   const auto qds = build_query_densities(w.model, build_object_view_model(f), lookup, p);
   const Pose X_WH = w.learn.demos[0].grasp().X_WH;
-  InferenceInputs in;
-  in.model = &w.model;
-  in.hand = &w.learn.hand;
-  in.query_densities = &qds;
+  SeenObject in;  // the points the collision expert sees
   // The open fingers span hand x in +-[0.040, 0.050], the grasp's +-[0.030, 0.040].
   for (double side : {-1.0, 1.0})
     for (double z = -0.065; z <= -0.045; z += 0.002)
@@ -226,15 +220,15 @@ TEST(Planner, OpenReachIsCheckedAsItRunsWithTheFingersOpenAtTheGraspPose) {
   Eigen::VectorXd q(2);
   q << 0.01, 0.01;
   p.experts.open_reach = false;
-  const RankedGrasp blended = evaluate_grasp(in, p, 0, X_WH, q);
+  const RankedGrasp blended = evaluate_grasp(w.model, w.learn.hand, qds, in, p, 0, X_WH, q);
   p.experts.open_reach = true;
-  const RankedGrasp open = evaluate_grasp(in, p, 0, X_WH, q);
+  const RankedGrasp open = evaluate_grasp(w.model, w.learn.hand, qds, in, p, 0, X_WH, q);
   EXPECT_LT(blended.max_penetration, 1e-6);
   EXPECT_NEAR(open.max_penetration, 0.003, 5e-4);
   EXPECT_LT(open.log_likelihood, blended.log_likelihood);
   // No shaping samples and the pre-shape at the grasp pose is still checked (the end of the reach).
   p.experts.shape_samples = 0;
-  EXPECT_NEAR(evaluate_grasp(in, p, 0, X_WH, q).max_penetration, 0.003, 5e-4);
+  EXPECT_NEAR(evaluate_grasp(w.model, w.learn.hand, qds, in, p, 0, X_WH, q).max_penetration, 0.003, 5e-4);
 }
 
 
