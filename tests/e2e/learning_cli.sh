@@ -57,18 +57,19 @@ python3 -c "import json,sys; j=json.load(open(sys.argv[1])); j['hand']['urdf']='
   "$tmp/grasps.json" "$tmp/other_hand.json"
 run 2 "names hand /nowhere/other_hand.urdf" sim trial "$src/assets/scenes/ball.json" "$tmp/other_hand.json"
 
-# Evaluate the bundled ball and can scenes, trying three grasps each; lifting grasps become demonstrations.
+# Evaluate the bundled ball and can scenes, trying three grasps each; lifting grasps become
+# demonstrations. At the paper's settings (about 10 s) the same seeds lift in both scenes (the can
+# at rank 1, the ball at rank 3), so the retraining below always runs: a test that finds nothing to
+# retrain on fails rather than skipping.
 run 0 "best grasp lifted" evaluate --model "$tmp/m.ggm" "$src/assets/scenes/ball.json" "$src/assets/scenes/can_lying.json" \
-  --tries 3 "${small[@]}" --learn "$tmp/self" -o "$tmp/eval.json"
+  --tries 3 --learn "$tmp/self" -o "$tmp/eval.json"
 check "$tmp/eval.json" "j['summary']['scenes'] == 2 and all(len(s['trials']) >= 1 for s in j['scenes'])"
 check "$tmp/eval.json" "all(('self_demonstration' in s) == (s['first_lift_rank'] is not None) for s in j['scenes'])"
-if ls "$tmp"/self/*/demonstration.json >/dev/null 2>&1; then
-  n=$(ls -d "$tmp"/self/*/ | wc -l)
-  run 0 "demonstration(s) from" train "$demos/pinch" "$tmp/self" -o "$tmp/m2.ggm"
-  run 0 "demonstrations: $((n + 1))" model info "$tmp/m2.ggm"
-else
-  echo "note: no grasp lifted with the small test settings; autonomous retraining not exercised"
-fi
+check "$tmp/eval.json" "any(s['first_lift_rank'] is not None for s in j['scenes'])"
+n=$(ls -d "$tmp"/self/*/ 2>/dev/null | wc -l)
+[ "$n" -ge 1 ] || fail "evaluate --learn wrote no self-generated demonstration"
+run 0 "demonstration(s) from" train "$demos/pinch" "$tmp/self" -o "$tmp/m2.ggm"
+run 0 "demonstrations: $((n + 1))" model info "$tmp/m2.ggm"
 
 # Every case of a test set, each tried grasp with the terms it was ranked by.
 run 0 "best grasp lifted" evaluate --model "$tmp/m.ggm" --testset "$src/tests/data/study/mini.json" "${small[@]}" \
