@@ -1,5 +1,7 @@
 #include "hardware/sim/mujoco_handle.h"
+#include "hardware/sim/mujoco_warnings.h"
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -17,8 +19,11 @@ void throw_mujoco_error(const char* msg) { throw std::runtime_error(std::string(
 // MuJoCo's default warning handler also appends to MUJOCO_LOG.TXT in the working directory;
 // ours writes to stderr only (the trial's outcome records the warnings too).
 thread_local int quiet_depth = 0;  // QuietMujocoWarnings scopes open on this thread
+std::atomic<std::uint64_t> printed_warnings{0};
 void print_mujoco_warning(const char* msg) {
-  if (quiet_depth == 0) std::fprintf(stderr, "MuJoCo warning: %s\n", msg);
+  if (quiet_depth != 0) return;
+  std::fprintf(stderr, "MuJoCo warning: %s\n", msg);
+  printed_warnings.fetch_add(1, std::memory_order_relaxed);
 }
 
 struct VfsDeleter {
@@ -29,6 +34,8 @@ struct VfsDeleter {
 };
 
 }  // namespace
+
+std::uint64_t printed_mujoco_warnings() { return printed_warnings.load(std::memory_order_relaxed); }
 
 QuietMujocoWarnings::QuietMujocoWarnings() { ++quiet_depth; }
 QuietMujocoWarnings::~QuietMujocoWarnings() { --quiet_depth; }

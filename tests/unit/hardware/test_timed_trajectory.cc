@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../mujoco_warning_check.h"
 #include "core/common/error.h"
 #include "core/hand/collision.h"
 #include "gate_test_util.h"

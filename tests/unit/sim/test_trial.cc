@@ -17,6 +17,7 @@
 #include "hardware/sim/settle.h"
 #include "hardware/sim/physics_check.h"
 #include "hardware/sim/view_proxy.h"
+#include "../mujoco_warning_check.h"
 #include "sim_test_util.h"
 
 using namespace gengrasp;
@@ -137,7 +138,10 @@ TEST(Trial, SameGraspTenCentimetresAwayFails) {
   // Backed off 10 cm along the palm normal: the fingers close on air.
   Fixture& f = fixture();
   const motion::Grasp g = motion::parse_grasp(box_grasp_json(-0.10), "g.json", five_finger());
+  const std::uint64_t printed = printed_mujoco_warnings();
   const TrialOutcome o = run_trial(f.scene, f.object, f.settled, five_finger(), g, 1);
+  // What MuJoCo warned of is printed (and counted, for the tests' warning check) and in the outcome.
+  EXPECT_EQ(printed_mujoco_warnings() > printed, !o.warnings.empty());
   EXPECT_FALSE(o.lift_success);
   EXPECT_FALSE(o.robust_success);
   EXPECT_TRUE(o.links_in_contact.empty());
