@@ -10,8 +10,7 @@ exe=$1; src=$2
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 export GENGRASP_APPROVAL_KEY="$tmp/key"
 unset DISPLAY WAYLAND_DISPLAY
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+. "$src/tests/e2e/lib/common.sh"  # fail, run, check_json: one copy for every script
 
 # json NAME ARGS...: exits 0 (or 1 where NAME starts with "ok1-": a trial that did not lift) and
 # stdout, kept as $tmp/NAME.json, is exactly one JSON object; stderr is kept as $tmp/NAME.err.
@@ -41,14 +40,6 @@ quiet() {
   [ "$rc" -eq 0 ] || fail "gengrasp $* exited $rc: $(head -c 400 "$tmp/err")"
   [ -s "$tmp/out" ] && fail "gengrasp $*: printed on stdout: $(head -c 300 "$tmp/out")"
   [ -s "$tmp/err" ] && fail "gengrasp $*: printed on stderr: $(head -c 300 "$tmp/err")"
-}
-
-# run CODE NEEDLE ARGS...: exit code CODE and NEEDLE in stdout or stderr.
-run() {
-  local code=$1 needle=$2; shift 2
-  "$exe" "$@" >"$tmp/out" 2>"$tmp/err"; local rc=$?
-  [ "$rc" -eq "$code" ] || fail "gengrasp $* exited $rc, expected $code: $(head -c 400 "$tmp/err")"
-  grep -q -F -- "$needle" "$tmp/out" "$tmp/err" || fail "gengrasp $* did not say '$needle': $(head -c 300 "$tmp/out" "$tmp/err")"
 }
 
 # has FILE NEEDLE / lacks FILE NEEDLE: what a run's stderr (or stdout) holds.

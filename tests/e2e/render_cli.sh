@@ -5,8 +5,7 @@ set -u
 exe=$1; src=$2; shared=${GENGRASP_SHARED_DIR:-$3}  # the environment overrides the configured folder
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 unset DISPLAY WAYLAND_DISPLAY
-status=0
-fail() { echo "FAIL: $*"; status=1; }
+. "$src/tests/e2e/lib/common.sh"  # fail, run, check_json: one copy for every script
 
 # png.py: PNG info / comparison in plain Python (no imaging modules here).
 cat > "$tmp/png.py" <<'PY'
@@ -123,5 +122,5 @@ fi
 "$exe" render cloud "$tmp/missing.pcd" -o "$tmp/x.png" > "$tmp/err.txt" 2>&1; rc=$?
 [ $rc -eq 2 ] || fail "missing cloud: exit $rc, $(cat "$tmp/err.txt")"
 
-[ $status -eq 0 ] && echo "render CLI: all checks passed"
-exit $status
+[ $fails -eq 0 ] && echo "render CLI: all checks passed"
+exit $((fails > 0))

@@ -7,8 +7,7 @@ set -u
 exe=$1; src=$2
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 unset DISPLAY WAYLAND_DISPLAY
-status=0
-fail() { echo "FAIL: $*"; status=1; }
+. "$src/tests/e2e/lib/common.sh"  # fail, run, check_json: one copy for every script
 
 # The world: URDF, views (ASCII PCD, points in the world, VIEWPOINT = camera), demonstrations.
 python3 - "$tmp" <<'PY'
@@ -152,5 +151,5 @@ expect_input_error --view demo "$tmp/demos/cube-0" --view 7
 expect_input_error finger_a receptive-field "$tmp/demos/cube-0" --link thumb
 expect_input_error missing.json candidates "$tmp/missing.json"
 
-[ $status -eq 0 ] && echo "render kinds: all checks passed"
-exit $status
+[ $fails -eq 0 ] && echo "render kinds: all checks passed"
+exit $((fails > 0))

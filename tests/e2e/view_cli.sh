@@ -13,8 +13,7 @@ tmp=$(mktemp -d)
 xvfb_pid=
 cleanup() { [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null; wait 2>/dev/null; rm -rf "$tmp"; }
 trap cleanup EXIT
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+. "$src/tests/e2e/lib/common.sh"  # fail, run, check_json: one copy for every script
 
 # Without a display: a clear message, exit 1, no window.
 (unset DISPLAY; "$exe" view scene-test --exit-after 0 >"$tmp/out" 2>&1); rc=$?
@@ -291,4 +290,4 @@ else
 fi
 
 [ $fails -eq 0 ] && echo "view: all checks passed"
-exit $fails
+exit $((fails > 0))  # not $fails: 77 would read as skipped, 256 as passed
