@@ -17,6 +17,7 @@
 #include "hardware/sim/settle.h"
 #include "hardware/sim/physics_check.h"
 #include "hardware/sim/view_proxy.h"
+#include "../expect_error.h"
 #include "../mujoco_warning_check.h"
 #include "sim_test_util.h"
 
@@ -84,15 +85,16 @@ TEST(Grasp, HandOrientationOfTheTestGrasp) {
 
 TEST(Grasp, BadGraspsAreInputErrors) {
   const HandModel& hand = five_finger();
-  EXPECT_THROW(motion::parse_grasp(R"({"hand": "allegro", "wrist_path": [{"p": [0,0,0]}], "grasp": {}})", "g", hand),
-               InputError);
-  EXPECT_THROW(motion::parse_grasp(R"({"wrist_path": [{"p": [0,0,0]}], "grasp": {"joint_0.0": 0.1}})", "g", hand),
-               InputError);
-  EXPECT_THROW(motion::parse_grasp(R"({"wrist_path": [], "grasp": {}})", "g", hand), InputError);
-  EXPECT_THROW(motion::parse_grasp(R"({"wrist_path": [{"p": [0,0,0]}], "grasp": [0.1, 0.2]})", "g", hand), InputError);
-  EXPECT_THROW(motion::parse_grasp(R"({"wrist_path": [{"p": [0,0,0]}], "grasp": {"index_mcp": 3.0}})", "g", hand),
-               InputError);
-  EXPECT_THROW(motion::load_grasp("/nonexistent/g.json", hand), InputError);
+  EXPECT_THROW_MESSAGE(motion::parse_grasp(R"({"hand": "allegro", "wrist_path": [{"p": [0,0,0]}], "grasp": {}})", "g", hand),
+                       InputError, "allegro");
+  EXPECT_THROW_MESSAGE(motion::parse_grasp(R"({"wrist_path": [{"p": [0,0,0]}], "grasp": {"joint_0.0": 0.1}})", "g", hand),
+                       InputError, "joint_0.0");
+  EXPECT_THROW_MESSAGE(motion::parse_grasp(R"({"wrist_path": [], "grasp": {}})", "g", hand), InputError, "wrist_path");
+  EXPECT_THROW_MESSAGE(motion::parse_grasp(R"({"wrist_path": [{"p": [0,0,0]}], "grasp": [0.1, 0.2]})", "g", hand), InputError,
+                       "has 2 joint values");
+  EXPECT_THROW_MESSAGE(motion::parse_grasp(R"({"wrist_path": [{"p": [0,0,0]}], "grasp": {"index_mcp": 3.0}})", "g", hand),
+                       InputError, "joint 'index_mcp' = 3 is far outside its limits");
+  EXPECT_THROW_MESSAGE(motion::load_grasp("/nonexistent/g.json", hand), InputError, "/nonexistent/g.json");
 }
 
 TEST(Trial, PowerGraspLiftsTheBoxAndSurvivesThePushes) {
@@ -266,7 +268,8 @@ TEST(Trial, RecordsFramesWithTheContactForcesThatHoldTheObjectUp) {
 TEST(Trial, AMotionOfHoursIsRefusedNotRun) {
   // Issue 19: a joint at 2^31 rad, or a wrist path of kilometres, ran a trial until killed.
   const HandModel& hand = five_finger();
-  EXPECT_THROW(motion::parse_grasp(R"({"wrist_path": [{"p": [1e6, 0, 0]}], "grasp": {}})", "g", hand), InputError);
+  EXPECT_THROW_MESSAGE(motion::parse_grasp(R"({"wrist_path": [{"p": [1e6, 0, 0]}], "grasp": {}})", "g", hand), InputError,
+                       "m out");
   Fixture& f = fixture();
   motion::Grasp g = motion::parse_grasp(box_grasp_json(0), "g.json", hand);
   Pose far = g.wrist_path.front();
@@ -334,7 +337,8 @@ TEST(ViewProxy, IsBuiltFromTheViewAboveTheTableWithAGuessedBack) {
   front_only.back = false;
   EXPECT_EQ(make_view_proxy(s.p_W, s.table, s.camera, front_only).back_pieces, 0);
   // Too little to build on.
-  EXPECT_THROW(make_view_proxy({Eigen::Vector3d(0, 0, 0.05)}, Eigen::Vector4d(0, 0, 1, 0), s.camera), InputError);
+  EXPECT_THROW_MESSAGE(make_view_proxy({Eigen::Vector3d(0, 0, 0.05)}, Eigen::Vector4d(0, 0, 1, 0), s.camera), InputError,
+                       "points");
 }
 
 // The book seen once (its front, side and top) is stood in for by its fitted box: one closed
@@ -558,9 +562,9 @@ TEST(PhysicsCheck, ItsParametersAreNamedFields) {
   apply_field_assignment(physics_check_fields(p), "candidates=7");
   apply_field_assignment(physics_check_fields(p), "friction=0.45");
   EXPECT_EQ(p.friction, 0.45);
-  EXPECT_THROW(apply_field_assignment(physics_check_fields(p), "friction=5"), InputError);
+  EXPECT_THROW_MESSAGE(apply_field_assignment(physics_check_fields(p), "friction=5"), InputError, "friction");
   EXPECT_EQ(p.proxy.density, 300.0);
   EXPECT_EQ(p.candidates, 7);
-  EXPECT_THROW(apply_field_assignment(physics_check_fields(p), "proxy.densty=300"), InputError);
+  EXPECT_THROW_MESSAGE(apply_field_assignment(physics_check_fields(p), "proxy.densty=300"), InputError, "proxy.densty");
   EXPECT_EQ(fields_to_json(physics_check_fields(p))["proxy"]["density"], 300.0);
 }
