@@ -129,9 +129,12 @@ void read_reasons(const json& c, const HandModel& hand, const std::string& at, G
 json read_grasps_file(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw InputError(path, "grasps file not found");
   const json j = read_json_file(path);
-  if (!j.is_object() || j.value("format", std::string()) != "gengrasp-grasps")
+  // Checked by type before reading: json::value would throw a type error that names no key.
+  if (!j.is_object() || !j.contains("format") || !j["format"].is_string() || j["format"] != "gengrasp-grasps")
     throw InputError(path, "is not a GRASPS.json (format 'gengrasp-grasps')");
-  if (j.value("version", 0) != 1) throw InputError(path, "is a grasps file of a version other than 1");
+  if (!j.contains("version") || !j["version"].is_number_integer())
+    throw InputError(path, "\"version\" is missing or not an integer");
+  if (j["version"] != 1) throw InputError(path, "is a grasps file of a version other than 1");
   if (!j.contains("candidates") || !j["candidates"].is_array()) throw InputError(path, "has no 'candidates' list");
   return j;
 }

@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <type_traits>
 
+#include "../expect_error.h"
 #include "gate_test_util.h"
 #include "hardware/driver/hand_driver.h"
 #include "hardware/gate/approval.h"
@@ -129,13 +130,13 @@ TEST(Approval, ApproveRefusesWhatCannotBeApproved) {
   EXPECT_THROW(approve_grasp(r, AuditLog(f.log)), GateRefusal);
   EXPECT_EQ(test::count_events(f.log, "refusal", "stale_view"), 1);
   // A rank the file does not hold, no operator, a missing file.
-  EXPECT_THROW(approve_grasp(f.request(7), AuditLog(f.log)), InputError);
+  EXPECT_THROW_MESSAGE(approve_grasp(f.request(7), AuditLog(f.log)), InputError, "rank 7");
   r = f.request();
   r.operator_name = "";
   EXPECT_THROW(approve_grasp(r, AuditLog(f.log)), GateRefusal);
   r = f.request();
   r.grasps_path = f.dir / "missing.json";
-  EXPECT_THROW(approve_grasp(r, AuditLog(f.log)), InputError);
+  EXPECT_THROW_MESSAGE(approve_grasp(r, AuditLog(f.log)), InputError, "missing.json");
   EXPECT_EQ(test::count_events(f.log, "refusal", "bad_input"), 3);
   // An unsafe motion is refused already at approval.
   r = f.request();
@@ -354,7 +355,7 @@ TEST(Approval, MalformedGraspsFileIsAnInputErrorNamingIt) {
     EXPECT_EQ(test::count_events(g.log, "refusal", "bad_input"), 1);
   }
   test::write_text(f.grasps, "{\"format\": \"gengrasp-grasps\", \"version\": \"1\"}");
-  EXPECT_THROW(f.approve(), InputError);
+  EXPECT_THROW_MESSAGE(f.approve(), InputError, "version");
 }
 
 // A view whose table is not the world's z = 0 (a camera-frame scan): GRASPS.json's fitted
@@ -480,7 +481,7 @@ TEST(ApprovalKey, MadeOnFirstUseOwnerOnlyAndNeverByTheGate) {
   ::chmod(f.key.c_str(), 0600);
   test::write_text(f.key, "not hex\n");
   ::chmod(f.key.c_str(), 0600);
-  EXPECT_THROW(load_approval_key(f.key, false), InputError);
+  EXPECT_THROW_MESSAGE(load_approval_key(f.key, false), InputError, f.key);
 }
 
 TEST(ApprovalKey, HmacMatchesTheStandardTestVector) {
@@ -511,7 +512,7 @@ TEST(Approval, TheAuditLineIsWrittenBeforeTheRecordIsVisible) {
   GateFixture f;
   // A log that cannot be written: no approval may appear.
   ApprovalRequest r = f.request();
-  EXPECT_THROW(approve_grasp(r, AuditLog(f.dir / "no/such/folder/audit.jsonl")), InputError);
+  EXPECT_THROW_MESSAGE(approve_grasp(r, AuditLog(f.dir / "no/such/folder/audit.jsonl")), InputError, "audit.jsonl");
   EXPECT_FALSE(std::filesystem::exists(f.approval));
   // An orphan of a killed save (a process that no longer runs) is cleaned at the next save.
   const std::string orphan = f.approval + ".tmp.999999999";
