@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "../expect_error.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/pose.h"
@@ -58,10 +59,10 @@ TEST(Pose, ParseAndRoundTrip) {
   EXPECT_NEAR(a[0], 0.1, 1e-12);
   EXPECT_NEAR(a[6], 1.0, 1e-12);
   EXPECT_TRUE(is_rigid(X.matrix()));
-  EXPECT_THROW(parse_pose("1,2", "--wrist"), InputError);
-  EXPECT_THROW(parse_pose("1,2,x", "--wrist"), InputError);
-  EXPECT_THROW(parse_pose("1,2,3,0,0,0,0", "--wrist"), InputError);
-  EXPECT_THROW(parse_pose("1,2,nan", "--wrist"), InputError);
+  EXPECT_THROW_MESSAGE(parse_pose("1,2", "--wrist"), InputError, "--wrist");
+  EXPECT_THROW_MESSAGE(parse_pose("1,2,x", "--wrist"), InputError, "--wrist");
+  EXPECT_THROW_MESSAGE(parse_pose("1,2,3,0,0,0,0", "--wrist"), InputError, "--wrist");
+  EXPECT_THROW_MESSAGE(parse_pose("1,2,nan", "--wrist"), InputError, "--wrist");
   Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
   M(0, 0) = 2;
   EXPECT_FALSE(is_rigid(M));
@@ -81,8 +82,8 @@ TEST(AtomicFile, WriteReadHash) {
   EXPECT_EQ(file_hash(path), content_hash("hello"));
   EXPECT_NE(content_hash("hello"), content_hash("hellp"));
   std::remove(path.c_str());
-  EXPECT_THROW(read_file("/nonexistent/file"), InputError);
-  EXPECT_THROW(write_file_atomic("/nonexistent/dir/file", "x"), InputError);
+  EXPECT_THROW_MESSAGE(read_file("/nonexistent/file"), InputError, "/nonexistent/file");
+  EXPECT_THROW_MESSAGE(write_file_atomic("/nonexistent/dir/file", "x"), InputError, "/nonexistent/dir/file");
 }
 
 TEST(PoseJson, RoundTripAndMessages) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "../expect_error.h"
 #include "core/common/error.h"
 #include "core/common/random.h"
 #include "hardware/sim/convex_decomposition.h"
@@ -117,10 +118,10 @@ TEST(ConnectedComponents, TwoBoxesInOneMeshSplitIntoTwoPieces) {
 }
 
 TEST(LoadMesh, MissingAndEmptyFilesAreInputErrors) {
-  EXPECT_THROW(load_mesh("/nonexistent/mesh.obj"), InputError);
+  EXPECT_THROW_MESSAGE(load_mesh("/nonexistent/mesh.obj"), InputError, "/nonexistent/mesh.obj");
   const std::string dir = test::temp_dir("load");
   test::write_text(dir + "/empty.obj", "# nothing\n");
-  EXPECT_THROW(load_mesh(dir + "/empty.obj"), InputError);
+  EXPECT_THROW_MESSAGE(load_mesh(dir + "/empty.obj"), InputError, "empty.obj");
   test::write_obj(dir + "/box.obj", box_mesh({1, 2, 3}));
   const TriMesh m = load_mesh(dir + "/box.obj", Eigen::Vector3d::Constant(0.5));
   EXPECT_EQ(m.vertices.size(), 8u);
@@ -174,7 +175,7 @@ TEST(ConvexDecomposition, ConvexSolidStaysOnePiece) {
 TEST(ConvexDecomposition, OpenMeshIsAnInputError) {
   TriMesh box = box_mesh({1, 1, 1});
   box.faces.pop_back();
-  EXPECT_THROW(convex_decomposition(box, "open.obj"), InputError);
+  EXPECT_THROW_MESSAGE(convex_decomposition(box, "open.obj"), InputError, "open.obj");
 }
 
 TEST(Procedural, EveryObjectBuildsWithPieces) {
@@ -205,10 +206,10 @@ TEST(Procedural, MugAndBowlPiecesLeaveTheInsideOpen) {
 }
 
 TEST(Procedural, BadNamesAndParametersAreInputErrors) {
-  EXPECT_THROW(make_procedural("teapot", {}, "scene.json"), InputError);
-  EXPECT_THROW(make_procedural("box", {{"width", 0.1}}, "scene.json"), InputError);
-  EXPECT_THROW(make_procedural("box", {{"size_x", -0.1}}, "scene.json"), InputError);
-  EXPECT_THROW(make_procedural("bottle", {{"neck_radius", 0.06}}, "scene.json"), InputError);
+  EXPECT_THROW_MESSAGE(make_procedural("teapot", {}, "scene.json"), InputError, "teapot");
+  EXPECT_THROW_MESSAGE(make_procedural("box", {{"width", 0.1}}, "scene.json"), InputError, "width");
+  EXPECT_THROW_MESSAGE(make_procedural("box", {{"size_x", -0.1}}, "scene.json"), InputError, "size_x");
+  EXPECT_THROW_MESSAGE(make_procedural("bottle", {{"neck_radius", 0.06}}, "scene.json"), InputError, "neck_radius");
   const ProceduralObject big = make_procedural("box", {{"size_z", 0.36}}, "test");
   EXPECT_NEAR(big.default_mass, 0.8, 1e-9);  // the default mass scales with the volume
 }
