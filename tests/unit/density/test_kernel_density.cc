@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "../expect_error.h"
 #include "core/common/pose.h"
 #include "core/density/kernel_density.h"
 #include "core/density/vmf.h"
@@ -246,13 +247,15 @@ TEST(KernelDensity, DescriptorMarginalAndConditional) {
 TEST(KernelDensity, KernelsReadBackAndMisuseIsRefused) {
   KernelDensity d(2);
   const float r[2] = {1, 2};
-  EXPECT_THROW(d.finalize(KernelBandwidth{}), std::invalid_argument);  // no kernel
-  EXPECT_THROW(d.add(Eigen::Vector3d(std::nan(""), 0, 0), Eigen::Quaterniond::Identity(), r), std::invalid_argument);
-  EXPECT_THROW(d.add(Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), r, -1), std::invalid_argument);
+  EXPECT_THROW_MESSAGE(d.finalize(KernelBandwidth{}), std::invalid_argument, "no kernel of positive weight");
+  EXPECT_THROW_MESSAGE(d.add(Eigen::Vector3d(std::nan(""), 0, 0), Eigen::Quaterniond::Identity(), r), std::invalid_argument,
+                       "non-finite position");
+  EXPECT_THROW_MESSAGE(d.add(Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), r, -1), std::invalid_argument,
+                       "weight must be finite");
   d.add(Eigen::Vector3d(0.1, 0, 0), Eigen::Quaterniond(2, 0, 0, 0), r, 2.0);
   d.add(Eigen::Vector3d(0.2, 0, 0), Eigen::Quaterniond::Identity(), r, 0.0);  // dropped
-  EXPECT_THROW(d.pdf(Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), r), std::logic_error);
-  EXPECT_THROW(d.finalize(KernelBandwidth{0, 1, 1}), std::invalid_argument);
+  EXPECT_THROW_MESSAGE(d.pdf(Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), r), std::logic_error, "before finalize");
+  EXPECT_THROW_MESSAGE(d.finalize(KernelBandwidth{0, 1, 1}), std::invalid_argument, "bandwidths must be positive");
   d.finalize(KernelBandwidth{});
   ASSERT_EQ(d.size(), 1u);
   const Kernel k = d.kernel(0);
@@ -263,5 +266,5 @@ TEST(KernelDensity, KernelsReadBackAndMisuseIsRefused) {
   EXPECT_EQ(d.source_index(0), 0u);
   Kernel bad;
   bad.r = Eigen::VectorXf::Zero(3);
-  EXPECT_THROW(d.add(bad), std::invalid_argument);
+  EXPECT_THROW_MESSAGE(d.add(bad), std::invalid_argument, "descriptor size 3, expected 2");
 }
