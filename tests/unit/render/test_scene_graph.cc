@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "../expect_error.h"
 #include "core/common/error.h"
 #include "render/builders/test_scenes.h"
 #include "render/scene/camera.h"
@@ -161,21 +162,21 @@ TEST(Camera, WorldUpIsImageUp) {
 
 TEST(Camera, ParsesSizeAndViewAndRejectsBadInput) {
   EXPECT_EQ(parse_image_size("800x600", "--size"), (std::pair<int, int>{800, 600}));
-  EXPECT_THROW(parse_image_size("800", "--size"), InputError);
-  EXPECT_THROW(parse_image_size("8x600", "--size"), InputError);
-  EXPECT_THROW(parse_image_size("axb", "--size"), InputError);
+  EXPECT_THROW_MESSAGE(parse_image_size("800", "--size"), InputError, "is not WxH");
+  EXPECT_THROW_MESSAGE(parse_image_size("8x600", "--size"), InputError, "within 16..8192 pixels");
+  EXPECT_THROW_MESSAGE(parse_image_size("axb", "--size"), InputError, "is not WxH");
   Camera c;
   parse_camera_view("1,2,3,0,0,0.5", "--camera", c);
   EXPECT_EQ(c.from, Eigen::Vector3d(1, 2, 3));
   EXPECT_EQ(c.at, Eigen::Vector3d(0, 0, 0.5));
-  EXPECT_THROW(parse_camera_view("1,2,3,0,0", "--camera", c), InputError);
-  EXPECT_THROW(parse_camera_view("1,1,1,1,1,1", "--camera", c), InputError);
+  EXPECT_THROW_MESSAGE(parse_camera_view("1,2,3,0,0", "--camera", c), InputError, "expected from_x");
+  EXPECT_THROW_MESSAGE(parse_camera_view("1,1,1,1,1,1", "--camera", c), InputError, "the same point");
   EXPECT_EQ(c.up, Eigen::Vector3d(0, 0, 1));  // six numbers keep the up vector
   parse_camera_view("1,2,3,0,0,0.5,0,-2,0", "--camera", c);  // a camera-frame scan: -y is up
   EXPECT_EQ(c.up, Eigen::Vector3d(0, -1, 0));
-  EXPECT_THROW(parse_camera_view("1,2,3,0,0,0.5,0,0,0", "--camera", c), InputError);
-  EXPECT_THROW(parse_camera_view("0,0,1,0,0,0,0,0,3", "--camera", c), InputError);  // up along the sight
-  EXPECT_THROW(parse_camera_view("1,2,3,0,0,0.5,0,1", "--camera", c), InputError);
+  EXPECT_THROW_MESSAGE(parse_camera_view("1,2,3,0,0,0.5,0,0,0", "--camera", c), InputError, "must not be zero");
+  EXPECT_THROW_MESSAGE(parse_camera_view("0,0,1,0,0,0,0,0,3", "--camera", c), InputError, "along the line of sight");
+  EXPECT_THROW_MESSAGE(parse_camera_view("1,2,3,0,0,0.5,0,1", "--camera", c), InputError, "expected from_x");
   // The viewer's `c` prints what --camera reads back.
   Camera d;
   d.from = Eigen::Vector3d(0.61234, -0.2, 0.45);
