@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "../expect_error.h"
 #include "core/common/error.h"
 #include "hardware/teach/teach.h"
 #include "hardware/teach/teach_session.h"
@@ -57,8 +58,8 @@ TEST(TeachSession, MovesAndTurnsInThePalmsFrameOrTheWorlds) {
   EXPECT_NEAR(s.rotate_step_deg(), 25.0, 1e-9);
   for (int i = 0; i < 20; ++i) s.scale_steps(0.5);
   EXPECT_DOUBLE_EQ(s.translate_step(), s.params().min_translate_step);
-  EXPECT_THROW(s.translate(3, 1), std::invalid_argument);
-  EXPECT_THROW(s.rotate(0, 2), std::invalid_argument);
+  EXPECT_THROW_MESSAGE(s.translate(3, 1), std::invalid_argument, "translate: axis 0-2");
+  EXPECT_THROW_MESSAGE(s.rotate(0, 2), std::invalid_argument, "rotate: axis 0-2, sign +-1");
   EXPECT_EQ(s.edits(), 6);
 }
 
@@ -73,7 +74,7 @@ TEST(TeachSession, ThePalmFacesAPointPicked) {
   const Eigen::Vector3d palm_W = s.X_WH() * palm.collision.front().X_LS.translation();
   const Eigen::Vector3d n_W = R * s.structure().palm_normal_H.normalized();
   EXPECT_NEAR((p_W - palm_W - s.params().start_clearance * n_W).norm(), 0.0, 1e-12);
-  EXPECT_THROW(s.face_point(Eigen::Vector3d(NAN, 0, 0)), std::invalid_argument);
+  EXPECT_THROW_MESSAGE(s.face_point(Eigen::Vector3d(NAN, 0, 0)), std::invalid_argument, "must be finite");
 }
 
 TEST(TeachSession, AFingerMovesItsFlexingJointsWithinTheirLimits) {
@@ -102,7 +103,7 @@ TEST(TeachSession, AFingerMovesItsFlexingJointsWithinTheirLimits) {
   ASSERT_EQ(s.selections()[static_cast<size_t>(s.selected())].name, "joint index_abduction");
   s.adjust(-1);
   EXPECT_NEAR(s.closed()[spread], -0.05, 1e-12);
-  EXPECT_THROW(s.set_preshape(Eigen::VectorXd::Zero(3)), InputError);
+  EXPECT_THROW_MESSAGE(s.set_preshape(Eigen::VectorXd::Zero(3)), InputError, "pre-shape: expected");
 }
 
 TEST(TeachSession, ClosingInPhysicsIsForgottenOnTheNextEdit) {
@@ -166,7 +167,7 @@ TEST(TeachSession, RecordsTheViewsTeachingWould) {
   int seen = 0;
   for (const Eigen::Vector3f& q : views[0].cloud.points) seen += std::isfinite(q.x());
   EXPECT_GT(seen, 1000);
-  EXPECT_THROW(TeachSession(kAssets + "/scenes/no_such_scene.json", kHand), InputError);
+  EXPECT_THROW_MESSAGE(TeachSession(kAssets + "/scenes/no_such_scene.json", kHand), InputError, "no_such_scene.json");
 }
 
 }  // namespace
