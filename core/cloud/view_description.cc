@@ -1,7 +1,5 @@
 #include "core/cloud/view_description.h"
 
-#include <utility>
-
 namespace gengrasp {
 
 DescribedView describe_view(const PointCloud& cloud, ViewPrepParams prep, FeatureParams features,

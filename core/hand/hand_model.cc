@@ -7,7 +7,6 @@
 #include <cassert>
 #include <cmath>
 #include <cstdio>
-#include <stdexcept>
 
 namespace gengrasp {
 
@@ -97,13 +96,14 @@ Eigen::VectorXd reference_configuration(const HandModel& model) {
 }
 
 bool joint_value_in_range(const HandModel& hand, int dof, double value, double slack) {
-  if (dof < 0 || dof >= hand.num_dof()) throw std::invalid_argument("joint_value_in_range: no such joint");
+  GENGRASP_CHECK(dof >= 0 && dof < hand.num_dof(), "joint_value_in_range: no such joint");
   if (!std::isfinite(value)) return false;
   if (hand.dof_wraps()[dof]) return std::abs(value) <= kMaxWrappingJointValue;
   return value >= hand.lower_limits()[dof] - slack && value <= hand.upper_limits()[dof] + slack;
 }
 
 std::string joint_range_message(const HandModel& hand, int dof, double value) {
+  GENGRASP_CHECK(dof >= 0 && dof < hand.num_dof(), "joint_range_message: no such joint");
   char text[256];
   const std::string& name = hand.dof_names()[static_cast<size_t>(dof)];
   if (hand.dof_wraps()[dof])

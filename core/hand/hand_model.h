@@ -157,8 +157,9 @@ double joint_distance(const HandModel& model, const Eigen::VectorXd& a, const Ei
 Eigen::VectorXd clamp_to_limits(const HandModel& model, const Eigen::VectorXd& q);
 bool within_limits(const HandModel& model, const Eigen::VectorXd& q, double tolerance = 0.0);
 
-// The squeeze's gamma past the grasp (Eq. 25; see ExpertParams::squeeze_gamma, which it is the
-// default of): the planner's, and that of a hand-written grasp that gives no squeeze.
+// The planner's squeeze gamma past the grasp (Eq. 25; the default of ExpertParams::squeeze_gamma,
+// which documents the choice). A hand-written grasp without a squeeze uses its own factor
+// (motion::kHandWrittenSqueezeFactor, hardware/motion/grasp.h).
 constexpr double kDefaultSqueezeGamma = -1.0;
 
 // The squeeze configuration, Eq. 25 continued past the grasp: q_grasp + gamma * delta_open, with
