@@ -19,7 +19,10 @@ set(GENGRASP_TEST_DEFS
   GENGRASP_SOURCE_DIR="${GENGRASP_SOURCE_ROOT}"
   GENGRASP_SHARED_DIR="${GENGRASP_SHARED_DIR}")
 
-# One unit-test program per folder of tests/unit (common, hand, cloud, ...).
+# One unit-test program per folder of tests/unit (common, hand, cloud, ...). The folders that
+# test core (as core's folders are named) link core alone, so they cannot lean on MuJoCo, VTK or
+# GL, as core cannot; the others link what they test.
+set(GENGRASP_CORE_TEST_AREAS cloud common density experiment geometry hand inference learning)
 file(GLOB _unit_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)
 foreach(_dir IN LISTS _unit_dirs)
   if(IS_DIRECTORY ${_dir})
@@ -27,8 +30,12 @@ foreach(_dir IN LISTS _unit_dirs)
     file(GLOB _srcs CONFIGURE_DEPENDS ${_dir}/*.cc)
     if(_srcs)
       add_executable(gengrasp_${_area}_tests ${_srcs})
-      target_link_libraries(gengrasp_${_area}_tests PRIVATE gengrasp::core gengrasp::render
-                            gengrasp::hardware GTest::gtest GTest::gtest_main)
+      if(_area IN_LIST GENGRASP_CORE_TEST_AREAS)
+        target_link_libraries(gengrasp_${_area}_tests PRIVATE gengrasp::core GTest::gtest GTest::gtest_main)
+      else()
+        target_link_libraries(gengrasp_${_area}_tests PRIVATE gengrasp::core gengrasp::render
+                              gengrasp::hardware GTest::gtest GTest::gtest_main)
+      endif()
       target_compile_definitions(gengrasp_${_area}_tests PRIVATE ${GENGRASP_TEST_DEFS})
       gengrasp_target_defaults(gengrasp_${_area}_tests)
       set(_env "${GENGRASP_TEST_ENV}")

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "core/common/pose.h"
+#include "core/geometry/triangle_mesh.h"
 #include "core/hand/hand_model.h"
 #include "core/hand/kinematics.h"
-#include "core/hand/triangle_mesh.h"
 
 namespace gengrasp {
 

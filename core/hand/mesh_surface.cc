@@ -1,6 +1,7 @@
 #include "core/hand/mesh_surface.h"
 
 #include "core/common/check.h"
+#include "core/geometry/mesh_topology.h"
 
 #include <algorithm>
 #include <cassert>

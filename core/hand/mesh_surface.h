@@ -11,8 +11,8 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "core/geometry/triangle_mesh.h"
 #include "core/hand/surface_point.h"
-#include "core/hand/triangle_mesh.h"
 
 namespace gengrasp {
 

@@ -17,8 +17,8 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/geometry/mesh_io.h"
 #include "core/hand/hand_model.h"
-#include "core/hand/mesh_io.h"
 #include "core/hand/resource_path.h"
 #include "core/hand/urdf_checks.h"
 

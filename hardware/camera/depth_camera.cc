@@ -10,7 +10,7 @@ double axial_sigma(const DepthNoise& noise, double z) {
   return noise.axial_base + noise.axial_quadratic * d * d;
 }
 
-DepthImage render_depth(const sim::TriangleBvh& world, const Pose& X_WC, const DepthSensor& sensor,
+DepthImage render_depth(const TriangleBvh& world, const Pose& X_WC, const DepthSensor& sensor,
                         const DepthNoise& noise, Rng& rng) {
   const CameraIntrinsics& K = sensor.K;
   DepthImage img;
@@ -31,7 +31,7 @@ DepthImage render_depth(const sim::TriangleBvh& world, const Pose& X_WC, const D
       const Eigen::Vector3d ray_C((su - K.cx) / K.fx, (sv - K.cy) / K.fy, 1.0);
       const double ray_len = ray_C.norm();  // distance per metre of depth
       const Eigen::Vector3d dir_W = R_WC * (ray_C / ray_len);
-      sim::TriangleBvh::Hit hit;
+      TriangleBvh::Hit hit;
       if (!world.intersect(p_WC, dir_W, 1.01 * noise.max_range * ray_len, &hit)) continue;
       // Incidence: angle between the surface normal and the ray back to the camera.
       if (std::abs(hit.normal.dot(dir_W)) < cos_max) continue;

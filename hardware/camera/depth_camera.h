@@ -19,7 +19,7 @@
 #include "core/cloud/point_cloud.h"
 #include "core/common/pose.h"
 #include "core/common/random.h"
-#include "hardware/sim/triangle_bvh.h"
+#include "core/geometry/triangle_bvh.h"
 
 namespace gengrasp::hardware {
 
@@ -50,7 +50,7 @@ double axial_sigma(const DepthNoise& noise, double z);
 // Renders the depth of `world` (triangles in world coordinates) seen from
 // X_WC. `rng` seeds one stream per image row, so the result does not depend
 // on how rows are scheduled.
-DepthImage render_depth(const sim::TriangleBvh& world, const Pose& X_WC, const DepthSensor& sensor,
+DepthImage render_depth(const TriangleBvh& world, const Pose& X_WC, const DepthSensor& sensor,
                         const DepthNoise& noise, Rng& rng);
 
 }  // namespace gengrasp::hardware

@@ -5,12 +5,12 @@
 
 namespace gengrasp::hardware {
 
-sim::TriMesh scene_surface(const sim::Scene& scene, const sim::ObjectModel& object, const Pose& X_WO) {
-  sim::TriMesh surface = sim::transformed(object.visual, X_WO);
+TriangleMesh scene_surface(const sim::Scene& scene, const sim::ObjectModel& object, const Pose& X_WO) {
+  TriangleMesh surface = transform_mesh(X_WO, object.visual);
   const sim::TableSpec& t = scene.table;
-  const sim::TriMesh table = sim::box_mesh(Eigen::Vector3d(t.size.x(), t.size.y(), t.thickness));
-  sim::append_mesh(surface, sim::transformed(table, make_pose(t.center.x(), t.center.y(), -0.5 * t.thickness,
-                                                                1, 0, 0, 0)));
+  const TriangleMesh table = make_box_mesh(Eigen::Vector3d(t.size.x(), t.size.y(), t.thickness));
+  append_mesh(surface, transform_mesh(make_pose(t.center.x(), t.center.y(), -0.5 * t.thickness,
+                                                                1, 0, 0, 0), table));
   return surface;
 }
 
@@ -20,7 +20,7 @@ Capture capture_view(const sim::Scene& scene, const sim::ObjectModel& object, co
   if (camera_index < 0 || camera_index >= n)
     throw InputError(scene.path, "has no camera " + std::to_string(camera_index) + " (it has " +
                                      std::to_string(n) + ", numbered from 0)");
-  const sim::TriangleBvh bvh(scene_surface(scene, object, settled.X_WO));
+  const TriangleBvh bvh(scene_surface(scene, object, settled.X_WO));
   Rng rng = Rng::stream(scene.seed, static_cast<std::uint64_t>(camera_index));
   Capture c;
   c.settled = settled;

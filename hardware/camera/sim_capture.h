@@ -27,7 +27,7 @@ struct Capture {
 
 // The surfaces a camera sees: the object's visual mesh at X_WO and the table
 // top box, in world coordinates.
-sim::TriMesh scene_surface(const sim::Scene& scene, const sim::ObjectModel& object, const Pose& X_WO);
+TriangleMesh scene_surface(const sim::Scene& scene, const sim::ObjectModel& object, const Pose& X_WO);
 
 // Renders camera `camera_index` of the scene with the object at `settled`.
 // The noise is seeded by the scene's seed and the camera index. Throws

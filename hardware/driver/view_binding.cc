@@ -3,15 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/geometry/triangle_bvh.h"
 #include "core/hand/mesh_surface.h"
 #include "hardware/camera/sim_capture.h"
-#include "hardware/sim/triangle_bvh.h"
 
 namespace gengrasp::hardware {
 
 ViewSceneMatch match_view_to_scene(const PointCloud& view, const sim::Scene& scene, const sim::ObjectModel& object,
                                    const Pose& X_WO, const ViewBindingParams& params) {
-  const sim::TriangleBvh bvh(scene_surface(scene, object, X_WO));
+  const TriangleBvh bvh(scene_surface(scene, object, X_WO));
   std::vector<std::size_t> finite;
   for (std::size_t i = 0; i < view.points.size(); ++i)
     if (view.points[i].allFinite()) finite.push_back(i);
@@ -22,14 +22,14 @@ ViewSceneMatch match_view_to_scene(const PointCloud& view, const sim::Scene& sce
   for (std::size_t k = 0; k < finite.size(); k += step) {
     const Eigen::Vector3d p = view.points[finite[k]].cast<double>();
     ++m.points;
-    sim::Bounds box;
+    Bounds box;
     box.lo = p.array() - params.tolerance;
     box.hi = p.array() + params.tolerance;
     faces.clear();
-    bvh.faces_overlapping(box, &faces);
+    bvh.triangles_overlapping(box, &faces);
     bool near = false;
     for (int f : faces) {
-      const Eigen::Vector3i& t = bvh.mesh().faces[static_cast<std::size_t>(f)];
+      const Eigen::Vector3i& t = bvh.mesh().triangles[static_cast<std::size_t>(f)];
       const auto& v = bvh.mesh().vertices;
       if ((p - closest_on_triangle(p, v[t[0]], v[t[1]], v[t[2]])).squaredNorm() <= tol2) {
         near = true;

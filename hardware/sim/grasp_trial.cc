@@ -224,7 +224,7 @@ TrialRecord make_trial_record(const TrialOutcome& o, const Scene& scene, const O
   r.hand_urdf = hand_urdf;
   r.object_name = object.name;
   r.object_vertices = object.visual.vertices;
-  r.object_faces = object.visual.faces;
+  r.object_faces = object.visual.triangles;
   r.table_size = scene.table.size;
   r.table_center = scene.table.center;
   r.table_thickness = scene.table.thickness;

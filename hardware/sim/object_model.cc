@@ -4,7 +4,10 @@
 #include <filesystem>
 
 #include "core/common/error.h"
-#include "hardware/sim/convex_hull.h"
+#include "core/geometry/convex_hull.h"
+#include "core/geometry/mass_properties.h"
+#include "core/geometry/mesh_io.h"
+#include "core/geometry/mesh_topology.h"
 #include "hardware/sim/procedural_object.h"
 
 namespace gengrasp::sim {
@@ -13,13 +16,13 @@ namespace {
 // Pieces smaller than this are dropped (MuJoCo cannot weigh or collide them well).
 constexpr double kMinPieceVolume = 1e-9;  // m^3, one cubic millimetre
 
-std::vector<TriMesh> pieces_from_files(const ObjectSpec& spec) {
-  std::vector<TriMesh> pieces;
+std::vector<TriangleMesh> pieces_from_files(const ObjectSpec& spec) {
+  std::vector<TriangleMesh> pieces;
   for (const std::string& file : spec.collision) {
-    const TriMesh mesh = load_mesh(file, spec.scale);
+    const TriangleMesh mesh = load_triangle_mesh(file, spec.scale);
     int kept = 0;
-    for (const TriMesh& component : connected_components(mesh)) {
-      TriMesh hull = convex_hull(component.vertices);
+    for (const TriangleMesh& component : connected_components(mesh)) {
+      TriangleMesh hull = convex_hull(component.vertices);
       if (hull.empty() || mass_properties(hull).volume < kMinPieceVolume) continue;
       pieces.push_back(std::move(hull));
       ++kept;
@@ -44,7 +47,7 @@ ObjectModel build_object(const ObjectSpec& spec) {
     default_mass = p.default_mass;
   } else {
     source = spec.mesh;
-    m.visual = load_mesh(spec.mesh, spec.scale);
+    m.visual = load_triangle_mesh(spec.mesh, spec.scale);
     if (!spec.collision.empty()) {
       m.pieces = pieces_from_files(spec);
     } else {
@@ -58,7 +61,7 @@ ObjectModel build_object(const ObjectSpec& spec) {
   if (check_edges(m.visual).nearly_watertight()) {
     mp = mass_properties(m.visual);
     if (mp.volume < 0) {  // inside out: turn the faces around
-      for (auto& f : m.visual.faces) std::swap(f[1], f[2]);
+      for (auto& f : m.visual.triangles) std::swap(f[1], f[2]);
       mp = mass_properties(m.visual);
     }
   }

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "hardware/sim/convex_decomposition.h"
-#include "hardware/sim/tri_mesh.h"
+#include "core/geometry/convex_decomposition.h"
+#include "core/geometry/triangle_mesh.h"
 
 namespace gengrasp::sim {
 
@@ -42,8 +42,8 @@ struct ObjectSpec {
 
 struct ObjectModel {
   std::string name;
-  TriMesh visual;               // surface the camera sees, object frame O
-  std::vector<TriMesh> pieces;  // convex collision pieces (hull meshes), frame O
+  TriangleMesh visual;               // surface the camera sees, object frame O
+  std::vector<TriangleMesh> pieces;  // convex collision pieces (hull meshes), frame O
   double mass = 0.0;            // kg
   Eigen::Vector3d com = Eigen::Vector3d::Zero();      // centre of mass in O
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // about com, axes of O, kg m^2

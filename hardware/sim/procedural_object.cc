@@ -5,7 +5,8 @@
 #include <functional>
 
 #include "core/common/error.h"
-#include "hardware/sim/convex_hull.h"
+#include "core/geometry/convex_hull.h"
+#include "core/geometry/mass_properties.h"
 #include "hardware/sim/procedural_object_parts.h"
 
 namespace gengrasp::sim {
@@ -42,12 +43,12 @@ Params resolve(const Params& defaults, const Params& user, const std::string& na
   return p;
 }
 
-TriMesh hull_of(const std::vector<Eigen::Vector3d>& pts) { return convex_hull(pts); }
+TriangleMesh hull_of(const std::vector<Eigen::Vector3d>& pts) { return convex_hull(pts); }
 
 ProceduralObject make_box(const Params& p) {
   const Eigen::Vector3d size(p.at("size_x"), p.at("size_y"), p.at("size_z"));
   ProceduralObject o;
-  o.visual = transformed(box_mesh(size), make_pose(0, 0, 0.5 * size.z(), 1, 0, 0, 0));
+  o.visual = transform_mesh(make_pose(0, 0, 0.5 * size.z(), 1, 0, 0, 0), make_box_mesh(size));
   o.pieces = {o.visual};
   return o;
 }
@@ -233,8 +234,8 @@ ProceduralObject make_procedural(const std::string& name, const Params& params, 
   return o;
 }
 
-TriMesh lathe(const std::vector<Eigen::Vector2d>& profile, int segments) {
-  TriMesh m;
+TriangleMesh lathe(const std::vector<Eigen::Vector2d>& profile, int segments) {
+  TriangleMesh m;
   const int n = static_cast<int>(profile.size());
   // ring[i]: first vertex of profile point i (a single vertex on the axis).
   std::vector<int> ring(n);
@@ -248,22 +249,9 @@ TriMesh lathe(const std::vector<Eigen::Vector2d>& profile, int segments) {
   for (int i = 0; i + 1 < n; ++i)
     for (int j = 0; j < segments; ++j) {
       const int a0 = vertex(i, j), a1 = vertex(i, j + 1), b0 = vertex(i + 1, j), b1 = vertex(i + 1, j + 1);
-      if (a0 != a1) m.faces.emplace_back(a0, a1, b0);
-      if (b0 != b1) m.faces.emplace_back(a1, b1, b0);
+      if (a0 != a1) m.triangles.emplace_back(a0, a1, b0);
+      if (b0 != b1) m.triangles.emplace_back(a1, b1, b0);
     }
-  return m;
-}
-
-TriMesh box_mesh(const Eigen::Vector3d& size) {
-  TriMesh m;
-  const Eigen::Vector3d h = 0.5 * size;
-  for (int c = 0; c < 8; ++c)
-    m.vertices.emplace_back((c & 1) ? h.x() : -h.x(), (c & 2) ? h.y() : -h.y(), (c & 4) ? h.z() : -h.z());
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : quads) {
-    m.faces.emplace_back(q[0], q[1], q[2]);
-    m.faces.emplace_back(q[0], q[2], q[3]);
-  }
   return m;
 }
 

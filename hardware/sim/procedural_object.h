@@ -48,13 +48,13 @@
 #include <string>
 #include <vector>
 
-#include "hardware/sim/tri_mesh.h"
+#include "core/geometry/triangle_mesh.h"
 
 namespace gengrasp::sim {
 
 struct ProceduralObject {
-  TriMesh visual;               // closed surface(s), object frame
-  std::vector<TriMesh> pieces;  // convex collision pieces (hull meshes), object frame
+  TriangleMesh visual;               // closed surface(s), object frame
+  std::vector<TriangleMesh> pieces;  // convex collision pieces (hull meshes), object frame
   double default_mass = 0.0;    // kg, a real object's mass at the default size
 };
 
@@ -70,8 +70,7 @@ ProceduralObject make_procedural(const std::string& name, const std::map<std::st
 // Building blocks, exposed for tests.
 // Surface of revolution about z of a profile (r, z) that starts and ends on
 // the axis (r = 0) and keeps the solid on its left; closed, outward faces.
-TriMesh lathe(const std::vector<Eigen::Vector2d>& profile, int segments);
-// Closed box centred at the origin.
-TriMesh box_mesh(const Eigen::Vector3d& size);
+TriangleMesh lathe(const std::vector<Eigen::Vector2d>& profile, int segments);
+// Closed boxes: make_box_mesh (core/geometry/triangle_mesh.h).
 
 }  // namespace gengrasp::sim

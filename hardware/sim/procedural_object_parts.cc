@@ -4,7 +4,9 @@
 #include <utility>
 
 #include "core/common/error.h"
-#include "hardware/sim/convex_hull.h"
+#include "core/geometry/convex_hull.h"
+#include "core/geometry/mass_properties.h"
+#include "core/geometry/mesh_topology.h"
 
 namespace gengrasp::sim::parts {
 
@@ -20,22 +22,22 @@ void add_circle(std::vector<Eigen::Vector3d>& pts, double r, double z, int n) {
   for (int i = 0; i < n; ++i) pts.push_back(on_circle(r, 2 * kPi * i / n, z));
 }
 
-TriMesh frustum_piece(double r0, double z0, double r1, double z1) {
+TriangleMesh frustum_piece(double r0, double z0, double r1, double z1) {
   std::vector<Eigen::Vector3d> pts;
   add_circle(pts, r0, z0, 32);
   add_circle(pts, r1, z1, 32);
   return convex_hull(pts);
 }
 
-TriMesh outward(TriMesh mesh) {
+TriangleMesh outward(TriangleMesh mesh) {
   if (mass_properties(mesh).volume < 0)
-    for (auto& f : mesh.faces) std::swap(f[1], f[2]);
+    for (auto& f : mesh.triangles) std::swap(f[1], f[2]);
   return mesh;
 }
 
-TriMesh arc_tube(double cx, double cz, double ra, double a0, double a1, double rt, int steps, int sides) {
+TriangleMesh arc_tube(double cx, double cz, double ra, double a0, double a1, double rt, int steps, int sides) {
   auto centre = [&](double a) { return Eigen::Vector3d(cx + ra * std::cos(a), 0, cz + ra * std::sin(a)); };
-  TriMesh m;
+  TriangleMesh m;
   for (int s = 0; s <= steps; ++s) {
     const double a = a0 + (a1 - a0) * s / steps;
     const Eigen::Vector3d c = centre(a);
@@ -50,24 +52,24 @@ TriMesh arc_tube(double cx, double cz, double ra, double a0, double a1, double r
     for (int k = 0; k < sides; ++k) {
       const int a = s * sides + k, b = s * sides + (k + 1) % sides;
       const int c = a + sides, d = b + sides;
-      m.faces.emplace_back(a, c, b);
-      m.faces.emplace_back(b, c, d);
+      m.triangles.emplace_back(a, c, b);
+      m.triangles.emplace_back(b, c, d);
     }
   const int first = static_cast<int>(m.vertices.size());
   m.vertices.push_back(centre(a0));
   m.vertices.push_back(centre(a1));
   for (int k = 0; k < sides; ++k) {
     const int k1 = (k + 1) % sides;
-    m.faces.emplace_back(first, k, k1);
-    m.faces.emplace_back(first + 1, steps * sides + k1, steps * sides + k);
+    m.triangles.emplace_back(first, k, k1);
+    m.triangles.emplace_back(first + 1, steps * sides + k1, steps * sides + k);
   }
   // Orientation depends on the sweep direction: flip when inside out.
   return outward(std::move(m));
 }
 
-std::vector<TriMesh> arc_tube_pieces(double cx, double cz, double ra, double a0, double a1, double rt,
+std::vector<TriangleMesh> arc_tube_pieces(double cx, double cz, double ra, double a0, double a1, double rt,
                                      int segs) {
-  std::vector<TriMesh> pieces;
+  std::vector<TriangleMesh> pieces;
   for (int s = 0; s < segs; ++s) {
     std::vector<Eigen::Vector3d> pts;
     for (double a : {a0 + (a1 - a0) * s / segs, a0 + (a1 - a0) * (s + 1) / segs}) {
@@ -83,7 +85,7 @@ std::vector<TriMesh> arc_tube_pieces(double cx, double cz, double ra, double a0,
   return pieces;
 }
 
-TriMesh lathe_loop(const std::vector<Eigen::Vector2d>& loop, int segments) {
+TriangleMesh lathe_loop(const std::vector<Eigen::Vector2d>& loop, int segments) {
   // The open lathe of the loop closed on its first point: the last ring is
   // computed exactly as the first, so welding exact duplicates closes it.
   std::vector<Eigen::Vector2d> profile = loop;
@@ -91,10 +93,10 @@ TriMesh lathe_loop(const std::vector<Eigen::Vector2d>& loop, int segments) {
   return outward(weld_vertices(lathe(profile, segments), 0.0));
 }
 
-std::vector<TriMesh> wall_pieces(const Eigen::Vector2d& out0, const Eigen::Vector2d& out1,
+std::vector<TriangleMesh> wall_pieces(const Eigen::Vector2d& out0, const Eigen::Vector2d& out1,
                                  const Eigen::Vector2d& in0, const Eigen::Vector2d& in1, int sectors) {
   const int sub = kSegments / sectors;  // lathe steps per sector
-  std::vector<TriMesh> pieces;
+  std::vector<TriangleMesh> pieces;
   for (int s = 0; s < sectors; ++s) {
     std::vector<Eigen::Vector3d> pts;
     for (int k = 0; k <= sub; ++k) {
@@ -112,7 +114,7 @@ std::vector<TriMesh> wall_pieces(const Eigen::Vector2d& out0, const Eigen::Vecto
   return pieces;
 }
 
-TriMesh rod(const Eigen::Vector3d& p0, double r0, const Eigen::Vector3d& p1, double r1, int sides) {
+TriangleMesh rod(const Eigen::Vector3d& p0, double r0, const Eigen::Vector3d& p1, double r1, int sides) {
   const Eigen::Vector3d axis = (p1 - p0).normalized();
   // Any unit vector not along the axis, then two normals spanning the circles.
   const Eigen::Vector3d helper = std::abs(axis.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
@@ -127,10 +129,10 @@ TriMesh rod(const Eigen::Vector3d& p0, double r0, const Eigen::Vector3d& p1, dou
   return convex_hull(pts);
 }
 
-TriMesh extrude_band_x(const std::vector<Eigen::Vector2d>& outer, const std::vector<Eigen::Vector2d>& inner,
+TriangleMesh extrude_band_x(const std::vector<Eigen::Vector2d>& outer, const std::vector<Eigen::Vector2d>& inner,
                        double x0, double x1) {
   const int n = static_cast<int>(outer.size());
-  TriMesh m;
+  TriangleMesh m;
   // Vertex (end e, side s, point i): e in {x0, x1}, s in {outer, inner}.
   auto id = [n](int e, int s, int i) { return (2 * e + s) * n + i; };
   for (double x : {x0, x1})
@@ -144,15 +146,15 @@ TriMesh extrude_band_x(const std::vector<Eigen::Vector2d>& outer, const std::vec
   for (int k = 0; k < L; ++k) {
     const auto [sa, ia] = loop[k];
     const auto [sb, ib] = loop[(k + 1) % L];
-    m.faces.emplace_back(id(0, sa, ia), id(0, sb, ib), id(1, sb, ib));
-    m.faces.emplace_back(id(0, sa, ia), id(1, sb, ib), id(1, sa, ia));
+    m.triangles.emplace_back(id(0, sa, ia), id(0, sb, ib), id(1, sb, ib));
+    m.triangles.emplace_back(id(0, sa, ia), id(1, sb, ib), id(1, sa, ia));
   }
   // End caps: quads between consecutive point pairs, facing -x at x0, +x at x1.
   for (int i = 0; i + 1 < n; ++i) {
-    m.faces.emplace_back(id(1, 0, i), id(1, 0, i + 1), id(1, 1, i + 1));
-    m.faces.emplace_back(id(1, 0, i), id(1, 1, i + 1), id(1, 1, i));
-    m.faces.emplace_back(id(0, 0, i), id(0, 1, i + 1), id(0, 0, i + 1));
-    m.faces.emplace_back(id(0, 0, i), id(0, 1, i), id(0, 1, i + 1));
+    m.triangles.emplace_back(id(1, 0, i), id(1, 0, i + 1), id(1, 1, i + 1));
+    m.triangles.emplace_back(id(1, 0, i), id(1, 1, i + 1), id(1, 1, i));
+    m.triangles.emplace_back(id(0, 0, i), id(0, 1, i + 1), id(0, 0, i + 1));
+    m.triangles.emplace_back(id(0, 0, i), id(0, 1, i), id(0, 1, i + 1));
   }
   return outward(std::move(m));
 }

@@ -5,15 +5,15 @@
 #include <algorithm>
 #include <cmath>
 
-#include "hardware/sim/convex_hull.h"
+#include "core/geometry/convex_hull.h"
 #include "hardware/sim/procedural_object_parts.h"
 
 namespace gengrasp::sim::parts {
 namespace {
 
 // A closed box of the given size centred at c.
-TriMesh box_at(const Eigen::Vector3d& size, const Eigen::Vector3d& c) {
-  return transformed(box_mesh(size), make_pose(c.x(), c.y(), c.z(), 1, 0, 0, 0));
+TriangleMesh box_at(const Eigen::Vector3d& size, const Eigen::Vector3d& c) {
+  return transform_mesh(make_pose(c.x(), c.y(), c.z(), 1, 0, 0, 0), make_box_mesh(size));
 }
 
 // Corners of a rounded rectangle (sx by sy, corner radius rc, 8 steps a
@@ -56,7 +56,7 @@ ProceduralObject make_saucepan(const Params& p, const std::string& where) {
   o.visual = lathe({{0, 0}, {R, 0}, {R, H}, {Ri, H}, {Ri, tb}, {0, tb}}, kSegments);
   // The handle starts inside the wall (its inner end sinks into it).
   const double x0 = R - 0.5 * w, x1 = R + L;
-  const TriMesh handle = box_at({x1 - x0, hw, ht}, {0.5 * (x0 + x1), 0, hz});
+  const TriangleMesh handle = box_at({x1 - x0, hw, ht}, {0.5 * (x0 + x1), 0, hz});
   append_mesh(o.visual, handle);
   o.pieces = wall_pieces({R, 0}, {R, H}, {Ri, 0}, {Ri, H}, 16);
   o.pieces.push_back(frustum_piece(Ri, 0, Ri, tb));
@@ -83,7 +83,7 @@ ProceduralObject make_kettle(const Params& p, const std::string& where) {
   for (auto& piece : arc_tube_pieces(0, H, ra, -d, kPi + d, rt, 8)) o.pieces.push_back(std::move(piece));
   // Spout: leaves the wall at 40% of the height, 45 degrees up, its root inside.
   const Eigen::Vector3d dir(std::sqrt(0.5), 0, std::sqrt(0.5)), exit(R, 0, 0.4 * H);
-  const TriMesh spout = rod(exit - 0.35 * R * dir, 1.2 * rs, exit + ls * dir, rs, 16);
+  const TriangleMesh spout = rod(exit - 0.35 * R * dir, 1.2 * rs, exit + ls * dir, rs, 16);
   append_mesh(o.visual, spout);
   o.pieces.push_back(spout);
   return o;
@@ -116,7 +116,7 @@ ProceduralObject make_spray_can(const Params& p, const std::string& where) {
   ProceduralObject o;
   o.visual = lathe({{0, 0}, {R, 0}, {R, hb}, {rc, hb}, {rc, H}, {0, H}}, kSegments);
   // Nozzle: a small block off-centre on the cap, sunk 0.1 n into it.
-  const TriMesh nozzle = box_at({n, 0.8 * n, 0.8 * n}, {0.4 * rc, 0, H + 0.3 * n});
+  const TriangleMesh nozzle = box_at({n, 0.8 * n, 0.8 * n}, {0.4 * rc, 0, H + 0.3 * n});
   append_mesh(o.visual, nozzle);
   o.pieces = {frustum_piece(R, 0, R, hb), frustum_piece(rc, hb, rc, H), nozzle};
   return o;

@@ -6,8 +6,9 @@
 #include <tuple>
 
 #include "core/common/error.h"
+#include "core/geometry/convex_hull.h"
+#include "core/geometry/mass_properties.h"
 #include "core/inference/unseen_side.h"
-#include "hardware/sim/convex_hull.h"
 
 namespace gengrasp::sim {
 namespace {
@@ -18,7 +19,7 @@ using CellKey = std::tuple<long, long, long>;
 
 // The surface points and their copies behind it, cut into cubes: one convex
 // piece per cube (with the points within `overlap` of it), largest first.
-std::vector<TriMesh> surface_pieces(const std::vector<Eigen::Vector3d>& front,
+std::vector<TriangleMesh> surface_pieces(const std::vector<Eigen::Vector3d>& front,
                                     const std::vector<Eigen::Vector3d>& behind, const ViewProxyParams& p) {
   std::map<CellKey, std::vector<int>> cells;
   for (int i = 0; i < static_cast<int>(front.size()); ++i) {
@@ -37,7 +38,7 @@ std::vector<TriMesh> surface_pieces(const std::vector<Eigen::Vector3d>& front,
   for (const auto& [key, members] : cells)
     if (static_cast<int>(members.size()) >= p.min_piece_points) order.push_back({static_cast<int>(members.size()), &members});
   std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  std::vector<TriMesh> pieces;
+  std::vector<TriangleMesh> pieces;
   std::vector<Eigen::Vector3d> pts;
   for (const auto& [count, members] : order) {
     if (static_cast<int>(pieces.size()) >= p.max_pieces) break;
@@ -46,7 +47,7 @@ std::vector<TriMesh> surface_pieces(const std::vector<Eigen::Vector3d>& front,
       pts.push_back(front[static_cast<size_t>(i)]);
       pts.push_back(behind[static_cast<size_t>(i)]);
     }
-    TriMesh hull = convex_hull(pts);
+    TriangleMesh hull = convex_hull(pts);
     if (!hull.empty() && mass_properties(hull).volume > 1e-9) pieces.push_back(std::move(hull));
   }
   return pieces;
@@ -67,7 +68,7 @@ std::vector<Eigen::Vector3d> pushed_behind(const std::vector<Eigen::Vector3d>& p
 
 // The fitted primitive as one convex piece (a sphere of 12 x 24 vertices, a
 // 32-sided prism, a box), its lowest point lifted or lowered onto the table.
-TriMesh primitive_piece(const PrimitiveFit& f) {
+TriangleMesh primitive_piece(const PrimitiveFit& f) {
   constexpr double kPi = 3.14159265358979323846;
   std::vector<Eigen::Vector3d> pts;
   if (f.kind == PrimitiveFit::Kind::kSphere) {
@@ -102,19 +103,19 @@ TriMesh primitive_piece(const PrimitiveFit& f) {
 // The object of the stand-in from its pieces: its mass from the hull of
 // `hull_points` (of the pieces when that is flat or empty) at the assumed
 // density, its inertia that solid's; the table under it; at rest where seen.
-ViewProxy finish_proxy(ViewProxy proxy, std::vector<TriMesh> pieces, int front_pieces, int back_pieces,
+ViewProxy finish_proxy(ViewProxy proxy, std::vector<TriangleMesh> pieces, int front_pieces, int back_pieces,
                        const std::vector<Eigen::Vector3d>& hull_points, const ViewProxyParams& params) {
   proxy.front_pieces = front_pieces;
   proxy.back_pieces = back_pieces;
   ObjectModel& o = proxy.object;
   o.name = "view_proxy";
   o.pieces = std::move(pieces);
-  for (const TriMesh& piece : o.pieces) append_mesh(o.visual, piece);
-  const TriMesh hull = hull_points.empty() ? TriMesh{} : convex_hull(hull_points);
+  for (const TriangleMesh& piece : o.pieces) append_mesh(o.visual, piece);
+  const TriangleMesh hull = hull_points.empty() ? TriangleMesh{} : convex_hull(hull_points);
   MassProperties mp = hull.empty() ? MassProperties{} : mass_properties(hull);
   if (!(mp.volume > 1e-9)) {
     std::vector<MassProperties> parts;
-    for (const TriMesh& piece : o.pieces) parts.push_back(mass_properties(piece));
+    for (const TriangleMesh& piece : o.pieces) parts.push_back(mass_properties(piece));
     mp = combine(parts);
   }
   o.volume = mp.volume;
@@ -165,7 +166,7 @@ ViewProxy make_view_proxy(const std::vector<Eigen::Vector3d>& p_W, const Eigen::
     proxy.primitive = fit_resting_primitive(front, cam, params.fit, &proxy.sphere_fit, &proxy.cylinder_fit,
                                             &proxy.standing_fit, &proxy.box_fit);
     if (proxy.primitive.kind != PrimitiveFit::Kind::kNone) {
-      TriMesh piece = primitive_piece(proxy.primitive);
+      TriangleMesh piece = primitive_piece(proxy.primitive);
       if (piece.empty() || !(mass_properties(piece).volume > 1e-9)) proxy.primitive = PrimitiveFit{};
       else return finish_proxy(std::move(proxy), {std::move(piece)}, 1, 0, {}, params);
     }
@@ -180,7 +181,7 @@ ViewProxy make_view_proxy(const std::vector<Eigen::Vector3d>& p_W, const Eigen::
       if (front[i].z() < z_min + params.base_band) front.push_back({front[i].x(), front[i].y(), kTableGap});
   }
   const std::vector<Eigen::Vector3d> front_behind = pushed_behind(front, cam, params.shell);
-  std::vector<TriMesh> pieces = surface_pieces(front, front_behind, params);
+  std::vector<TriangleMesh> pieces = surface_pieces(front, front_behind, params);
   proxy.front_pieces = static_cast<int>(pieces.size());
   if (pieces.empty()) throw InputError(where, "too few points above the table to build a stand-in object");
 
@@ -191,9 +192,9 @@ ViewProxy make_view_proxy(const std::vector<Eigen::Vector3d>& p_W, const Eigen::
   if (axis) {
     const std::vector<Eigen::Vector3d> back = turned_about_axis(front, *axis, Eigen::Vector3d::UnitZ());
     const std::vector<Eigen::Vector3d> back_behind = turned_about_axis(front_behind, *axis, Eigen::Vector3d::UnitZ());
-    std::vector<TriMesh> more = surface_pieces(back, back_behind, params);
+    std::vector<TriangleMesh> more = surface_pieces(back, back_behind, params);
     proxy.back_pieces = static_cast<int>(more.size());
-    for (TriMesh& m : more) pieces.push_back(std::move(m));
+    for (TriangleMesh& m : more) pieces.push_back(std::move(m));
     hull_points.insert(hull_points.end(), back.begin(), back.end());
   }
 

@@ -5,14 +5,13 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "core/common/json_input.h"
 #include "core/cloud/cloud_io.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/json_input.h"
 #include "core/common/pose_json.h"
 #include "core/common/random.h"
 #include "core/hand/hand_model.h"
-#include "hardware/teach/close_to_contact.h"
 #include "core/learning/learner.h"
 #include "hardware/camera/sim_capture.h"
 #include "hardware/sim/grasp_trial.h"
@@ -20,6 +19,7 @@
 #include "hardware/sim/physics_close.h"
 #include "hardware/sim/scene.h"
 #include "hardware/sim/settle.h"
+#include "hardware/teach/close_to_contact.h"
 
 namespace gengrasp::hardware {
 namespace fs = std::filesystem;
@@ -38,10 +38,10 @@ std::map<std::string, double> joints_of(const json& j, const std::string& file, 
 }
 
 // Area-uniform samples of a triangle mesh, moved by X_WO.
-std::vector<Eigen::Vector3d> sample_mesh(const sim::TriMesh& mesh, const Pose& X_WO, int count, Rng& rng) {
+std::vector<Eigen::Vector3d> sample_mesh(const TriangleMesh& mesh, const Pose& X_WO, int count, Rng& rng) {
   std::vector<double> cumulative;
   double total = 0.0;
-  for (const auto& f : mesh.faces) {
+  for (const auto& f : mesh.triangles) {
     const Eigen::Vector3d a = mesh.vertices[static_cast<size_t>(f[0])], b = mesh.vertices[static_cast<size_t>(f[1])],
                           c = mesh.vertices[static_cast<size_t>(f[2])];
     total += 0.5 * (b - a).cross(c - a).norm();
@@ -51,7 +51,7 @@ std::vector<Eigen::Vector3d> sample_mesh(const sim::TriMesh& mesh, const Pose& X
   for (int i = 0; i < count && total > 0; ++i) {
     const size_t k = static_cast<size_t>(std::lower_bound(cumulative.begin(), cumulative.end(), rng.uniform() * total) -
                                          cumulative.begin());
-    const auto& f = mesh.faces[std::min(k, mesh.faces.size() - 1)];
+    const auto& f = mesh.triangles[std::min(k, mesh.triangles.size() - 1)];
     double u = rng.uniform(), v = rng.uniform();
     if (u + v > 1) u = 1 - u, v = 1 - v;
     const Eigen::Vector3d a = mesh.vertices[static_cast<size_t>(f[0])], b = mesh.vertices[static_cast<size_t>(f[1])],

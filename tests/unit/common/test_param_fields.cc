@@ -9,7 +9,6 @@
 #include "core/common/param_fields.h"
 #include "core/inference/grasp_io.h"
 #include "core/learning/learner.h"
-#include "hardware/sim/physics_check.h"
 
 using namespace gengrasp;
 
@@ -47,14 +46,12 @@ TEST(ParamFields, ARangeIsCheckedWithTheKeyAndTheRangeInTheMessage) {
 }
 
 TEST(ParamFields, EveryDefaultLiesInItsRangeAndTheBoundsThatBoundMemoryHold) {
-  // The defaults go back in through the checks unchanged (plan, learn, physics check).
+  // The defaults go back in through the checks unchanged (plan, learn; the physics check's in
+  // tests/unit/sim/test_physics_check_params.cc).
   PlanParams plan;
   EXPECT_NO_THROW(apply_plan_json(plan_params_json(plan), plan, "defaults"));
   LearnParams learn;
   EXPECT_NO_THROW(apply_json(to_json(learn), learn, "defaults"));
-  sim::PhysicsCheckParams check;
-  EXPECT_NO_THROW(apply_fields_json(sim::physics_check_fields(check), fields_to_json(sim::physics_check_fields(check)),
-                                    "defaults"));
   // Values that would exhaust memory or time, or mean nothing (found by trying them), are refused.
   const std::vector<nlohmann::json> bad = {
       {{"query", {{"kernels", 2000000000}}}},    {{"initial_grasps", -5}},
@@ -67,5 +64,4 @@ TEST(ParamFields, EveryDefaultLiesInItsRangeAndTheBoundsThatBoundMemoryHold) {
   }
   LearnParams l;
   EXPECT_THROW(apply_json({{"clustering", {{"damping", 1.0}}}}, l, "x"), InputError);
-  EXPECT_THROW(apply_field_assignment(sim::physics_check_fields(check), "proxy.density=0"), InputError);
 }

@@ -5,10 +5,10 @@
 #include <limits>
 
 #include "core/common/random.h"
+#include "core/geometry/mesh_topology.h"
 #include "core/hand/mesh_surface.h"
 #include "core/hand/primitive_distance.h"
 #include "core/hand/shape.h"
-#include "core/hand/triangle_mesh.h"
 
 using namespace gengrasp;
 
@@ -180,27 +180,6 @@ TEST(Triangle, ClosestPointMatchesDenseSampling) {
     ASSERT_LE((q - p).norm(), best + 1e-9);
     ASSERT_GE((q - p).norm(), best - 0.02);  // grid spacing bound
   }
-}
-
-TEST(TriangleMesh, BoxMeshIsClosedWithPositiveVolume) {
-  const TriangleMesh m = make_box_mesh(Eigen::Vector3d(1, 2, 3));
-  EXPECT_TRUE(is_closed(m));
-  EXPECT_NEAR(mesh_volume(m), 6.0, 1e-12);
-  EXPECT_NEAR(mesh_area(m), 22.0, 1e-12);
-  TriangleMesh open = m;
-  open.triangles.pop_back();
-  EXPECT_FALSE(is_closed(open));
-  // Welding a triangle soup (every triangle with its own vertices) recovers the closed box.
-  TriangleMesh soup;
-  for (const auto& t : m.triangles) {
-    const int base = static_cast<int>(soup.vertices.size());
-    for (int k = 0; k < 3; ++k) soup.vertices.push_back(m.vertices[t[k]]);
-    soup.triangles.emplace_back(base, base + 1, base + 2);
-  }
-  EXPECT_FALSE(is_closed(soup));
-  const TriangleMesh welded = weld_vertices(soup);
-  EXPECT_EQ(welded.vertices.size(), 8u);
-  EXPECT_TRUE(is_closed(welded));
 }
 
 TEST(MeshSurface, BoxMeshMatchesBoxPrimitive) {

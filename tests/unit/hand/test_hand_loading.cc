@@ -4,14 +4,14 @@
 #include <cmath>
 #include <set>
 
+#include "../common/shared_data.h"
 #include "core/common/atomic_file.h"
 #include "core/common/random.h"
+#include "core/geometry/mesh_io.h"
 #include "core/hand/hand_model.h"
 #include "core/hand/kinematics.h"
-#include "core/hand/mesh_io.h"
 #include "core/hand/resource_path.h"
 #include "hand_test_util.h"
-#include "../common/shared_data.h"
 
 using namespace gengrasp;
 using test::input_error_of;

@@ -2,37 +2,24 @@
 #pragma once
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 #include "../common/shared_data.h"
-#include "hardware/sim/tri_mesh.h"
+#include "../test_files.h"
+#include "core/geometry/triangle_mesh.h"
 
-namespace gengrasp::sim::test {
+// The simulation tests' helpers join those of test_files.h (sim::test names the same namespace).
+namespace gengrasp::sim {
+namespace test = ::gengrasp::test;
+}  // namespace gengrasp::sim
 
-// A fresh empty folder under the system's temporary folder, its own for each test and process
-// (ctest -j runs the tests of one program in parallel: a folder shared by two tests races).
-inline std::string temp_dir(const std::string& name) {
-  std::string unique = name + "_" + std::to_string(::getpid());
-  if (const auto* info = ::testing::UnitTest::GetInstance()->current_test_info())
-    unique += std::string("_") + info->test_suite_name() + "_" + info->name();
-  const auto dir = std::filesystem::temp_directory_path() / ("gengrasp_sim_" + unique);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
-
-inline void write_text(const std::string& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-}
+namespace gengrasp::test {
 
 // True when p lies inside the convex hull mesh (all faces' planes).
-inline bool inside_convex(const TriMesh& hull, const Eigen::Vector3d& p) {
-  for (const auto& f : hull.faces) {
+inline bool inside_convex(const TriangleMesh& hull, const Eigen::Vector3d& p) {
+  for (const auto& f : hull.triangles) {
     const Eigen::Vector3d& a = hull.vertices[f[0]];
     const Eigen::Vector3d n = (hull.vertices[f[1]] - a).cross(hull.vertices[f[2]] - a);
     if (n.dot(p - a) > 1e-12) return false;
@@ -40,32 +27,9 @@ inline bool inside_convex(const TriMesh& hull, const Eigen::Vector3d& p) {
   return true;
 }
 
-// Writes a mesh as Wavefront OBJ.
-inline void write_obj(const std::string& path, const TriMesh& mesh) {
-  std::ofstream out(path);
-  for (const auto& v : mesh.vertices) out << "v " << v.x() << " " << v.y() << " " << v.z() << "\n";
-  for (const auto& f : mesh.faces) out << "f " << f[0] + 1 << " " << f[1] + 1 << " " << f[2] + 1 << "\n";
-}
-
-// Writes a mesh as ASCII STL (no shared vertices, like V-HACD's output).
-inline void write_stl(const std::string& path, const TriMesh& mesh) {
-  std::ofstream out(path);
-  out << "solid pieces\n";
-  for (const auto& f : mesh.faces) {
-    const Eigen::Vector3d& a = mesh.vertices[f[0]];
-    const Eigen::Vector3d& b = mesh.vertices[f[1]];
-    const Eigen::Vector3d& c = mesh.vertices[f[2]];
-    const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
-    out << "facet normal " << n.x() << " " << n.y() << " " << n.z() << "\nouter loop\n";
-    for (const auto* p : {&a, &b, &c}) out << "vertex " << p->x() << " " << p->y() << " " << p->z() << "\n";
-    out << "endloop\nendfacet\n";
-  }
-  out << "endsolid pieces\n";
-}
-
 inline std::string shared_dir() { return ::gengrasp::testdata::shared_data_dir(); }
 inline std::string source_dir() { return GENGRASP_SOURCE_DIR; }
 inline std::string ycb_mug_dir() { return shared_dir() + "/assets/objects/ycb/025_mug/google_16k"; }
 inline bool have_ycb_mug() { return std::filesystem::exists(ycb_mug_dir() + "/textured.obj"); }
 
-}  // namespace gengrasp::sim::test
+}  // namespace gengrasp::test

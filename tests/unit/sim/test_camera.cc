@@ -17,10 +17,10 @@ using namespace gengrasp::hardware;
 namespace {
 
 // A 0.1 x 0.1 x 0.2 box on a 1 m table, seen from 0.8 m straight above.
-sim::TriangleBvh box_on_table() {
-  sim::TriMesh world = sim::transformed(sim::box_mesh({0.1, 0.1, 0.2}), make_pose(0, 0, 0.1, 1, 0, 0, 0));
-  sim::append_mesh(world, sim::transformed(sim::box_mesh({1, 1, 0.04}), make_pose(0, 0, -0.02, 1, 0, 0, 0)));
-  return sim::TriangleBvh(world);
+TriangleBvh box_on_table() {
+  TriangleMesh world = transform_mesh(make_pose(0, 0, 0.1, 1, 0, 0, 0), make_box_mesh({0.1, 0.1, 0.2}));
+  append_mesh(world, transform_mesh(make_pose(0, 0, -0.02, 1, 0, 0, 0), make_box_mesh({1, 1, 0.04})));
+  return TriangleBvh(world);
 }
 
 Pose overhead(double height) {
@@ -30,7 +30,7 @@ Pose overhead(double height) {
 }  // namespace
 
 TEST(DepthCamera, ExactDepthOfAKnownBox) {
-  const sim::TriangleBvh world = box_on_table();
+  const TriangleBvh world = box_on_table();
   DepthNoise exact;
   exact.enabled = false;
   Rng rng(1);
@@ -54,8 +54,8 @@ TEST(DepthCamera, ExactDepthOfAKnownBox) {
 TEST(DepthCamera, AxialNoiseMatchesTheModel) {
   // A flat table at 0.7 m, no lateral jitter: the spread is the axial sigma
   // plus the disparity quantisation (step^2 / 12).
-  sim::TriMesh table = sim::box_mesh({4, 4, 0.04});
-  const sim::TriangleBvh world(sim::transformed(table, make_pose(0, 0, -0.02, 1, 0, 0, 0)));
+  TriangleMesh table = make_box_mesh({4, 4, 0.04});
+  const TriangleBvh world(transform_mesh(make_pose(0, 0, -0.02, 1, 0, 0, 0), table));
   DepthNoise noise;
   noise.lateral_sigma = 0.0;
   Rng rng(11);
@@ -77,8 +77,8 @@ TEST(DepthCamera, AxialNoiseMatchesTheModel) {
 
 TEST(DepthCamera, GrazingSurfacesReturnNothing) {
   // Seen 80 degrees from its normal the table is dropped; at 60 it is kept.
-  sim::TriMesh table = sim::box_mesh({20, 20, 0.04});
-  const sim::TriangleBvh world(sim::transformed(table, make_pose(0, 0, -0.02, 1, 0, 0, 0)));
+  TriangleMesh table = make_box_mesh({20, 20, 0.04});
+  const TriangleBvh world(transform_mesh(make_pose(0, 0, -0.02, 1, 0, 0, 0), table));
   Rng rng(2);
   auto centre_depth = [&](double angle_deg) {
     const double a = angle_deg * M_PI / 180;
@@ -91,7 +91,7 @@ TEST(DepthCamera, GrazingSurfacesReturnNothing) {
 }
 
 TEST(DepthCamera, SameSeedSameImage) {
-  const sim::TriangleBvh world = box_on_table();
+  const TriangleBvh world = box_on_table();
   Rng a(5), b(5), c(6);
   const DepthImage ia = render_depth(world, overhead(0.8), DepthSensor{}, DepthNoise{}, a);
   const DepthImage ib = render_depth(world, overhead(0.8), DepthSensor{}, DepthNoise{}, b);
@@ -115,7 +115,7 @@ TEST(SimCapture, CloudOfABoxHasItsSizeAndSitsWhereItIs) {
   ASSERT_EQ(c.cloud.height, 480u);
   EXPECT_NEAR((c.cloud.X_WC.translation() - Eigen::Vector3d(0.45, 0.35, 0.55)).norm(), 0, 1e-9);
   // Points above the table belong to the box: their extent is the box's.
-  sim::Bounds b;
+  Bounds b;
   int n = 0, table = 0;
   for (const auto& p : c.cloud.points) {
     if (!is_finite_point(p)) continue;

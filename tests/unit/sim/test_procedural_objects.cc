@@ -11,9 +11,10 @@
 #include <vector>
 
 #include "core/common/error.h"
-#include "hardware/sim/convex_hull.h"
+#include "core/geometry/convex_hull.h"
+#include "core/geometry/mass_properties.h"
+#include "core/geometry/mesh_topology.h"
 #include "hardware/sim/procedural_object.h"
-#include "hardware/sim/tri_mesh.h"
 #include "sim_test_util.h"
 
 using namespace gengrasp;
@@ -31,7 +32,7 @@ bool open_at(const ProceduralObject& o, const Eigen::Vector3d& p) {
 }
 
 // The hull of a piece's vertices has the piece's volume: the piece is convex.
-void expect_convex(const TriMesh& piece) {
+void expect_convex(const TriangleMesh& piece) {
   const double v = mass_properties(piece).volume;
   EXPECT_GT(v, 0.0);
   EXPECT_NEAR(hull_volume(piece.vertices), v, 1e-6 * v);

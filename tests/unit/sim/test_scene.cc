@@ -29,9 +29,9 @@ void expect_input_error(F&& f, std::initializer_list<std::string> fragments) {
 std::string issue_form_dir() {
   const std::string dir = test::temp_dir("scene_issue");
   std::filesystem::create_directories(dir + "/meshes");
-  test::write_obj(dir + "/meshes/thing.obj", box_mesh({0.06, 0.06, 0.1}));
-  TriMesh two = transformed(box_mesh({0.06, 0.03, 0.1}), make_pose(0, -0.015, 0, 1, 0, 0, 0));
-  append_mesh(two, transformed(box_mesh({0.06, 0.03, 0.1}), make_pose(0, 0.015, 0, 1, 0, 0, 0)));
+  test::write_obj(dir + "/meshes/thing.obj", make_box_mesh({0.06, 0.06, 0.1}));
+  TriangleMesh two = transform_mesh(make_pose(0, -0.015, 0, 1, 0, 0, 0), make_box_mesh({0.06, 0.03, 0.1}));
+  append_mesh(two, transform_mesh(make_pose(0, 0.015, 0, 1, 0, 0, 0), make_box_mesh({0.06, 0.03, 0.1})));
   test::write_stl(dir + "/meshes/thing_vhacd.stl", two);
   test::write_text(dir + "/scene.json", R"({"object": {"mesh": "meshes/thing.obj", "collision": "meshes/thing_vhacd.stl",
     "mass": 0.118}, "pose": {"p": [0.01, 0.02, 0.05], "q": [1, 0, 0, 0]},
@@ -142,7 +142,7 @@ TEST(Scene, ObjectFileReferenceResolvesItsOwnPaths) {
   const std::string dir = test::temp_dir("scene_objfile");
   std::filesystem::create_directories(dir + "/objects/meshes");
   std::filesystem::create_directories(dir + "/scenes");
-  test::write_obj(dir + "/objects/meshes/b.obj", box_mesh({0.05, 0.05, 0.05}));
+  test::write_obj(dir + "/objects/meshes/b.obj", make_box_mesh({0.05, 0.05, 0.05}));
   test::write_text(dir + "/objects/b.json", R"({"mesh": "meshes/b.obj", "density": 400})");
   test::write_text(dir + "/scenes/s.json", R"({"object": "../objects/b.json"})");
   const Scene s = load_scene(dir + "/scenes/s.json");
@@ -156,8 +156,8 @@ TEST(Scene, ObjectFileReferenceResolvesItsOwnPaths) {
 
 TEST(Scene, NonWatertightMeshWithoutPiecesIsRefused) {
   const std::string dir = test::temp_dir("scene_open");
-  TriMesh open = box_mesh({0.05, 0.05, 0.05});
-  open.faces.resize(10);
+  TriangleMesh open = make_box_mesh({0.05, 0.05, 0.05});
+  open.triangles.resize(10);
   test::write_obj(dir + "/open.obj", open);
   test::write_text(dir + "/s.json", R"({"object": {"mesh": "open.obj"}})");
   const Scene s = load_scene(dir + "/s.json");

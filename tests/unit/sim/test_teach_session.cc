@@ -155,7 +155,7 @@ TEST(TeachSession, TriesTheLiftWithFramesToPlay) {
   const TrialRecord r = s.snapshot_record();
   ASSERT_EQ(r.frames.size(), 1u);
   EXPECT_EQ(r.frames[0].links.size(), static_cast<size_t>(s.hand().num_links()));
-  EXPECT_EQ(r.object_faces.size(), s.object().visual.faces.size());
+  EXPECT_EQ(r.object_faces.size(), s.object().visual.triangles.size());
 }
 
 TEST(TeachSession, RecordsTheViewsTeachingWould) {

@@ -6,19 +6,19 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "core/common/error.h"
+#include "../expect_error.h"
+#include "../mujoco_warning_check.h"
 #include "core/cloud/view_prep.h"
+#include "core/common/error.h"
 #include "core/hand/hand_model.h"
 #include "core/inference/plan_params.h"
 #include "hardware/camera/sim_capture.h"
 #include "hardware/motion/grasp.h"
 #include "hardware/sim/grasp_trial.h"
+#include "hardware/sim/physics_check.h"
 #include "hardware/sim/scene.h"
 #include "hardware/sim/settle.h"
-#include "hardware/sim/physics_check.h"
 #include "hardware/sim/view_proxy.h"
-#include "../expect_error.h"
-#include "../mujoco_warning_check.h"
 #include "sim_test_util.h"
 
 using namespace gengrasp;
@@ -326,7 +326,7 @@ TEST(ViewProxy, IsBuiltFromTheViewAboveTheTableWithAGuessedBack) {
   EXPECT_NEAR(c_T.x(), 0, 1e-9);
   EXPECT_NEAR(c_T.y(), 0, 1e-9);
   EXPECT_NEAR(c_T.z(), c.z(), 0.005);  // the fitted table is within millimetres of z = 0
-  for (const TriMesh& piece : proxy.object.pieces)
+  for (const TriangleMesh& piece : proxy.object.pieces)
     for (const Eigen::Vector3d& v : piece.vertices) EXPECT_GT(v.z(), 0.0);
   // The box is 175 cm^3 (87 g at 500 kg/m^3; it weighs 200 g): the guess is its size's, within bounds.
   EXPECT_GT(proxy.object.mass, 0.05);

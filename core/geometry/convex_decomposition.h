@@ -21,11 +21,12 @@
 // The error is about one voxel along the surface, plus the allowed concavity.
 #pragma once
 
+#include <string>
 #include <vector>
 
-#include "hardware/sim/tri_mesh.h"
+#include "core/geometry/triangle_mesh.h"
 
-namespace gengrasp::sim {
+namespace gengrasp {
 
 struct DecompositionParams {
   int resolution = 32;      // voxels along the longest side of the mesh's bounds
@@ -38,7 +39,7 @@ struct DecompositionParams {
 // Convex pieces (each a hull mesh with outward faces) covering the solid.
 // Throws InputError when the mesh is not (nearly) watertight (`name` in the
 // message): its inside would be undefined.
-std::vector<TriMesh> convex_decomposition(const TriMesh& mesh, const std::string& name,
+std::vector<TriangleMesh> convex_decomposition(const TriangleMesh& mesh, const std::string& name,
                                           const DecompositionParams& params = {});
 
-}  // namespace gengrasp::sim
+}  // namespace gengrasp

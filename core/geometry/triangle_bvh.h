@@ -5,19 +5,19 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "hardware/sim/tri_mesh.h"
+#include "core/geometry/triangle_mesh.h"
 
-namespace gengrasp::sim {
+namespace gengrasp {
 
 class TriangleBvh {
  public:
   // Builds the hierarchy (median split on the longest axis, up to 4
   // triangles per leaf). The mesh is copied.
-  explicit TriangleBvh(TriMesh mesh);
+  explicit TriangleBvh(TriangleMesh mesh);
 
   struct Hit {
     double t = 0.0;                                  // distance along the (unit) direction
-    int face = -1;                                   // index into mesh().faces
+    int face = -1;                                   // index into mesh().triangles
     Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit geometric normal of the face
   };
 
@@ -35,9 +35,9 @@ class TriangleBvh {
   bool contains(const Eigen::Vector3d& p) const;
 
   // Faces whose bounds overlap the box.
-  void faces_overlapping(const Bounds& box, std::vector<int>* faces) const;
+  void triangles_overlapping(const Bounds& box, std::vector<int>* faces) const;
 
-  const TriMesh& mesh() const { return mesh_; }
+  const TriangleMesh& mesh() const { return mesh_; }
 
  private:
   struct Node {
@@ -54,10 +54,10 @@ class TriangleBvh {
   void traverse(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double t_max,
                 Visit&& visit) const;
 
-  TriMesh mesh_;
+  TriangleMesh mesh_;
   std::vector<Tri> tris_;    // in mesh_ face order
   std::vector<int> order_;   // leaf triangle indices
   std::vector<Node> nodes_;
 };
 
-}  // namespace gengrasp::sim
+}  // namespace gengrasp

@@ -1,10 +1,10 @@
-#include "hardware/sim/triangle_bvh.h"
+#include "core/geometry/triangle_bvh.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
-namespace gengrasp::sim {
+namespace gengrasp {
 namespace {
 
 constexpr int kLeafSize = 4;
@@ -47,12 +47,12 @@ inline double ray_box(const Eigen::Vector3d& o, const Eigen::Vector3d& inv_d, co
 
 }  // namespace
 
-TriangleBvh::TriangleBvh(TriMesh mesh) : mesh_(std::move(mesh)) {
-  const int n = static_cast<int>(mesh_.faces.size());
+TriangleBvh::TriangleBvh(TriangleMesh mesh) : mesh_(std::move(mesh)) {
+  const int n = static_cast<int>(mesh_.triangles.size());
   tris_.resize(n);
   std::vector<Eigen::Vector3d> centroids(n);
   for (int i = 0; i < n; ++i) {
-    const auto& f = mesh_.faces[i];
+    const auto& f = mesh_.triangles[i];
     const Eigen::Vector3d& a = mesh_.vertices[f[0]];
     tris_[i].v0 = a;
     tris_[i].e1 = mesh_.vertices[f[1]] - a;
@@ -70,7 +70,7 @@ int TriangleBvh::build(int begin, int end, std::vector<Eigen::Vector3d>& centroi
   nodes_.emplace_back();
   Bounds box, cbox;
   for (int i = begin; i < end; ++i) {
-    const auto& f = mesh_.faces[order_[i]];
+    const auto& f = mesh_.triangles[order_[i]];
     for (int k = 0; k < 3; ++k) box.add(mesh_.vertices[f[k]]);
     cbox.add(centroids[order_[i]]);
   }
@@ -177,7 +177,7 @@ bool TriangleBvh::contains(const Eigen::Vector3d& p) const {
   return votes >= 2;
 }
 
-void TriangleBvh::faces_overlapping(const Bounds& box, std::vector<int>* faces) const {
+void TriangleBvh::triangles_overlapping(const Bounds& box, std::vector<int>* faces) const {
   faces->clear();
   if (nodes_.empty()) return;
   std::vector<int> stack{0};
@@ -187,7 +187,7 @@ void TriangleBvh::faces_overlapping(const Bounds& box, std::vector<int>* faces) 
     if ((node.hi.array() < box.lo.array()).any() || (node.lo.array() > box.hi.array()).any()) continue;
     if (node.count > 0) {
       for (int i = node.first; i < node.first + node.count; ++i) {
-        const auto& f = mesh_.faces[order_[i]];
+        const auto& f = mesh_.triangles[order_[i]];
         Bounds fb;
         for (int k = 0; k < 3; ++k) fb.add(mesh_.vertices[f[k]]);
         if ((fb.hi.array() >= box.lo.array()).all() && (fb.lo.array() <= box.hi.array()).all())
@@ -201,4 +201,4 @@ void TriangleBvh::faces_overlapping(const Bounds& box, std::vector<int>* faces) 
   std::sort(faces->begin(), faces->end());
 }
 
-}  // namespace gengrasp::sim
+}  // namespace gengrasp

@@ -1,4 +1,4 @@
-#include "hardware/sim/convex_hull.h"
+#include "core/geometry/convex_hull.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,9 @@
 #include <unordered_map>
 #include <unordered_set>
 
-namespace gengrasp::sim {
+#include "core/geometry/mass_properties.h"
+
+namespace gengrasp {
 namespace {
 
 struct Face {
@@ -65,7 +67,7 @@ bool initial_simplex(const std::vector<Eigen::Vector3d>& p, double eps, int out[
 
 }  // namespace
 
-TriMesh convex_hull(const std::vector<Eigen::Vector3d>& points) {
+TriangleMesh convex_hull(const std::vector<Eigen::Vector3d>& points) {
   if (points.size() < 4) return {};
   const Bounds b = bounds(points);
   const double eps = 1e-9 * std::max(b.size().norm(), 1e-12);
@@ -149,7 +151,7 @@ TriMesh convex_hull(const std::vector<Eigen::Vector3d>& points) {
     }
   }
 
-  TriMesh hull;
+  TriangleMesh hull;
   std::unordered_map<int, int> remap;
   for (const auto& f : faces) {
     if (!f.alive) continue;
@@ -159,14 +161,14 @@ TriMesh convex_hull(const std::vector<Eigen::Vector3d>& points) {
       if (inserted) hull.vertices.push_back(points[f.v[k]]);
       g[k] = it->second;
     }
-    hull.faces.push_back(g);
+    hull.triangles.push_back(g);
   }
   return hull;
 }
 
 double hull_volume(const std::vector<Eigen::Vector3d>& points) {
-  const TriMesh hull = convex_hull(points);
+  const TriangleMesh hull = convex_hull(points);
   return hull.empty() ? 0.0 : std::max(0.0, mass_properties(hull).volume);
 }
 
-}  // namespace gengrasp::sim
+}  // namespace gengrasp

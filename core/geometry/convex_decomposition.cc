@@ -1,4 +1,4 @@
-#include "hardware/sim/convex_decomposition.h"
+#include "core/geometry/convex_decomposition.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,10 +8,12 @@
 #include <tuple>
 
 #include "core/common/error.h"
-#include "hardware/sim/convex_hull.h"
-#include "hardware/sim/triangle_bvh.h"
+#include "core/geometry/convex_hull.h"
+#include "core/geometry/mass_properties.h"
+#include "core/geometry/mesh_topology.h"
+#include "core/geometry/triangle_bvh.h"
 
-namespace gengrasp::sim {
+namespace gengrasp {
 namespace {
 
 struct Grid {
@@ -48,8 +50,8 @@ std::vector<char> voxelise(const TriangleBvh& bvh, const Grid& g) {
         if (inside) occ[g.index(i, j, k)] = kInterior;
       }
     }
-  const TriMesh& m = bvh.mesh();
-  for (const auto& f : m.faces) {
+  const TriangleMesh& m = bvh.mesh();
+  for (const auto& f : m.triangles) {
     const Eigen::Vector3d& a = m.vertices[f[0]];
     const Eigen::Vector3d& b = m.vertices[f[1]];
     const Eigen::Vector3d& c = m.vertices[f[2]];
@@ -167,11 +169,11 @@ void clip(std::vector<Eigen::Vector3d>& poly, int axis, double bound, double sig
 std::vector<Eigen::Vector3d> solid_in_box(const TriangleBvh& bvh, const Bounds& box) {
   std::vector<Eigen::Vector3d> pts;
   std::vector<int> faces;
-  bvh.faces_overlapping(box, &faces);
-  const TriMesh& m = bvh.mesh();
+  bvh.triangles_overlapping(box, &faces);
+  const TriangleMesh& m = bvh.mesh();
   std::vector<Eigen::Vector3d> poly;
   for (int f : faces) {
-    poly = {m.vertices[m.faces[f][0]], m.vertices[m.faces[f][1]], m.vertices[m.faces[f][2]]};
+    poly = {m.vertices[m.triangles[f][0]], m.vertices[m.triangles[f][1]], m.vertices[m.triangles[f][2]]};
     for (int a = 0; a < 3 && !poly.empty(); ++a) {
       clip(poly, a, box.lo[a], 1.0);
       if (!poly.empty()) clip(poly, a, box.hi[a], -1.0);
@@ -291,7 +293,7 @@ class Merger {
     if (a > b) std::swap(a, b);
     std::vector<Eigen::Vector3d> pts = pieces_[a].hull_points;
     pts.insert(pts.end(), pieces_[b].hull_points.begin(), pieces_[b].hull_points.end());
-    const TriMesh hull = convex_hull(pts);
+    const TriangleMesh hull = convex_hull(pts);
     const double hull_volume = hull.empty() ? 0.0 : mass_properties(hull).volume;
     const double solid = pieces_[a].solid + pieces_[b].solid;
     const double cost = hull_volume > 0 ? std::max(0.0, 1.0 - solid / hull_volume) : 1.0;
@@ -323,7 +325,7 @@ class Merger {
 
 }  // namespace
 
-std::vector<TriMesh> convex_decomposition(const TriMesh& mesh, const std::string& name,
+std::vector<TriangleMesh> convex_decomposition(const TriangleMesh& mesh, const std::string& name,
                                           const DecompositionParams& params) {
   const EdgeReport edges = check_edges(mesh);
   if (!edges.nearly_watertight())
@@ -339,7 +341,7 @@ std::vector<TriMesh> convex_decomposition(const TriMesh& mesh, const std::string
   g.origin = b.center() - 0.5 * g.h * Eigen::Vector3d(g.n[0], g.n[1], g.n[2]);
 
   // A (nearly) convex solid is its own hull.
-  const TriMesh hull = convex_hull(mesh.vertices);
+  const TriangleMesh hull = convex_hull(mesh.vertices);
   const double solid_volume = std::abs(mass_properties(mesh).volume);
   if (!hull.empty() && solid_volume >= (1.0 - params.convex_tolerance) * mass_properties(hull).volume)
     return {convex_hull(support_points(hull.vertices))};
@@ -357,7 +359,7 @@ std::vector<TriMesh> convex_decomposition(const TriMesh& mesh, const std::string
     Bounds box;
     box.lo = g.corner(boxes[i].lo[0], boxes[i].lo[1], boxes[i].lo[2]);
     box.hi = g.corner(boxes[i].hi[0] + 1, boxes[i].hi[1] + 1, boxes[i].hi[2] + 1);
-    const TriMesh hull = convex_hull(solid_in_box(bvh, box));
+    const TriangleMesh hull = convex_hull(solid_in_box(bvh, box));
     const double vol = hull.empty() ? 0.0 : mass_properties(hull).volume;
     if (vol < min_volume) {
       pieces[i].alive = false;
@@ -383,11 +385,11 @@ std::vector<TriMesh> convex_decomposition(const TriMesh& mesh, const std::string
       }
   Merger(pieces).run(params);
 
-  std::vector<TriMesh> out;
+  std::vector<TriangleMesh> out;
   for (const Piece& p : pieces)
     if (p.alive) out.push_back(convex_hull(p.hull_points));
   if (out.empty()) throw InputError(name, "convex decomposition found no solid (is the mesh closed?)");
   return out;
 }
 
-}  // namespace gengrasp::sim
+}  // namespace gengrasp
