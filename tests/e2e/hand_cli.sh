@@ -6,7 +6,7 @@ exe=$1; src=$2; shared=${GENGRASP_SHARED_DIR:-$3}  # the environment overrides t
 five="$src/assets/hands/five_finger/five_finger.urdf"
 allegro="$shared/assets/hands/allegro_right/allegro_hand_right.urdf"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+. "$src/tests/e2e/lib/common.sh"  # fail, run, check_json: one copy for every script
 
 # hand info --json: the documented keys and values.
 "$exe" hand info "$five" --json > "$tmp/five.json"
@@ -94,8 +94,7 @@ set +e
 (unset ROS_PACKAGE_PATH; "$exe" sim trial "$tmp/book.json" "$tmp/book_grasp.json" --hand "$tmp/five_pkg.urdf" --no-pushes) \
   >"$tmp/out" 2>&1; rc=$?
 [ $rc -eq 2 ] && grep -q "mypkg" "$tmp/out" || fail "sim trial without --package-path: exit $rc, $(cat "$tmp/out")"
-"$exe" sim trial "$tmp/book.json" "$tmp/book_grasp.json" --package-path "$tmp/nowhere" >"$tmp/out" 2>&1; rc=$?
-[ $rc -eq 2 ] && grep -q "package-path" "$tmp/out" || fail "--package-path to no folder: exit $rc, $(cat "$tmp/out")"
+run 2 "package-path" sim trial "$tmp/book.json" "$tmp/book_grasp.json" --package-path "$tmp/nowhere"
 # Every command that reads a hand takes it.
 for c in train plan teach evaluate experiment approve execute demo "sim trial"; do
   $exe $c --help 2>/dev/null | grep -q -- "--package-path" || fail "gengrasp $c has no --package-path"
@@ -103,14 +102,10 @@ done
 
 # Bad command-line values: exit code 2 and a message naming the option.
 set +e
-out=$("$exe" hand fk "$five" --joints nope=1 2>&1); rc=$?
-[ $rc -eq 2 ] && grep -q "unknown joint 'nope'" <<< "$out" || fail "unknown joint: rc=$rc $out"
-out=$("$exe" hand fk "$five" --joints index_dip=1 2>&1); rc=$?
-[ $rc -eq 2 ] && grep -q "follows joint 'index_pip'" <<< "$out" || fail "mimic joint: rc=$rc $out"
-out=$("$exe" hand fk "$five" --joints index_pip=abc 2>&1); rc=$?
-[ $rc -eq 2 ] && grep -q "'abc' is not a finite number" <<< "$out" || fail "bad value: rc=$rc $out"
-out=$("$exe" hand fk "$five" --wrist 1,2 2>&1); rc=$?
-[ $rc -eq 2 ] && grep -q "\-\-wrist" <<< "$out" || fail "bad wrist: rc=$rc $out"
+run 2 "unknown joint 'nope'" hand fk "$five" --joints nope=1
+run 2 "follows joint 'index_pip'" hand fk "$five" --joints index_dip=1
+run 2 "'abc' is not a finite number" hand fk "$five" --joints index_pip=abc
+run 2 "--wrist" hand fk "$five" --wrist 1,2
 set -e
 # The Allegro hand (third-party data in the shared folder), when present.
 if [ -f "$allegro" ]; then
@@ -149,10 +144,10 @@ PY
     python3 -c 'import json,sys; d=json.load(sys.stdin); assert d["dof"] == 3 and d["links"][0] == "link_4.0"' ||
     fail "--wrist-link"
   set +e
-  out=$("$exe" hand info "$allegro" --wrist-link nope 2>&1); rc=$?
-  [ $rc -eq 2 ] && grep -q "wrist link 'nope' not found" <<< "$out" || fail "bad wrist link: rc=$rc $out"
+  run 2 "wrist link 'nope' not found" hand info "$allegro" --wrist-link nope
   set -e
 else
   echo "skip: the Allegro hand tests need $allegro (third-party data, not here)"
 fi
-echo "hand_cli: ok"
+[ "$fails" -eq 0 ] && echo "hand_cli: ok"
+exit $((fails > 0))

@@ -3,9 +3,9 @@
 # and the element, never crashes.
 # Usage: bash hand_errors.sh GENGRASP_EXE SOURCE_ROOT SHARED_DIR
 set -uo pipefail
-exe=$1
+exe=$1; src=$2
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-status=0
+. "$src/tests/e2e/lib/common.sh"  # fail, run, check_json: one copy for every script
 
 links='<link name="a"/><link name="b"/><link name="c"/>
 <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
@@ -21,13 +21,11 @@ write loop "$links<joint name=\"j2\" type=\"fixed\"><parent link=\"b\"/><child l
 write mimic_nowhere "$links<joint name=\"j2\" type=\"revolute\"><parent link=\"b\"/><child link=\"c\"/><mimic joint=\"ghost\"/>$limit</joint>"
 write nan_origin "$links<joint name=\"j2\" type=\"fixed\"><parent link=\"b\"/><child link=\"c\"/><origin xyz=\"0 NaN 0\"/></joint>"
 
-# case file expected-message
+# check info|fk FILE EXPECTED-MESSAGE: exit 2 with that message.
 check() {
-  local cmd=$1 file=$2 want=$3 out rc
-  out=$("$exe" hand "$cmd" "$file" 2>&1); rc=$?
-  if [ $rc -ne 2 ]; then echo "FAIL: hand $cmd $file: exit code $rc (want 2): $out"; status=1; return; fi
-  if ! grep -qF -- "$want" <<< "$out"; then echo "FAIL: hand $cmd $file: '$want' not in: $out"; status=1; return; fi
-  echo "ok: $(basename "$file"): $(head -1 <<< "$out")"
+  local before=$fails
+  run 2 "$3" hand "$1" "$2"
+  [ "$fails" -eq "$before" ] && echo "ok: $(basename "$2"): $(head -1 "$tmp/err")"
 }
 check info "$tmp/none.urdf" "$tmp/none.urdf: file not found"
 check info "$tmp/missing_mesh.urdf" "missing_mesh.urdf: link 'a' collision: mesh 'meshes/none.stl' not found"
@@ -42,4 +40,4 @@ check info "$tmp/nan_origin.urdf" "nan_origin.urdf: joint 'j2' <origin> (line 5)
 check info "$tmp" "is a folder"
 head -c 4096 /dev/urandom > "$tmp/random.urdf"
 check info "$tmp/random.urdf" "random.urdf:"
-exit $status
+exit $((fails > 0))

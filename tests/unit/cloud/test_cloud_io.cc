@@ -12,6 +12,7 @@
 #include <limits>
 #include <string>
 
+#include "../expect_error.h"
 #include "core/cloud/cloud_io.h"
 #include "core/cloud/lzf.h"
 #include "core/cloud/pcd_io.h"
@@ -392,8 +393,8 @@ TEST_F(CloudIo, DepthPngNeedsIntrinsicsAndBackProjects) {
   write_file_atomic(path("e.png"), "\x89PNG\r\n\x1a\n garbage");
   o.read_sidecars = false;
   EXPECT_NE(input_error_of([&] { load_cloud(path("e.png"), o); }).find("e.png"), std::string::npos);
-  EXPECT_THROW(parse_intrinsics("1,2,3", "--intrinsics"), InputError);
-  EXPECT_THROW(parse_intrinsics("-1,2,3,4", "--intrinsics"), InputError);
+  EXPECT_THROW_MESSAGE(parse_intrinsics("1,2,3", "--intrinsics"), InputError, "expected fx,fy,cx,cy");
+  EXPECT_THROW_MESSAGE(parse_intrinsics("-1,2,3,4", "--intrinsics"), InputError, "positive fx, fy");
 }
 
 TEST_F(CloudIo, DepthPfmAndNpyInMetres) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "../expect_error.h"
 #include "core/cloud/cloud_io.h"
 #include "core/cloud/cloud_filters.h"
 #include "core/cloud/cloud_stats.h"
@@ -97,8 +98,8 @@ TEST(Filters, VoxelGridCropAndOutliers) {
   EXPECT_NEAR(v.points[1].x(), 0.0155, 1e-6);
   const PointCloud cropped = crop_box(c, parse_workspace("0.005,-1,-1,0.1,1,1", "--workspace"));
   EXPECT_EQ(cropped.size(), 6u);
-  EXPECT_THROW(parse_workspace("0,0,0,1,1", "--workspace"), InputError);
-  EXPECT_THROW(parse_workspace("0,0,0,1,1,x", "--workspace"), InputError);
+  EXPECT_THROW_MESSAGE(parse_workspace("0,0,0,1,1", "--workspace"), InputError, "expected X0,Y0,Z0,X1,Y1,Z1");
+  EXPECT_THROW_MESSAGE(parse_workspace("0,0,0,1,1,x", "--workspace"), InputError, "'x' is not a finite number");
   // A dense blob plus one far point: the far point is the outlier.
   Rng rng(2);
   PointCloud blob;
@@ -269,5 +270,5 @@ TEST(ViewPrep, GivenTableAndUp) {
   EXPECT_NE(w.stats.warnings.back().find("not the table"), std::string::npos) << w.stats.warnings.back();
   // A table without a normal is refused.
   p.table = Eigen::Vector4d(0, 0, 0, 1);
-  EXPECT_THROW(prepare_view(scene, p), std::invalid_argument);
+  EXPECT_THROW_MESSAGE(prepare_view(scene, p), std::invalid_argument, "the given table has no normal");
 }

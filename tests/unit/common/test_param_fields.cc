@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <utility>
 #include <nlohmann/json.hpp>
 
+#include "../expect_error.h"
 #include "core/common/error.h"
 #include "core/common/param_fields.h"
 #include "core/inference/grasp_io.h"
@@ -53,15 +55,19 @@ TEST(ParamFields, EveryDefaultLiesInItsRangeAndTheBoundsThatBoundMemoryHold) {
   LearnParams learn;
   EXPECT_NO_THROW(apply_json(to_json(learn), learn, "defaults"));
   // Values that would exhaust memory or time, or mean nothing (found by trying them), are refused.
-  const std::vector<nlohmann::json> bad = {
-      {{"query", {{"kernels", 2000000000}}}},    {{"initial_grasps", -5}},
-      {{"initial_grasps", 99999999999LL}},        {{"annealing", {{"keep_fraction", 0.0}}}},
-      {{"experts", {{"squeeze_gamma", 1e300}}}}, {{"candidates_out", 0}},
-      {{"annealing", {{"selection_steps", {1, 2000000}}}}}};
-  for (const nlohmann::json& j : bad) {
+  // Each refusal names the key it refuses.
+  const std::vector<std::pair<nlohmann::json, std::string>> bad = {
+      {{{"query", {{"kernels", 2000000000}}}}, "\"query.kernels\" must lie in"},
+      {{{"initial_grasps", -5}}, "\"initial_grasps\" must lie in"},
+      {{{"initial_grasps", 99999999999LL}}, "\"initial_grasps\" must lie in"},
+      {{{"annealing", {{"keep_fraction", 0.0}}}}, "\"annealing.keep_fraction\" must lie in"},
+      {{{"experts", {{"squeeze_gamma", 1e300}}}}, "\"experts.squeeze_gamma\" must lie in"},
+      {{{"candidates_out", 0}}, "\"candidates_out\" must lie in"},
+      {{{"annealing", {{"selection_steps", {1, 2000000}}}}}, "\"annealing.selection_steps\" must hold step numbers"}};
+  for (const auto& [j, says] : bad) {
     PlanParams p;
-    EXPECT_THROW(apply_plan_json(j, p, "x"), InputError) << j.dump();
+    EXPECT_THROW_MESSAGE(apply_plan_json(j, p, "x"), InputError, says) << j.dump();
   }
   LearnParams l;
-  EXPECT_THROW(apply_json({{"clustering", {{"damping", 1.0}}}}, l, "x"), InputError);
+  EXPECT_THROW_MESSAGE(apply_json({{"clustering", {{"damping", 1.0}}}}, l, "x"), InputError, "clustering.damping");
 }

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../expect_error.h"
 #include "core/common/error.h"
 #include "core/common/trial_record.h"
 
@@ -107,5 +108,5 @@ TEST(TrialRecord, MalformedFilesNameTheFieldAndTheFile) {
   j = good;
   j["hand"].erase("urdf");
   EXPECT_NE(message_of(j.dump()).find("urdf"), std::string::npos);
-  EXPECT_THROW(load_trial_record("/nonexistent/T.json"), InputError);
+  EXPECT_THROW_MESSAGE(load_trial_record("/nonexistent/T.json"), InputError, "cannot open file");
 }

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "../expect_error.h"
 #include "core/cloud/cloud_io.h"
 #include "core/cloud/view_prep.h"
 #include "core/common/error.h"
@@ -46,7 +47,7 @@ TEST(ObjectViewModel, EqualWeightKernelsAtTheFeatures) {
   EXPECT_GT(on, m.density.log_pdf(f.p, turned, r));
   const float other[2] = {r[0] + 10, r[1] - 10};
   EXPECT_GT(on, m.density.log_pdf(f.p, f.q, other));
-  EXPECT_THROW(build_object_view_model(SurfaceFeatures{}), InputError);
+  EXPECT_THROW_MESSAGE(build_object_view_model(SurfaceFeatures{}), InputError, "the view has no surface features");
 }
 
 TEST(ObjectViewModel, FromTheRealScanWithFpfh) {

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "../common/expect_throws.h"
+#include "../expect_error.h"
 #include "core/experiment/statistics.h"
 
 using namespace gengrasp;
@@ -88,8 +88,8 @@ TEST(McNemar, StaysAccurateForThousandsOfPairs) {
 }
 
 TEST(McNemar, RejectsNegativeCounts) {
-  EXPECT_INVALID_ARGUMENT(mcnemar_exact_p(-1, 3), "negative count");
-  EXPECT_INVALID_ARGUMENT(mcnemar_exact_p(3, -1), "negative count");
+  EXPECT_THROW_MESSAGE(mcnemar_exact_p(-1, 3), std::invalid_argument, "negative count");
+  EXPECT_THROW_MESSAGE(mcnemar_exact_p(3, -1), std::invalid_argument, "negative count");
 }
 
 TEST(PairedCounts, CountsEachCellOfTheTable) {
@@ -108,7 +108,7 @@ TEST(PairedCounts, EmptyListsGiveZeros) {
 }
 
 TEST(PairedCounts, SizeMismatchThrows) {
-  EXPECT_INVALID_ARGUMENT(paired_counts({true, false}, {true}), "differ in size (2 vs 1)");
+  EXPECT_THROW_MESSAGE(paired_counts({true, false}, {true}), std::invalid_argument, "differ in size (2 vs 1)");
 }
 
 TEST(Wilson, KnownValues) {
@@ -146,7 +146,7 @@ TEST(Wilson, NoTrialsIsUninformative) {
 }
 
 TEST(Wilson, RejectsImpossibleCounts) {
-  EXPECT_INVALID_ARGUMENT(wilson_interval(11, 10), "0 <= successes <= trials");
-  EXPECT_INVALID_ARGUMENT(wilson_interval(-1, 10), "0 <= successes <= trials");
-  EXPECT_INVALID_ARGUMENT(wilson_interval(1, 10, 0.0), "z must be positive");
+  EXPECT_THROW_MESSAGE(wilson_interval(11, 10), std::invalid_argument, "0 <= successes <= trials");
+  EXPECT_THROW_MESSAGE(wilson_interval(-1, 10), std::invalid_argument, "0 <= successes <= trials");
+  EXPECT_THROW_MESSAGE(wilson_interval(1, 10, 0.0), std::invalid_argument, "z must be positive");
 }

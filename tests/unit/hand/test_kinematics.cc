@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <new>
 
+#include "../expect_error.h"
 #include "core/common/error.h"
 #include "core/common/random.h"
 #include "core/hand/hand_model.h"
@@ -275,7 +276,7 @@ TEST(Kinematics, WrongArgumentSizesAreCaughtInEveryBuild) {
         << e.what();
   }
   HandWorkspace empty;
-  EXPECT_THROW(forward_kinematics(m, Pose::Identity(), reference_configuration(m), empty), std::logic_error);
+  EXPECT_THROW_MESSAGE(forward_kinematics(m, Pose::Identity(), reference_configuration(m), empty), std::logic_error, "link poses has size 0, expected 21");
 }
 
 // Joint values read from demonstrations and teaching specs are bounded (issue 19): a value far

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "../expect_error.h"
 #include "core/common/error.h"
 #include "gate_test_util.h"
 #include "hardware/gate/audit_log.h"
@@ -29,5 +30,5 @@ TEST(AuditLog, AppendsOneJsonLinePerEvent) {
 
 TEST(AuditLog, UnwritablePathIsAnInputError) {
   AuditLog log("/nonexistent/dir/audit.jsonl");
-  EXPECT_THROW(log.append("x", nlohmann::json::object()), gengrasp::InputError);
+  EXPECT_THROW_MESSAGE(log.append("x", nlohmann::json::object()), gengrasp::InputError, "cannot open audit log");
 }

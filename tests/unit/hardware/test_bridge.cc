@@ -4,8 +4,10 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <thread>
+#include <utility>
 #include <vector>
 
+#include "../expect_error.h"
 #include "core/common/constant_time.h"
 #include "gate_test_util.h"
 #include "hardware/bridge/bridge_client.h"
@@ -100,8 +102,12 @@ TEST(Endpoint, ParsesHostAndPortDefaultingToLoopback) {
   EXPECT_EQ(parse_endpoint("robot:7001").host, "robot");
   EXPECT_EQ(parse_endpoint("[::1]:7002").host, "::1");
   EXPECT_EQ(endpoint_text(parse_endpoint("[::1]:7002")), "[::1]:7002");
-  for (const char* bad : {"", "host:", "host:0", "host:70000", "host:http", "::1:7000", "[::1]7000"})
-    EXPECT_THROW(parse_endpoint(bad), InputError) << bad;
+  const std::pair<const char*, const char*> bad[] = {
+      {"", "expected HOST:PORT with a port number"},        {"host:", "expected HOST:PORT with a port number"},
+      {"host:0", "the port must be 1 to 65535"},            {"host:70000", "the port must be 1 to 65535"},
+      {"host:http", "expected HOST:PORT with a port number"}, {"::1:7000", "an IPv6 address must be written"},
+      {"[::1]7000", "expected [IPV6]:PORT"}};
+  for (const auto& [endpoint, says] : bad) EXPECT_THROW_MESSAGE(parse_endpoint(endpoint), InputError, says) << endpoint;
 }
 
 TEST(Endpoint, NonLoopbackNeedsAllowRemote) {
@@ -123,7 +129,7 @@ TEST(Endpoint, NonLoopbackNeedsAllowRemote) {
     EXPECT_NO_THROW(BridgeClient c(p)) << loopback;
   }
   p.token = "";
-  EXPECT_THROW(BridgeClient c(p), InputError);
+  EXPECT_THROW_MESSAGE(BridgeClient c(p), InputError, "non-empty shared token");
 }
 
 TEST(Protocol, DurationsTokensAndReplies) {

@@ -127,13 +127,13 @@ TEST(Approval, ApproveRefusesWhatCannotBeApproved) {
   test::write_view(f.dir / "other.pcd", "B");
   ApprovalRequest r = f.request();
   r.view_path = f.dir / "other.pcd";
-  EXPECT_THROW(approve_grasp(r, AuditLog(f.log)), GateRefusal);
+  EXPECT_THROW_MESSAGE(approve_grasp(r, AuditLog(f.log)), GateRefusal, "refused (stale_view)");
   EXPECT_EQ(test::count_events(f.log, "refusal", "stale_view"), 1);
   // A rank the file does not hold, no operator, a missing file.
   EXPECT_THROW_MESSAGE(approve_grasp(f.request(7), AuditLog(f.log)), InputError, "rank 7");
   r = f.request();
   r.operator_name = "";
-  EXPECT_THROW(approve_grasp(r, AuditLog(f.log)), GateRefusal);
+  EXPECT_THROW_MESSAGE(approve_grasp(r, AuditLog(f.log)), GateRefusal, "no operator named");
   r = f.request();
   r.grasps_path = f.dir / "missing.json";
   EXPECT_THROW_MESSAGE(approve_grasp(r, AuditLog(f.log)), InputError, "missing.json");
@@ -142,7 +142,7 @@ TEST(Approval, ApproveRefusesWhatCannotBeApproved) {
   r = f.request();
   r.timing.close_time = 0.1;
     r.timing.joint_speed_fraction = 10.0;  // not stretched to the limits
-  EXPECT_THROW(approve_grasp(r, AuditLog(f.log)), GateRefusal);
+  EXPECT_THROW_MESSAGE(approve_grasp(r, AuditLog(f.log)), GateRefusal, "refused (velocity_limit)");
   EXPECT_EQ(test::count_events(f.log, "refusal", "velocity_limit"), 1);
   EXPECT_FALSE(std::filesystem::exists(f.approval));
   EXPECT_EQ(test::count_events(f.log, "approval"), 0);
@@ -254,7 +254,7 @@ TEST(Gate, JointLimitAndVelocityLimitAreRefusedAtExecution) {
     g.squeeze[hand.dof_index("middle_pip")] = hand.upper_limits()[hand.dof_index("middle_pip")] + 0.1;
     test::write_grasps(f.grasps, test::five_finger_urdf(), f.view, {g}, hand);
     ApprovalRequest r = f.request();
-    EXPECT_THROW(approve_grasp(r, AuditLog(f.log)), GateRefusal);  // the approval refuses it too
+    EXPECT_THROW_MESSAGE(approve_grasp(r, AuditLog(f.log)), GateRefusal, "refused (joint_limit)");  // the approval refuses it too
     r.check_safety = false;
     approve_grasp(r, AuditLog(f.log));
     EXPECT_EQ(f.refusal(), "joint_limit");
@@ -316,7 +316,7 @@ TEST(Gate, TicketIsUsedOnce) {
   const json result = d.execute(std::move(t));
   EXPECT_GT(result["points"].get<int>(), 10);
   EXPECT_FALSE(t.valid());  // NOLINT(bugprone-use-after-move): the point of the test
-  EXPECT_THROW(d.execute(std::move(t)), std::logic_error);
+  EXPECT_THROW_MESSAGE(d.execute(std::move(t)), std::logic_error, "the ticket was already used");
   EXPECT_EQ(d.runs, 1);
   EXPECT_EQ(test::count_events(f.log, "execution_started"), 1);
   EXPECT_EQ(test::count_events(f.log, "execution"), 1);

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <nlohmann/json.hpp>
 
+#include "../expect_error.h"
 #include "gate_test_util.h"
 #include "hardware/driver/sim_driver.h"
 #include "hardware/gate/approval.h"
@@ -68,8 +69,8 @@ TEST(SimDriver, ApproveThenExecuteInSimulationLifts) {
 TEST(SimDriver, BadSceneIsAnInputErrorBeforeAnythingMoves) {
   test::TempDir dir;
   test::write_text(dir / "sunk.json", R"({"object": {"procedural": "box"}, "pose": {"p": [0, 0, -0.05]}})");
-  EXPECT_THROW(SimDriver(dir / "sunk.json"), InputError);
-  EXPECT_THROW(SimDriver(dir / "missing.json"), InputError);
+  EXPECT_THROW_MESSAGE(SimDriver(dir / "sunk.json"), InputError, "inside the table");
+  EXPECT_THROW_MESSAGE(SimDriver(dir / "missing.json"), InputError, "scene file not found");
 }
 
 TEST(SimDriver, AViewOfAnotherSceneIsRefusedBeforeAnythingMoves) {

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../expect_error.h"
 #include "../mujoco_warning_check.h"
 #include "core/common/error.h"
 #include "core/hand/collision.h"
@@ -95,10 +96,10 @@ TEST(TimedTrajectory, TimingRoundTripsThroughJsonAndRejectsBadValues) {
   EXPECT_EQ(back.close_time, 0.25);
   nlohmann::json bad = timing_to_json(t);
   bad["reach_speed"] = 0;
-  EXPECT_THROW(timing_from_json(bad, "x"), InputError);
+  EXPECT_THROW_MESSAGE(timing_from_json(bad, "x"), InputError, "timing.reach_speed must be in");
   bad = timing_to_json(t);
   bad.erase("close_time");
-  EXPECT_THROW(timing_from_json(bad, "x"), InputError);
+  EXPECT_THROW_MESSAGE(timing_from_json(bad, "x"), InputError, "timing.close_time is missing");
 }
 
 TEST(Safety, TheBookGraspIsSafe) {
@@ -199,5 +200,5 @@ TEST(TimedTrajectory, BlendedReachForOldRecordsAndTheStyleRoundTrips) {
   EXPECT_EQ(m.segments[2].phase, "close");
   j["reach_style"] = "sideways";
   j["shape_time"] = 0.4;
-  EXPECT_THROW(timing_from_json(j, "t"), InputError);
+  EXPECT_THROW_MESSAGE(timing_from_json(j, "t"), InputError, "reach style 'sideways'");
 }

@@ -2,6 +2,7 @@
 // one set of refusals for every reader (the pictures, the simulator, the gate).
 #include <gtest/gtest.h>
 
+#include "../expect_error.h"
 #include "../learning/learning_fixture.h"
 #include "core/common/error.h"
 #include "core/inference/grasp_io.h"
@@ -133,5 +134,5 @@ TEST(GraspRead, TheMotionAloneIsWhatAnApprovalBinds) {
   EXPECT_TRUE(m.q.isApprox(w.plan.candidates[0].q, 1e-12));
   EXPECT_EQ(m.trajectory.size(), w.plan.candidates[0].trajectory.size());
   content.erase("joints");
-  EXPECT_THROW(read_grasp_motion(content, w.learn.hand, "GRASPS.json (rank 1)"), InputError);
+  EXPECT_THROW_MESSAGE(read_grasp_motion(content, w.learn.hand, "GRASPS.json (rank 1)"), InputError, "has no \"joints\"");
 }

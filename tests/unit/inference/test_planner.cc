@@ -4,6 +4,7 @@
 
 #include <set>
 
+#include "../expect_error.h"
 #include "../learning/learning_fixture.h"
 #include "core/common/error.h"
 #include "core/common/random.h"
@@ -194,10 +195,10 @@ TEST(Planner, BadInputIsRefused) {
   PointCloud tiny;
   tiny.points = {{0, 0, 0}, {0.01, 0, 0}, {0, 0.01, 0}};
   make_unorganised(tiny);
-  EXPECT_THROW(plan_grasps(w.model, w.learn.hand, tiny, small_params()), InputError);
+  EXPECT_THROW_MESSAGE(plan_grasps(w.model, w.learn.hand, tiny, small_params()), InputError, "no cluster of at least 100 points");
   GraspModel other = w.model;
   other.dof_names = {"x"};
-  EXPECT_THROW(plan_grasps(other, w.learn.hand, w.test_view, small_params()), InputError);
+  EXPECT_THROW_MESSAGE(plan_grasps(other, w.learn.hand, w.test_view, small_params()), InputError, "other actuated joints than the model's hand");
 }
 
 // The collision expert checks the motion the hand runs. Points just outside the grasp's fingers,

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "../expect_error.h"
 #include "core/common/random.h"
 #include "core/density/kernel_density.h"
 #include "core/density/vmf.h"
@@ -123,12 +124,12 @@ TEST(QueryDensityIndex, BoundHoldsAtEveryPose) {
 TEST(QueryDensityIndex, RefusesDensitiesItCannotIndex) {
   KernelDensity unfinalised(0);
   unfinalised.add(Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), nullptr);
-  EXPECT_THROW(QueryDensityIndex{unfinalised}, std::invalid_argument);
+  EXPECT_THROW_MESSAGE(QueryDensityIndex{unfinalised}, std::invalid_argument, "needs a finalised density over poses only");
   KernelDensity with_descriptor(2);
   const float r[2] = {0, 0};
   with_descriptor.add(Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), r);
   with_descriptor.finalize(KernelBandwidth{});
-  EXPECT_THROW(QueryDensityIndex{with_descriptor}, std::invalid_argument);
+  EXPECT_THROW_MESSAGE(QueryDensityIndex{with_descriptor}, std::invalid_argument, "needs a finalised density over poses only");
   const QueryDensityIndex empty;
   EXPECT_TRUE(empty.empty());
   EXPECT_EQ(empty.log_pdf(Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity()), -INFINITY);

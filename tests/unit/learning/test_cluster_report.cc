@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "../expect_error.h"
 #include "core/common/error.h"
 #include "core/learning/cluster_report.h"
 
@@ -75,8 +76,8 @@ TEST(ClusterReport, APrototypeThatDoesNotFitTheModelIsAnInputError) {
   GraspModel m = two_clusters();
   m.prototypes[0].members.push_back(99);
   m.prototypes[0].member_weights.push_back(0.1);
-  EXPECT_THROW(cluster_report(m), InputError);
+  EXPECT_THROW_MESSAGE(cluster_report(m), InputError, "member 99 is not a contact model");
   m = two_clusters();
   m.prototypes[1].member_weights.clear();
-  EXPECT_THROW(cluster_report(m), InputError);
+  EXPECT_THROW_MESSAGE(cluster_report(m), InputError, "exemplar or member weights do not fit");
 }

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "../expect_error.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/learning/demonstration.h"
@@ -112,5 +113,5 @@ TEST_F(DemoFixture, BadFieldsNameTheFileAndField) {
 
   write_file_atomic(json_path(), "{not json");
   EXPECT_NE(load_error().find("not valid JSON"), std::string::npos);
-  EXPECT_THROW(load_demonstrations((root / "hands").string()), InputError);
+  EXPECT_THROW_MESSAGE(load_demonstrations((root / "hands").string()), InputError, "holds no demonstration");
 }

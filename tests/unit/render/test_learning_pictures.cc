@@ -17,6 +17,7 @@
 #include <set>
 #include <tuple>
 
+#include "../expect_error.h"
 #include "../golden_image.h"
 #include "../learning/learning_fixture.h"
 #include "core/cloud/cloud_io.h"
@@ -142,7 +143,7 @@ TEST(Pictures, DemoShowsContactsColouredByLink) {
 }
 
 TEST(Pictures, DemoInputErrorsNameTheOption) {
-  EXPECT_THROW(load_demo_inputs(files().demo_dir, 5), InputError);
+  EXPECT_THROW_MESSAGE(load_demo_inputs(files().demo_dir, 5), InputError, "5 is not a view of");
   const DemoInputs in = load_demo_inputs(files().demo_dir, 1);
   try {
     make_receptive_field_picture(in, "thumb");
@@ -183,7 +184,7 @@ TEST(Pictures, ClustersOnePanelPerPrototype) {
   const Picture one = make_clusters_picture(model, &hand, {1});
   EXPECT_EQ(one.scene.root.find("cluster_0"), nullptr);
   EXPECT_NE(one.scene.root.find("cluster_1"), nullptr);
-  EXPECT_THROW(make_clusters_picture(model, &hand, {99}), InputError);
+  EXPECT_THROW_MESSAGE(make_clusters_picture(model, &hand, {99}), InputError, "99 is not a cluster of the model");
   expect_matches_golden(render_picture(pic, 640, 480), "picture_clusters");
 }
 
@@ -259,7 +260,7 @@ TEST(Pictures, QueryDensityKernelsAsArrows) {
   const int l = query_prototype(model, link, -1, qds);
   ASSERT_GE(l, 0);
   ASSERT_FALSE(qds[static_cast<std::size_t>(l)].empty());
-  EXPECT_THROW(query_prototype(model, link, 999, qds), InputError);
+  EXPECT_THROW_MESSAGE(query_prototype(model, link, 999, qds), InputError, "999 is not a grasp view");
   const Picture pic = make_query_picture(model, hand, link, view, qds[static_cast<std::size_t>(l)], -1);
   const Node* kernels = pic.scene.root.find("kernels");
   ASSERT_NE(kernels, nullptr);

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "../expect_error.h"
 #include "core/common/error.h"
 #include "core/hand/hand_model.h"
 #include "core/hand/kinematics.h"
@@ -163,7 +164,7 @@ TEST(Osmesa, EmptySceneIsBackgroundAndBadSizeIsAnInputError) {
   EXPECT_EQ(image.pixel(10, 10)[2], 255);
   camera.width = 0;
   OsmesaRenderer renderer;
-  EXPECT_THROW(renderer.render(empty, camera), InputError);
+  EXPECT_THROW_MESSAGE(renderer.render(empty, camera), InputError, "image size 0x32 is outside");
 }
 
 TEST(Osmesa, ImageIsTopDownAndLitFromTheCamera) {

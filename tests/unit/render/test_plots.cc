@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "../common/expect_throws.h"
+#include "../expect_error.h"
 #include "render/image/png_io.h"
 #include "render/plots/plots.h"
 
@@ -127,10 +127,9 @@ TEST(BarChart, EmptyInputDrawsTheTitleOnly) {
 }
 
 TEST(BarChart, RejectsInconsistentInput) {
-  EXPECT_INVALID_ARGUMENT(bar_chart("t", kVariants, {{"lift", {0.5, 0.5}}}, "rate"),
-                          "series 'lift' has 2 values for 6 groups");
-  EXPECT_INVALID_ARGUMENT(bar_chart("t", {"a"}, {{"lift", {1.5}}}, "rate"), "outside [0, 1]");
-  EXPECT_INVALID_ARGUMENT(bar_chart("t", {"a"}, {{"lift", {0.5}}}, "rate", 100, 100), "under 240x180");
+  EXPECT_THROW_MESSAGE(bar_chart("t", kVariants, {{"lift", {0.5, 0.5}}}, "rate"), std::invalid_argument, "series 'lift' has 2 values for 6 groups");
+  EXPECT_THROW_MESSAGE(bar_chart("t", {"a"}, {{"lift", {1.5}}}, "rate"), std::invalid_argument, "outside [0, 1]");
+  EXPECT_THROW_MESSAGE(bar_chart("t", {"a"}, {{"lift", {0.5}}}, "rate", 100, 100), std::invalid_argument, "under 240x180");
 }
 
 TEST(OutcomeGrid, CellsHaveTheirStateColoursWhereTheLayoutSays) {
@@ -174,11 +173,9 @@ TEST(OutcomeGrid, EmptyInputDrawsTheTitleOnly) {
 }
 
 TEST(OutcomeGrid, RejectsInconsistentInput) {
-  EXPECT_INVALID_ARGUMENT(outcome_grid("g", {"A1", "A2"}, {"x"}, {{CellState::kSuccess}}),
-                          "1 rows of cells for 2 rows");
-  EXPECT_INVALID_ARGUMENT(outcome_grid("g", {"A1"}, {"x", "y"}, {{CellState::kSuccess}}),
-                          "row 'A1' has 1 cells for 2 columns");
-  EXPECT_INVALID_ARGUMENT(outcome_grid("g", {"A1"}, {"x"}, {{CellState::kSuccess}}, 2), "outside 4..64");
+  EXPECT_THROW_MESSAGE(outcome_grid("g", {"A1", "A2"}, {"x"}, {{CellState::kSuccess}}), std::invalid_argument, "1 rows of cells for 2 rows");
+  EXPECT_THROW_MESSAGE(outcome_grid("g", {"A1"}, {"x", "y"}, {{CellState::kSuccess}}), std::invalid_argument, "row 'A1' has 1 cells for 2 columns");
+  EXPECT_THROW_MESSAGE(outcome_grid("g", {"A1"}, {"x"}, {{CellState::kSuccess}}, 2), std::invalid_argument, "outside 4..64");
 }
 
 TEST(StageTimes, SameInputGivesSamePixelsAndTheRequestedSize) {
@@ -213,9 +210,9 @@ TEST(StageTimes, EmptyInputDrawsTheTitleOnly) {
 }
 
 TEST(StageTimes, RejectsInconsistentInput) {
-  EXPECT_INVALID_ARGUMENT(stage_times_chart("t", {"a", "b"}, {{{"s", 1.0}}}), "1 stage lists for 2 regimes");
-  EXPECT_INVALID_ARGUMENT(stage_times_chart("t", {"a"}, {{{"s", -1.0}}}), "stage 's' of regime 'a'");
-  EXPECT_INVALID_ARGUMENT(stage_times_chart("t", {"a"}, {{{"s", std::nan("")}}}), "stage 's' of regime 'a'");
+  EXPECT_THROW_MESSAGE(stage_times_chart("t", {"a", "b"}, {{{"s", 1.0}}}), std::invalid_argument, "1 stage lists for 2 regimes");
+  EXPECT_THROW_MESSAGE(stage_times_chart("t", {"a"}, {{{"s", -1.0}}}), std::invalid_argument, "stage 's' of regime 'a'");
+  EXPECT_THROW_MESSAGE(stage_times_chart("t", {"a"}, {{{"s", std::nan("")}}}), std::invalid_argument, "stage 's' of regime 'a'");
 }
 
 TEST(Plots, WriteExamplesWhenAsked) {

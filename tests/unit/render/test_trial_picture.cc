@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "../expect_error.h"
 #include "core/common/error.h"
 #include "render/builders/trial_builder.h"
 #include "render/image/image_compare.h"
@@ -72,7 +73,7 @@ TEST(TrialPicture, APanelPerMomentWithTheHandsLinks) {
   EXPECT_EQ(p2.scene.root.children.size(), 2u);
   EXPECT_EQ(p2.scene.root.children[0].name, "moment_lifted");
   two.moments = {"dropped"};
-  EXPECT_THROW(make_trial_picture(in, two), InputError);
+  EXPECT_THROW_MESSAGE(make_trial_picture(in, two), InputError, "'dropped' was not recorded");
 }
 
 // The comparison catches a pose that changed (the object 2 cm aside at every
@@ -92,6 +93,6 @@ TEST(TrialPicture, FailsWhenAPoseOrAColourChanges) {
 TEST(TrialPicture, ARecordForAnotherHandIsAnInputError) {
   TrialInputs in = load_trial_inputs(kTrial);
   in.record.snapshots[0].links[0].first = "no_such_link";
-  EXPECT_THROW(make_trial_picture(in), InputError);
-  EXPECT_THROW(load_trial_inputs(kTrial, "/nonexistent/hand.urdf"), InputError);
+  EXPECT_THROW_MESSAGE(make_trial_picture(in), InputError, "'no_such_link'");
+  EXPECT_THROW_MESSAGE(load_trial_inputs(kTrial, "/nonexistent/hand.urdf"), InputError, "which is not there");
 }

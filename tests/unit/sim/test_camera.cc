@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "../expect_error.h"
 #include "core/cloud/cloud_io.h"
 #include "core/common/error.h"
 #include "hardware/camera/depth_camera.h"
@@ -139,7 +140,7 @@ TEST(SimCapture, DeterministicAndCameraIndexChecked) {
   const sim::Scene scene = sim::load_scene(sim::test::source_dir() + "/assets/scenes/mug_upright.json");
   const Capture a = capture_scene(scene, 0), b = capture_scene(scene, 0);
   EXPECT_EQ(0, std::memcmp(a.image.depth.data(), b.image.depth.data(), a.image.depth.size() * sizeof(float)));
-  EXPECT_THROW(capture_scene(scene, 1), InputError);
+  EXPECT_THROW_MESSAGE(capture_scene(scene, 1), InputError, "has no camera 1");
   // Written and read back as PCD, with the camera pose as VIEWPOINT.
   const std::string dir = sim::test::temp_dir("capture_pcd");
   save_pcd(dir + "/view.pcd", a.cloud);

@@ -7,6 +7,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "../expect_error.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/pose_json.h"
@@ -165,6 +166,6 @@ TEST(PhysicsClose, SameInputsGiveTheSameResult) {
 
 TEST(PhysicsClose, WrongJointCountIsAnInputError) {
   const Taught& t = taught("pinch");
-  EXPECT_THROW(close_in_physics(t.scene, t.object, t.settled, t.hand, t.X_WH, Eigen::VectorXd::Zero(3), t.closed),
-               InputError);
+  EXPECT_THROW_MESSAGE(close_in_physics(t.scene, t.object, t.settled, t.hand, t.X_WH, Eigen::VectorXd::Zero(3), t.closed),
+                       InputError, "joint values do not match hand");
 }

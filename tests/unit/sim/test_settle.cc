@@ -6,6 +6,7 @@
 #include <mujoco/mujoco.h>
 #include <unistd.h>
 
+#include "../expect_error.h"
 #include "core/common/error.h"
 #include "hardware/sim/scene.h"
 #include "hardware/sim/settle.h"
@@ -66,7 +67,7 @@ TEST(Settle, ObjectInsideTheTableIsRefused) {
     EXPECT_NE(std::string(e.what()).find("inside the table"), std::string::npos) << e.what();
   }
   const Scene off = procedural_scene(R"({"procedural": "box"})", R"({"p": [2.0, 0, 0.0]})");
-  EXPECT_THROW(settle_object(off, m), InputError);
+  EXPECT_THROW_MESSAGE(settle_object(off, m), InputError, "centre of mass is not above the table top");
 }
 
 TEST(Settle, YcbMugWithVhacdPieces) {

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <unistd.h>
 
+#include "../expect_error.h"
 #include "core/common/error.h"
 #include "hardware/experiment/failure_class.h"
 #include "hardware/experiment/testset.h"
@@ -70,9 +71,9 @@ TEST(TestSet, BadFilesAreNamedWithTheCase) {
   fails_with(R"([{"name": "a", "object": {"procedural": "teapot"}}])", "case 'a'");
   fails_with(R"([{"name": "a", "thick": 1, )" + ball + "}]", "'thick' must be true or false");
   const std::string other = write_temp("other.json", R"({"format": "x", "version": 1, "camera": {}, "cases": []})");
-  EXPECT_THROW(load_testset(other), InputError);
+  EXPECT_THROW_MESSAGE(load_testset(other), InputError, "'format' must be \"gengrasp-testset\"");
   fs::remove(other);
-  EXPECT_THROW(load_testset("/nonexistent/testset.json"), InputError);
+  EXPECT_THROW_MESSAGE(load_testset("/nonexistent/testset.json"), InputError, "cannot be read");
 }
 
 TEST(FailureClass, FollowsTheTrialInOrder) {

@@ -2,6 +2,7 @@
 // the help, the node nearest a pick, and the candidate review (n / p, b, m, a / y).
 #include <gtest/gtest.h>
 
+#include "../expect_error.h"
 #include "../golden_image.h"
 #include "../learning/learning_fixture.h"
 #include "core/common/error.h"
@@ -254,7 +255,7 @@ TEST(CandidateReview, ShowsOneCandidateOpaqueAndTheOthersAsGhosts) {
 }
 
 TEST(CandidateReview, RefusesAFileWithoutCandidates) {
-  EXPECT_THROW(CandidateReview(review_inputs(0)), InputError);
+  EXPECT_THROW_MESSAGE(CandidateReview(review_inputs(0)), InputError, "has no candidate to review");
 }
 
 // The review's picture as the window shows it, rendered headless: the breakdown panel (legend
@@ -368,5 +369,5 @@ TEST(TrialPlayer, DrawsTheFrameWithItsContactForcesAndRefusesARecordWithoutFrame
 
   TrialInputs none = player_inputs();
   none.record.frames.clear();
-  EXPECT_THROW(TrialPlayer{std::move(none)}, InputError);
+  EXPECT_THROW_MESSAGE(TrialPlayer{std::move(none)}, InputError, "has no frames to play");
 }

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "../expect_error.h"
 #include "render/builders/test_scenes.h"
 #include "render/image/image_similarity.h"
 #include "render/image/png_io.h"
@@ -81,7 +82,7 @@ TEST(ViewerNoDisplay, SaysWhyWithoutAnXServer) {
   std::string why;
   EXPECT_FALSE(display_available(&why));
   EXPECT_NE(why.find("DISPLAY"), std::string::npos) << why;
-  EXPECT_THROW(Viewer{}, std::runtime_error);
+  EXPECT_THROW_MESSAGE(Viewer{}, std::runtime_error, "cannot open a window");
   if (saved) setenv("DISPLAY", keep.c_str(), 1);
 }
 
