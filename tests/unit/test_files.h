@@ -7,11 +7,47 @@
 
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 
 #include "core/geometry/triangle_mesh.h"
 
-namespace gengrasp::test {
+namespace gengrasp::test_files {
+
+// A folder of its own under the system's temporary folder (unique per test and process, as
+// ctest -j runs one program's tests side by side), removed with the object.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& tag = "dir") {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = "gengrasp_" + tag;
+    if (info) name += std::string("_") + info->test_suite_name() + "_" + info->name();
+    std::string pattern = (std::filesystem::temp_directory_path() / (name + "_XXXXXX")).string();
+    if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed for " + pattern);
+    path_ = pattern;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+
+  const std::string& path() const { return path_; }
+  std::string operator/(const std::string& name) const { return (std::filesystem::path(path_) / name).string(); }
+
+  // Writes `text` to path()/relative (creating folders) and returns the full path.
+  std::string write(const std::string& relative, const std::string& text) const {
+    const std::filesystem::path p = std::filesystem::path(path_) / relative;
+    std::filesystem::create_directories(p.parent_path());
+    std::ofstream out(p, std::ios::binary);
+    out << text;
+    return p.string();
+  }
+
+ private:
+  std::string path_;
+};
 
 // A fresh empty folder under the system's temporary folder, its own for each test and process
 // (ctest -j runs the tests of one program in parallel: a folder shared by two tests races).
@@ -53,4 +89,4 @@ inline void write_stl(const std::string& path, const TriangleMesh& mesh) {
   out << "endsolid pieces\n";
 }
 
-}  // namespace gengrasp::test
+}  // namespace gengrasp::test_files

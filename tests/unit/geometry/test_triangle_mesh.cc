@@ -69,8 +69,8 @@ TEST(ConnectedComponents, TwoBoxesInOneMeshSplitIntoTwoPieces) {
   TriangleMesh two = make_box_mesh({0.1, 0.1, 0.1});
   append_mesh(two, transform_mesh(make_pose(0.3, 0, 0, 1, 0, 0, 0), make_box_mesh({0.05, 0.05, 0.2})));
   // Through an STL file, as V-HACD writes it: no shared vertex indices.
-  const std::string dir = test::temp_dir("components");
-  test::write_stl(dir + "/two.stl", two);
+  const std::string dir = test_files::temp_dir("components");
+  test_files::write_stl(dir + "/two.stl", two);
   const TriangleMesh loaded = load_triangle_mesh(dir + "/two.stl");
   const auto pieces = connected_components(loaded);
   ASSERT_EQ(pieces.size(), 2u);
@@ -84,10 +84,10 @@ TEST(ConnectedComponents, TwoBoxesInOneMeshSplitIntoTwoPieces) {
 
 TEST(LoadMesh, MissingAndEmptyFilesAreInputErrors) {
   EXPECT_THROW_MESSAGE(load_triangle_mesh("/nonexistent/mesh.obj"), InputError, "/nonexistent/mesh.obj");
-  const std::string dir = test::temp_dir("load");
-  test::write_text(dir + "/empty.obj", "# nothing\n");
+  const std::string dir = test_files::temp_dir("load");
+  test_files::write_text(dir + "/empty.obj", "# nothing\n");
   EXPECT_THROW_MESSAGE(load_triangle_mesh(dir + "/empty.obj"), InputError, "empty.obj");
-  test::write_obj(dir + "/box.obj", make_box_mesh({1, 2, 3}));
+  test_files::write_obj(dir + "/box.obj", make_box_mesh({1, 2, 3}));
   const TriangleMesh m = load_triangle_mesh(dir + "/box.obj", Eigen::Vector3d::Constant(0.5));
   EXPECT_EQ(m.vertices.size(), 8u);
   EXPECT_NEAR(bounds(m).size().z(), 1.5, 1e-9);

@@ -11,8 +11,11 @@
 
 #include "core/common/error.h"
 #include "../common/shared_data.h"
+#include "../test_files.h"
 
 namespace gengrasp::test {
+
+using ::gengrasp::test_files::TempDir;  // tests/unit/test_files.h
 
 inline std::string bundled_hand_path() {
   return std::string(GENGRASP_SOURCE_DIR) + "/assets/hands/five_finger/five_finger.urdf";
@@ -21,38 +24,6 @@ inline std::string bundled_hand_path() {
 inline std::string allegro_path() {
   return testdata::shared_path(testdata::kAllegroUrdf);
 }
-
-// A fresh folder under the system temp dir, removed with the object.
-class TempDir {
- public:
-  explicit TempDir(const std::string& tag) {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = "gengrasp_hand_" + tag;
-    if (info) name += std::string("_") + info->test_suite_name() + "_" + info->name();
-    path_ = std::filesystem::temp_directory_path() / name;
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  // Writes `text` to path()/relative (creating folders) and returns the full path.
-  std::string write(const std::string& relative, const std::string& text) const {
-    const std::filesystem::path p = path_ / relative;
-    std::filesystem::create_directories(p.parent_path());
-    std::ofstream out(p, std::ios::binary);
-    out << text;
-    return p.string();
-  }
-  std::string path() const { return path_.string(); }
-
- private:
-  std::filesystem::path path_;
-};
 
 // A URDF document around `body` (links and joints).
 inline std::string robot(const std::string& body) {

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "../test_files.h"
 #include "core/common/atomic_file.h"
 #include "core/hand/hand_model.h"
 #include "core/inference/grasp_io.h"
@@ -20,26 +21,7 @@
 
 namespace gengrasp::hardware::test {
 
-// A folder of its own under the system's temporary folder, removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string("gengrasp_gate_") + (info ? info->name() : "x") + "_XXXXXX";
-    std::string pattern = (std::filesystem::temp_directory_path() / name).string();
-    if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
-    path_ = pattern;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  std::string operator/(const std::string& name) const { return (std::filesystem::path(path_) / name).string(); }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
+using ::gengrasp::test_files::TempDir;  // tests/unit/test_files.h
 
 inline std::string source_dir() { return GENGRASP_SOURCE_DIR; }
 inline std::string five_finger_urdf() { return source_dir() + "/assets/hands/five_finger/five_finger.urdf"; }

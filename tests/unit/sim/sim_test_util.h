@@ -10,12 +10,12 @@
 #include "../test_files.h"
 #include "core/geometry/triangle_mesh.h"
 
-// The simulation tests' helpers join those of test_files.h (sim::test names the same namespace).
-namespace gengrasp::sim {
-namespace test = ::gengrasp::test;
-}  // namespace gengrasp::sim
+namespace gengrasp::sim::test {
 
-namespace gengrasp::test {
+using ::gengrasp::test_files::temp_dir;  // tests/unit/test_files.h
+using ::gengrasp::test_files::write_obj;
+using ::gengrasp::test_files::write_stl;
+using ::gengrasp::test_files::write_text;
 
 // True when p lies inside the convex hull mesh (all faces' planes).
 inline bool inside_convex(const TriangleMesh& hull, const Eigen::Vector3d& p) {
@@ -32,4 +32,4 @@ inline std::string source_dir() { return GENGRASP_SOURCE_DIR; }
 inline std::string ycb_mug_dir() { return shared_dir() + "/assets/objects/ycb/025_mug/google_16k"; }
 inline bool have_ycb_mug() { return std::filesystem::exists(ycb_mug_dir() + "/textured.obj"); }
 
-}  // namespace gengrasp::test
+}  // namespace gengrasp::sim::test
