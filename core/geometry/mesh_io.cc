@@ -73,7 +73,7 @@ TriangleMesh load_triangle_mesh(const std::string& path, const Eigen::Vector3d& 
     if (!v.allFinite()) throw InputError(path, "mesh has non-finite vertex coordinates");
   }
   if (scale.prod() < 0.0) flip_winding(raw);
-  TriangleMesh mesh = remove_degenerate_triangles(weld_vertices(raw));
+  TriangleMesh mesh = weld_vertices(raw);
   if (mesh.triangles.empty()) throw InputError(path, "mesh has no triangles");
   return mesh;
 }

@@ -11,7 +11,9 @@ namespace gengrasp {
 
 // Reads every triangle of the file's scene with the node transforms applied, multiplies the
 // vertices by `scale` (URDF's per-axis `scale`; a mirroring scale flips the winding) and
-// welds shared vertices (dropping zero-area triangles and unused vertices). COLLADA files are
+// welds shared vertices (exactly equal positions; zero-area triangles and unused vertices are
+// kept, so a closed mesh with slivers stays closed: the hand's link surfaces drop them with
+// remove_degenerate_triangles, mesh_topology.h, as their normals need). COLLADA files are
 // turned z-up following their <up_axis> (a Y_UP file's y becomes z) and scaled by their
 // <unit meter>; other formats are taken as written.
 // Throws InputError naming the file when it cannot be read or holds no triangles.

@@ -26,7 +26,8 @@ Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vecto
 
 class MeshSurface {
  public:
-  // Builds the hierarchy and pseudo-normals; `mesh` should be welded (see weld_vertices).
+  // Builds the hierarchy and pseudo-normals; `mesh` should be welded and free of zero-area
+  // triangles (weld_vertices, then remove_degenerate_triangles: mesh_topology.h).
   // With `distance_grid`, also samples the signed distance on a grid over the bounds (at
   // most 33 nodes per axis): queries then start from the nearest node's triangle, and
   // penetration_depth rejects points that are provably outside without a search (the signed

@@ -18,6 +18,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/geometry/mesh_io.h"
+#include "core/geometry/mesh_topology.h"
 #include "core/hand/hand_model.h"
 #include "core/hand/resource_path.h"
 #include "core/hand/urdf_checks.h"
@@ -374,8 +375,10 @@ Shape HandModelBuilder::make_shape(const urdf::Geometry& g, const urdf::Pose& or
       auto it = mesh_cache_.find(key);
       if (it == mesh_cache_.end()) {
         try {
-          auto surface = std::make_shared<const MeshSurface>(load_triangle_mesh(r.path, s.mesh_scale),
-                                                             collision);
+          // Zero-area triangles have no normal for the signed distance: the link surface drops them.
+          TriangleMesh link_mesh = remove_degenerate_triangles(load_triangle_mesh(r.path, s.mesh_scale));
+          if (link_mesh.empty()) throw InputError(r.path, "mesh has no triangles of non-zero area");
+          auto surface = std::make_shared<const MeshSurface>(std::move(link_mesh), collision);
           it = mesh_cache_.emplace(key, std::move(surface)).first;
         } catch (const InputError& e) {
           fail(what + ": " + e.what());

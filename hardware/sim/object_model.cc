@@ -61,7 +61,7 @@ ObjectModel build_object(const ObjectSpec& spec) {
   if (check_edges(m.visual).nearly_watertight()) {
     mp = mass_properties(m.visual);
     if (mp.volume < 0) {  // inside out: turn the faces around
-      for (auto& f : m.visual.triangles) std::swap(f[1], f[2]);
+      flip_winding(m.visual);
       mp = mass_properties(m.visual);
     }
   }

@@ -30,8 +30,7 @@ TriangleMesh frustum_piece(double r0, double z0, double r1, double z1) {
 }
 
 TriangleMesh outward(TriangleMesh mesh) {
-  if (mass_properties(mesh).volume < 0)
-    for (auto& f : mesh.triangles) std::swap(f[1], f[2]);
+  if (mass_properties(mesh).volume < 0) flip_winding(mesh);
   return mesh;
 }
 

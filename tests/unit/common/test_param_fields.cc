@@ -64,7 +64,9 @@ TEST(ParamFields, EveryDefaultLiesInItsRangeAndTheBoundsThatBoundMemoryHold) {
       {{{"experts", {{"squeeze_gamma", 1e300}}}}, "\"experts.squeeze_gamma\" must lie in"},
       {{{"candidates_out", 0}}, "\"candidates_out\" must lie in"},
       {{{"annealing", {{"selection_steps", {1, 2000000}}}}}, "\"annealing.selection_steps\" must hold step numbers"}};
-  for (const auto& [j, says] : bad) {
+  for (const auto& refusal : bad) {
+    const nlohmann::json& j = refusal.first;
+    const std::string& says = refusal.second;
     PlanParams p;
     EXPECT_THROW_MESSAGE(apply_plan_json(j, p, "x"), InputError, says) << j.dump();
   }

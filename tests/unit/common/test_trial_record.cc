@@ -108,5 +108,5 @@ TEST(TrialRecord, MalformedFilesNameTheFieldAndTheFile) {
   j = good;
   j["hand"].erase("urdf");
   EXPECT_NE(message_of(j.dump()).find("urdf"), std::string::npos);
-  EXPECT_THROW_MESSAGE(load_trial_record("/nonexistent/T.json"), InputError, "cannot open file");
+  EXPECT_THROW_MESSAGE(load_trial_record("/nonexistent/T.json"), InputError, "/nonexistent/T.json: cannot open file");
 }

@@ -155,3 +155,24 @@ TEST(TriangleMesh, AMirroringTransformKeepsTrianglesFacingOut) {
   EXPECT_NEAR(mesh_volume(mirrored), 6.0, 1e-12);
   EXPECT_NEAR(mass_properties(mirrored).volume, 6.0, 1e-12);
 }
+
+TEST(LoadMesh, AClosedMeshWithASliverStaysClosedAndTheHandsCleanupDropsTheSliver) {
+  // A box whose triangle (a, b, c) is split at the midpoint m of edge ab, the T-junction closed
+  // by the zero-area sliver (a, b, m), as CAD exports write them: closed only with the sliver.
+  TriangleMesh box = make_box_mesh({1, 1, 1});
+  const Eigen::Vector3i t = box.triangles[0];
+  const int m = static_cast<int>(box.vertices.size());
+  box.vertices.push_back(0.5 * (box.vertices[t[0]] + box.vertices[t[1]]));
+  box.triangles[0] = Eigen::Vector3i(t[0], m, t[2]);
+  box.triangles.emplace_back(m, t[1], t[2]);
+  box.triangles.emplace_back(t[0], t[1], m);
+  ASSERT_TRUE(is_closed(box));
+  const std::string dir = test_files::temp_dir("sliver");
+  test_files::write_obj(dir + "/sliver.obj", box);
+  const TriangleMesh loaded = load_triangle_mesh(dir + "/sliver.obj");
+  EXPECT_EQ(loaded.triangles.size(), 14u);
+  EXPECT_TRUE(is_closed(loaded));  // the simulator's solids keep their inside
+  const TriangleMesh cleaned = remove_degenerate_triangles(loaded);
+  EXPECT_EQ(cleaned.triangles.size(), 13u);
+  EXPECT_FALSE(is_closed(cleaned));  // what the hand's link surfaces get: no zero-area normal
+}

@@ -107,7 +107,10 @@ TEST(Endpoint, ParsesHostAndPortDefaultingToLoopback) {
       {"host:0", "the port must be 1 to 65535"},            {"host:70000", "the port must be 1 to 65535"},
       {"host:http", "expected HOST:PORT with a port number"}, {"::1:7000", "an IPv6 address must be written"},
       {"[::1]7000", "expected [IPV6]:PORT"}};
-  for (const auto& [endpoint, says] : bad) EXPECT_THROW_MESSAGE(parse_endpoint(endpoint), InputError, says) << endpoint;
+  for (const auto& refusal : bad) {
+    const char* endpoint = refusal.first;
+    EXPECT_THROW_MESSAGE(parse_endpoint(endpoint), InputError, refusal.second) << endpoint;
+  }
 }
 
 TEST(Endpoint, NonLoopbackNeedsAllowRemote) {

@@ -152,12 +152,12 @@ TEST_F(ModelFile, CorruptedFilesAreRefusedWithTheirReason) {
   EXPECT_NE(error_for(b).find("checksum"), std::string::npos);
   EXPECT_NE(error_for(bytes_ + "x").find("padded"), std::string::npos);
   EXPECT_NE(error_for("").find("bad magic"), std::string::npos);
-  EXPECT_THROW_MESSAGE(load_grasp_model("/nonexistent.model"), InputError, "cannot open file");
+  EXPECT_THROW_MESSAGE(load_grasp_model("/nonexistent.model"), InputError, "/nonexistent.model: cannot open file");
 }
 
 TEST_F(ModelFile, InterruptedSaveLeavesTheOldModel) {
   // A save into a folder that cannot be written fails without touching anything.
-  EXPECT_THROW_MESSAGE(save_grasp_model("/nonexistent/dir/x.model", model_), InputError, "cannot write");
+  EXPECT_THROW_MESSAGE(save_grasp_model("/nonexistent/dir/x.model", model_), InputError, "/nonexistent/dir/x.model: cannot write");
   EXPECT_EQ(read_file(path_), bytes_);
   for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(path_).parent_path()))
     EXPECT_EQ(e.path().string().find("gg_test.model.tmp"), std::string::npos);

@@ -94,5 +94,5 @@ TEST(TrialPicture, ARecordForAnotherHandIsAnInputError) {
   TrialInputs in = load_trial_inputs(kTrial);
   in.record.snapshots[0].links[0].first = "no_such_link";
   EXPECT_THROW_MESSAGE(make_trial_picture(in), InputError, "'no_such_link'");
-  EXPECT_THROW_MESSAGE(load_trial_inputs(kTrial, "/nonexistent/hand.urdf"), InputError, "which is not there");
+  EXPECT_THROW_MESSAGE(load_trial_inputs(kTrial, "/nonexistent/hand.urdf"), InputError, "/nonexistent/hand.urdf, which is not there");
 }
