@@ -3,13 +3,14 @@
 namespace gengrasp::sim {
 
 const std::vector<std::string>& failure_classes() {
-  static const std::vector<std::string> k{"moved during the reach", "hand hit the table", "closed on nothing",
+  static const std::vector<std::string> k{"simulation unstable", "moved during the reach", "hand hit the table", "closed on nothing",
                                           "slipped on the lift",    "dropped in the pushes", "tipped over",
                                           "other"};
   return k;
 }
 
 std::string failure_class(const TrialOutcome& o, const FailureThresholds& t) {
+  if (o.unstable) return "simulation unstable";  // before anything else: nothing after the blow-up is real
   if (o.robust_success) return "";
   if (!o.lift_success) {
     if (o.reach_displacement_m > t.reach_displacement_m || o.reach_rotation_deg > t.reach_rotation_deg)

@@ -15,6 +15,7 @@ struct FailureThresholds {
 };
 
 // "" for a robust success; otherwise one of
+//   "simulation unstable"      MuJoCo blew up even at the smallest timestep tried (grasp_trial.h)
 //   "moved during the reach"   the hand pushed or knocked the object before closing
 //   "hand hit the table"       the hand touched the table before the lift
 //   "closed on nothing"        no link touched the object once the grip was built

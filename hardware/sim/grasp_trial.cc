@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <nlohmann/json.hpp>
 
@@ -26,10 +27,14 @@ Pose jittered(const Pose& X, double jitter, std::uint64_t seed) {
   return J;
 }
 
-}  // namespace
+bool blew_up(const TrialOutcome& o) {
+  return std::find(o.warnings.begin(), o.warnings.end(), "MuJoCo: bad qacc") != o.warnings.end();
+}
 
-TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const SettledObject& settled,
-                       const HandModel& hand, const motion::Grasp& grasp, std::uint64_t seed, const TrialParams& params) {
+// One run of the protocol at params.physics.timestep.
+TrialOutcome run_trial_once(const Scene& scene, const ObjectModel& object, const SettledObject& settled,
+                            const HandModel& hand, const motion::Grasp& grasp, std::uint64_t seed,
+                            const TrialParams& params) {
   if (grasp.wrist_path.empty()) throw InputError(grasp.where, "grasp has no wrist pose");
   const int n = hand.num_dof();
   if (grasp.pregrasp.size() != n || grasp.grasp.size() != n || grasp.squeeze.size() != n)
@@ -186,6 +191,30 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
   return out;
 }
 
+}  // namespace
+
+TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const SettledObject& settled,
+                       const HandModel& hand, const motion::Grasp& grasp, std::uint64_t seed, const TrialParams& params) {
+  if (params.unstable_retries < 0 || params.unstable_retries > 4)
+    throw InputError(grasp.where, "unstable_retries must lie in [0, 4]");
+  TrialParams p = params;
+  std::vector<std::string> reruns;
+  for (int attempt = 0;; ++attempt) {
+    TrialOutcome out = run_trial_once(scene, object, settled, hand, grasp, seed, p);
+    out.timestep_s = p.physics.timestep;
+    out.unstable = blew_up(out);
+    if (!out.unstable || attempt >= params.unstable_retries) {
+      out.warnings.insert(out.warnings.begin(), reruns.begin(), reruns.end());
+      return out;
+    }
+    char note[160];
+    std::snprintf(note, sizeof note, "the simulation blew up at timestep %g s (MuJoCo: bad qacc): run again at %g s",
+                  p.physics.timestep, 0.5 * p.physics.timestep);
+    reruns.push_back(note);
+    p.physics.timestep *= 0.5;
+  }
+}
+
 nlohmann::json outcome_json(const TrialOutcome& o, bool trace) {
   nlohmann::json j = {{"lift_success", o.lift_success},
           {"robust_success", o.robust_success},
@@ -206,6 +235,8 @@ nlohmann::json outcome_json(const TrialOutcome& o, bool trace) {
           {"wrist_reached", pose_to_json(o.X_WH_reached)},
           {"wrist_error_m", o.wrist_error_m},
           {"simulated_time_s", o.simulated_time_s},
+          {"timestep_s", o.timestep_s},
+          {"unstable", o.unstable},
           {"warnings", o.warnings}};
   if (trace) {
     nlohmann::json t = nlohmann::json::array();

@@ -60,6 +60,10 @@ struct TrialParams {
   bool record_snapshots = false;    // keep every link's pose at the named moments (TrialOutcome::snapshots)
   double frame_period = 0.0;        // s: with record_snapshots, also every link's pose this often (frames; 0: none)
   double max_phase_time = 120.0;    // s of simulated time per phase at most (InputError beyond)
+  // A simulation that blows up (MuJoCo's "bad qacc": it then resets the whole state, so the rest
+  // of the trial means nothing) is run again from the start at half the timestep, at most this
+  // often; the contact stiffness (PhysicsOptions::contact_timeconst) stays as it is.
+  int unstable_retries = 2;
   PhysicsOptions physics;
   HandMjcfOptions hand;
 };
@@ -94,6 +98,8 @@ struct TrialOutcome {
   Eigen::VectorXd q_closed;              // joint values measured then (within the limits): where the fingers stopped
   double wrist_error_m = 0.0;            // its distance from the commanded grasp pose
   double simulated_time_s = 0.0;
+  double timestep_s = 0.0;               // the timestep it ran at (halved after each blow-up: unstable_retries)
+  bool unstable = false;                 // it blew up even at the smallest timestep tried: the outcome means nothing
   std::vector<std::string> warnings;     // notes on the model (balanced inertias) and MuJoCo warnings
   std::vector<TrialSample> trace;        // the motion, every trace_period
   // With params.record_snapshots: the hand's links and the object at pregrasp,

@@ -19,8 +19,9 @@ namespace gengrasp::mujoco_check {
 // Tests known to print a warning, with why.
 inline const std::set<std::string>& tests_expected_to_warn() {
   static const std::set<std::string> names = {
-      // The fingers close on air 10 cm short of the box and the simulation goes unstable (QACC);
-      // the trial reports it in its outcome's warnings and counts no lift.
+      // The fingers close on air 10 cm short of the box and the pushes on the box make the
+      // simulation unstable (QACC) at the 4 ms step: the trial runs again at 2 ms (grasp_trial.h),
+      // and once more without reruns to see the blown-up outcome flagged.
       "Trial.SameGraspTenCentimetresAwayFails",
       // Provokes a warning on purpose, to see where it goes.
       "MuJoCo.WarningsGoToStderrNotALogFileInTheWorkingDirectory",

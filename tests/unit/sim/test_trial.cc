@@ -13,6 +13,7 @@
 #include "core/hand/hand_model.h"
 #include "core/inference/plan_params.h"
 #include "hardware/camera/sim_capture.h"
+#include "hardware/experiment/failure_class.h"
 #include "hardware/motion/grasp.h"
 #include "hardware/sim/grasp_trial.h"
 #include "hardware/sim/physics_check.h"
@@ -148,6 +149,20 @@ TEST(Trial, SameGraspTenCentimetresAwayFails) {
   EXPECT_FALSE(o.robust_success);
   EXPECT_TRUE(o.links_in_contact.empty());
   EXPECT_LT(o.object_rise_m, 0.01);
+  // The pushes on the untouched box blow MuJoCo up at the 4 ms step (bad qacc, after which it
+  // resets the state): the trial is run again from the start at 2 ms, which holds.
+  ASSERT_FALSE(o.warnings.empty());
+  EXPECT_NE(o.warnings.front().find("blew up at timestep 0.004 s"), std::string::npos) << o.warnings.front();
+  EXPECT_DOUBLE_EQ(o.timestep_s, 0.002);
+  EXPECT_FALSE(o.unstable);
+  EXPECT_EQ(outcome_json(o)["timestep_s"].get<double>(), 0.002);
+  // Without reruns the blown-up trial is flagged: its outcome means nothing.
+  TrialParams once;
+  once.unstable_retries = 0;
+  const TrialOutcome blown = run_trial(f.scene, f.object, f.settled, five_finger(), g, 1, once);
+  EXPECT_TRUE(blown.unstable);
+  EXPECT_DOUBLE_EQ(blown.timestep_s, 0.004);
+  EXPECT_EQ(failure_class(blown), "simulation unstable");
 }
 
 TEST(Trial, SameSeedSameOutcome) {
