@@ -27,10 +27,6 @@ Pose jittered(const Pose& X, double jitter, std::uint64_t seed) {
   return J;
 }
 
-bool blew_up(const TrialOutcome& o) {
-  return std::find(o.warnings.begin(), o.warnings.end(), "MuJoCo: bad qacc") != o.warnings.end();
-}
-
 // One run of the protocol at params.physics.timestep.
 TrialOutcome run_trial_once(const Scene& scene, const ObjectModel& object, const SettledObject& settled,
                             const HandModel& hand, const motion::Grasp& grasp, std::uint64_t seed,
@@ -186,6 +182,8 @@ TrialOutcome run_trial_once(const Scene& scene, const ObjectModel& object, const
                        out.push_displacement_m < params.max_displacement &&
                        out.push_rotation_deg < params.max_rotation_deg;
   out.simulated_time_s = w.time();
+  out.timestep_s = w.dt();
+  out.unstable = w.mj().blew_up();
   out.warnings = notes;
   for (const std::string& warning : w.mj().warnings()) out.warnings.push_back("MuJoCo: " + warning);
   return out;
@@ -201,8 +199,6 @@ TrialOutcome run_trial(const Scene& scene, const ObjectModel& object, const Sett
   std::vector<std::string> reruns;
   for (int attempt = 0;; ++attempt) {
     TrialOutcome out = run_trial_once(scene, object, settled, hand, grasp, seed, p);
-    out.timestep_s = p.physics.timestep;
-    out.unstable = blew_up(out);
     if (!out.unstable || attempt >= params.unstable_retries) {
       out.warnings.insert(out.warnings.begin(), reruns.begin(), reruns.end());
       return out;

@@ -106,4 +106,6 @@ std::vector<std::string> MjHandle::warnings() const {
   return out;
 }
 
+bool MjHandle::blew_up() const { return d->warning[mjWARN_BADQACC].number > 0; }
+
 }  // namespace gengrasp::sim

@@ -50,6 +50,8 @@ class MjHandle {
 
   // Warnings MuJoCo raised while this handle stepped (texts; empty when none).
   std::vector<std::string> warnings() const;
+  // MuJoCo found a bad acceleration and reset the whole state (its "bad qacc" warning).
+  bool blew_up() const;
 };
 
 }  // namespace gengrasp::sim
