@@ -33,18 +33,18 @@
 #include "hardware/gate/approval.h"
 #include "hardware/gate/gate.h"
 #include "hardware/motion/grasp.h"
-#include "hardware/sim/grasp_trial.h"
-#include "hardware/sim/object_model.h"
-#include "hardware/sim/physics_check.h"
-#include "hardware/sim/scene.h"
-#include "hardware/sim/settle.h"
+#include "hardware/sim/objects/object_model.h"
+#include "hardware/sim/objects/scene.h"
+#include "hardware/sim/trial/grasp_trial.h"
+#include "hardware/sim/trial/physics_check.h"
+#include "hardware/sim/trial/settle.h"
 #include "hardware/teach/teach.h"
+#include "render/builders/candidates_builder.h"
 #include "render/builders/cloud_builder.h"
 #include "render/builders/hand_builder.h"
-#include "render/builders/candidates_builder.h"
 #include "render/osmesa/osmesa_renderer.h"
-#include "render/viewer/viewer.h"
 #include "render/scene/draw_list.h"
+#include "render/viewer/viewer.h"
 
 namespace gengrasp::app {
 namespace fs = std::filesystem;
@@ -59,7 +59,7 @@ struct DemoArgs {
   int threads = 0;
   std::uint64_t seed = 1;
   bool teach = false;               // teach the bundled specs afresh instead of loading assets/demos/NAME/
-  sim::PhysicsCheckParams check;    // --physics-check K (hardware/sim/physics_check.h)
+  sim::PhysicsCheckParams check;    // --physics-check K (hardware/sim/trial/physics_check.h)
   // The operator's review (view candidates' window) before the approval: where there is a display
   // and the demo runs on a terminal, unless --headless; --review asks for it anyway.
   bool review = false;

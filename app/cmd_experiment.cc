@@ -177,7 +177,7 @@ void register_experiment_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--physics-check", a->physics_check,
                   "Try the best K candidates on a stand-in built from the view and execute, of the first two that "
-                  "hold there, the one the pushes move least (hardware/sim/physics_check.h; 0: rank 1)")
+                  "hold there, the one the pushes move least (hardware/sim/trial/physics_check.h; 0: rank 1)")
       ->capture_default_str()->check(CLI::Range(0, 100));
   cmd->add_option("--check-set", a->check_sets,
                   "Override a physics-check parameter, e.g. --check-set proxy.density=300 (repeatable)");

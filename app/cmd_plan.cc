@@ -11,6 +11,7 @@
 #include "app/common_flags.h"
 #include "app/param_args.h"
 #include "app/progress.h"
+#include "core/common/number_list.h"
 #include "core/cloud/cloud_filters.h"
 #include "core/cloud/cloud_io.h"
 #include "core/cloud/cloud_stats.h"
@@ -20,7 +21,7 @@
 #include "core/inference/grasp_io.h"
 #include "core/inference/planner.h"
 #include "core/learning/model_io.h"
-#include "hardware/sim/physics_check.h"
+#include "hardware/sim/trial/physics_check.h"
 
 namespace gengrasp::app {
 namespace {
@@ -37,20 +38,7 @@ struct PlanArgs {
 
 // "x,y,z,..." with exactly n finite numbers; InputError naming the option otherwise.
 Eigen::VectorXd parse_numbers(const std::string& text, int n, const std::string& option) {
-  std::vector<double> v;
-  if (!text.empty() && text.back() == ',')
-    throw InputError(option, "'" + text + "' ends with a comma: " + std::to_string(n) + " numbers expected");
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
-    try {
-      std::size_t used = 0;
-      const double x = std::stod(item, &used);
-      if (item.find_first_not_of(" \t", used) != std::string::npos || !std::isfinite(x)) throw std::invalid_argument("");
-      v.push_back(x);
-    } catch (const std::exception&) {
-      throw InputError(option, "'" + item + "' is not a finite number (in '" + text + "')");
-    }
-  }
+  const std::vector<double> v = parse_number_list(text, option);
   if (static_cast<int>(v.size()) != n)
     throw InputError(option, "needs " + std::to_string(n) + " comma-separated numbers, got '" + text + "'");
   return Eigen::Map<const Eigen::VectorXd>(v.data(), n);

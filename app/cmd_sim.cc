@@ -12,16 +12,16 @@
 #include "app/commands.h"
 #include "app/common_flags.h"
 #include "app/param_args.h"
-#include "core/common/stopwatch.h"
 #include "core/cloud/cloud_io.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/stopwatch.h"
 #include "core/common/trial_record.h"
 #include "core/hand/hand_model.h"
 #include "hardware/camera/sim_capture.h"
 #include "hardware/motion/grasp.h"
-#include "hardware/sim/grasp_trial.h"
-#include "hardware/sim/scene.h"
+#include "hardware/sim/objects/scene.h"
+#include "hardware/sim/trial/grasp_trial.h"
 
 namespace gengrasp::app {
 namespace {

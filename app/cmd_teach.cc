@@ -14,7 +14,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/json_input.h"
-#include "hardware/sim/physics_close.h"
+#include "hardware/sim/trial/physics_close.h"
 #include "hardware/teach/teach.h"
 #include "hardware/teach/teach_session.h"
 #include "render/osmesa/osmesa_renderer.h"

@@ -7,7 +7,7 @@ find_package(mujoco REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 target_link_libraries(gengrasp_hardware PUBLIC gengrasp::core PRIVATE mujoco::mujoco assimp::assimp OpenSSL::Crypto)
 gengrasp_target_defaults(gengrasp_hardware)
-# Scenes name third-party meshes as "shared:REL" (hardware/sim/scene.cc): by default under the
+# Scenes name third-party meshes as "shared:REL" (hardware/sim/objects/scene.cc): by default under the
 # data folder this build was configured with (GENGRASP_SHARED_DIR overrides it when run).
-set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/sim/scene.cc APPEND PROPERTY
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/sim/objects/scene.cc APPEND PROPERTY
              COMPILE_DEFINITIONS GENGRASP_DEFAULT_SHARED_DIR="${GENGRASP_SHARED_DIR}")

@@ -15,10 +15,10 @@
 
 #include "app/experiment/study_report.h"
 #include "app/progress.h"
-#include "core/common/json_input.h"
 #include "core/cloud/cloud_io.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/json_input.h"
 #include "core/common/trial_record.h"
 #include "core/hand/hand_model.h"
 #include "core/inference/grasp_io.h"
@@ -30,8 +30,8 @@
 #include "hardware/experiment/failure_class.h"
 #include "hardware/experiment/testset.h"
 #include "hardware/motion/grasp.h"
-#include "hardware/sim/object_model.h"
-#include "hardware/sim/settle.h"
+#include "hardware/sim/objects/object_model.h"
+#include "hardware/sim/trial/settle.h"
 #include "render/builders/trial_builder.h"
 #include "render/osmesa/osmesa_renderer.h"
 

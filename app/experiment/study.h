@@ -25,8 +25,8 @@
 
 #include "core/inference/plan_params.h"
 #include "core/learning/learner.h"
-#include "hardware/sim/grasp_trial.h"
-#include "hardware/sim/physics_check.h"
+#include "hardware/sim/trial/grasp_trial.h"
+#include "hardware/sim/trial/physics_check.h"
 
 namespace gengrasp::app {
 
@@ -55,7 +55,7 @@ struct StudyOptions {
   // AT learns from the 10-grasp trials that held through the pushes (robust), not from every
   // one that lifted: chosen on the validation and tuning splits (README, The study).
   bool self_requires_robust = true;
-  // The physics check (hardware/sim/physics_check.h): the best K candidates tried on a stand-in
+  // The physics check (hardware/sim/trial/physics_check.h): the best K candidates tried on a stand-in
   // built from the view, and the first that holds there executed (candidates = 0: rank 1).
   sim::PhysicsCheckParams check;
   PlanParams plan;                                          // the paper's parameters by default

@@ -8,20 +8,12 @@
 
 #include "core/cloud/spatial_grid.h"
 #include "core/common/error.h"
+#include "core/common/number_list.h"
 
 namespace gengrasp {
 
 WorkspaceBox parse_workspace(const std::string& text, const std::string& what) {
-  std::vector<double> v;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    char* end = nullptr;
-    const double d = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end != '\0' || !std::isfinite(d))
-      throw InputError(what, "'" + item + "' is not a finite number");
-    v.push_back(d);
-  }
+  const std::vector<double> v = parse_number_list(text, what);
   if (v.size() != 6) throw InputError(what, "expected X0,Y0,Z0,X1,Y1,Z1 (6 numbers, metres)");
   WorkspaceBox box;
   for (int k = 0; k < 3; ++k) {

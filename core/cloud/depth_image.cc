@@ -10,9 +10,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "core/common/json_input.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/json_input.h"
+#include "core/common/number_list.h"
 
 namespace gengrasp {
 namespace {
@@ -351,15 +352,7 @@ PointCloud depth_to_cloud(const DepthImage& image, const CameraIntrinsics& K, co
 }
 
 CameraIntrinsics parse_intrinsics(const std::string& text, const std::string& what) {
-  std::vector<double> v;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    char* end = nullptr;
-    const double d = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end != '\0') throw InputError(what, "'" + item + "' is not a number");
-    v.push_back(d);
-  }
+  const std::vector<double> v = parse_number_list(text, what);
   if (v.size() != 4) throw InputError(what, "expected fx,fy,cx,cy");
   CameraIntrinsics K{v[0], v[1], v[2], v[3]};
   if (!K.valid()) throw InputError(what, "intrinsics need finite values and positive fx, fy");

@@ -1,7 +1,7 @@
 // Spheres, cylinders (lying or standing) and boxes resting on a table, fitted
 // to the points one view shows of an object. A ball, a tube, a can or a carton
 // is far better described by its primitive than by patches of its visible half: the stand-in the physics check
-// grasps (hardware/sim/view_proxy.h) then has a closed underside and a smooth
+// grasps (hardware/sim/trial/view_proxy.h) then has a closed underside and a smooth
 // surface, as the object has, instead of an open C-section or facets that
 // catch the fingers. Frame: the table's top is z = 0, up is +z.
 #pragma once

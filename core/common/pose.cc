@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/common/error.h"
+#include "core/common/number_list.h"
 
 namespace gengrasp {
 
@@ -28,24 +29,10 @@ std::array<double, 7> pose_to_array(const Pose& X) {
 }
 
 Pose parse_pose(const std::string& text, const std::string& what) {
-  std::vector<double> v;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    try {
-      size_t used = 0;
-      v.push_back(std::stod(item, &used));
-      if (used != item.size() && item.find_first_not_of(" \t", used) != std::string::npos)
-        throw InputError(what, "'" + item + "' is not a number");
-    } catch (const std::logic_error&) {
-      throw InputError(what, "'" + item + "' is not a number");
-    }
-  }
+  const std::vector<double> v = parse_number_list(text, what);
   if (v.size() != 3 && v.size() != 7)
     throw InputError(what, "expected x,y,z or x,y,z,qw,qx,qy,qz, got " + std::to_string(v.size()) +
                                " values");
-  for (double d : v)
-    if (!std::isfinite(d)) throw InputError(what, "non-finite value in '" + text + "'");
   if (v.size() == 3) return make_pose(v[0], v[1], v[2], 1, 0, 0, 0);
   const double n = std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5] + v[6] * v[6]);
   if (n < 1e-9) throw InputError(what, "zero quaternion in '" + text + "'");

@@ -166,23 +166,23 @@ void clip(std::vector<Eigen::Vector3d>& poly, int axis, double bound, double sig
 }
 
 // Points whose hull is conv(solid ∩ box): clipped surface plus inside corners.
-std::vector<Eigen::Vector3d> solid_in_box(const TriangleBvh& bvh, const Bounds& box) {
+std::vector<Eigen::Vector3d> solid_in_box(const TriangleBvh& bvh, const Eigen::AlignedBox3d& box) {
   std::vector<Eigen::Vector3d> pts;
-  std::vector<int> faces;
-  bvh.triangles_overlapping(box, &faces);
+  std::vector<int> triangles;
+  bvh.triangles_overlapping(box, &triangles);
   const TriangleMesh& m = bvh.mesh();
   std::vector<Eigen::Vector3d> poly;
-  for (int f : faces) {
+  for (int f : triangles) {
     poly = {m.vertices[m.triangles[f][0]], m.vertices[m.triangles[f][1]], m.vertices[m.triangles[f][2]]};
     for (int a = 0; a < 3 && !poly.empty(); ++a) {
-      clip(poly, a, box.lo[a], 1.0);
-      if (!poly.empty()) clip(poly, a, box.hi[a], -1.0);
+      clip(poly, a, box.min()[a], 1.0);
+      if (!poly.empty()) clip(poly, a, box.max()[a], -1.0);
     }
     pts.insert(pts.end(), poly.begin(), poly.end());
   }
   for (int c = 0; c < 8; ++c) {
-    const Eigen::Vector3d p((c & 1) ? box.hi.x() : box.lo.x(), (c & 2) ? box.hi.y() : box.lo.y(),
-                            (c & 4) ? box.hi.z() : box.lo.z());
+    const Eigen::Vector3d p((c & 1) ? box.max().x() : box.min().x(), (c & 2) ? box.max().y() : box.min().y(),
+                            (c & 4) ? box.max().z() : box.min().z());
     if (bvh.contains(p)) pts.push_back(p);
   }
   return pts;
@@ -333,11 +333,11 @@ std::vector<TriangleMesh> convex_decomposition(const TriangleMesh& mesh, const s
                                " open edges, " + std::to_string(edges.nonmanifold_edges) +
                                " non-manifold, " + std::to_string(edges.misoriented_edges) +
                                " misoriented); give convex pieces as its collision mesh");
-  const Bounds b = bounds(mesh);
+  const Eigen::AlignedBox3d b = bounds(mesh);
   Grid g;
-  g.h = b.size().maxCoeff() / std::max(1, params.resolution);
+  g.h = b.sizes().maxCoeff() / std::max(1, params.resolution);
   if (!(g.h > 0)) throw InputError(name, "mesh has no extent");
-  for (int d = 0; d < 3; ++d) g.n[d] = std::max(1, static_cast<int>(std::ceil(b.size()[d] / g.h - 1e-9)));
+  for (int d = 0; d < 3; ++d) g.n[d] = std::max(1, static_cast<int>(std::ceil(b.sizes()[d] / g.h - 1e-9)));
   g.origin = b.center() - 0.5 * g.h * Eigen::Vector3d(g.n[0], g.n[1], g.n[2]);
 
   // A (nearly) convex solid is its own hull.
@@ -356,9 +356,8 @@ std::vector<TriangleMesh> convex_decomposition(const TriangleMesh& mesh, const s
   std::vector<Piece> pieces(boxes.size());
   const double min_volume = 1e-3 * g.h * g.h * g.h;
   for (size_t i = 0; i < boxes.size(); ++i) {
-    Bounds box;
-    box.lo = g.corner(boxes[i].lo[0], boxes[i].lo[1], boxes[i].lo[2]);
-    box.hi = g.corner(boxes[i].hi[0] + 1, boxes[i].hi[1] + 1, boxes[i].hi[2] + 1);
+    const Eigen::AlignedBox3d box(g.corner(boxes[i].lo[0], boxes[i].lo[1], boxes[i].lo[2]),
+                                  g.corner(boxes[i].hi[0] + 1, boxes[i].hi[1] + 1, boxes[i].hi[2] + 1));
     const TriangleMesh hull = convex_hull(solid_in_box(bvh, box));
     const double vol = hull.empty() ? 0.0 : mass_properties(hull).volume;
     if (vol < min_volume) {

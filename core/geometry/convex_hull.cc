@@ -69,8 +69,8 @@ bool initial_simplex(const std::vector<Eigen::Vector3d>& p, double eps, int out[
 
 TriangleMesh convex_hull(const std::vector<Eigen::Vector3d>& points) {
   if (points.size() < 4) return {};
-  const Bounds b = bounds(points);
-  const double eps = 1e-9 * std::max(b.size().norm(), 1e-12);
+  const Eigen::AlignedBox3d b = bounds(points);
+  const double eps = 1e-9 * std::max(b.sizes().norm(), 1e-12);
   int s[4];
   if (!initial_simplex(points, eps * 10, s)) return {};
 

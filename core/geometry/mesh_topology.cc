@@ -26,7 +26,7 @@ int find_root(std::vector<int>& parent, int i) {
 void join_open_convex_groups(const TriangleMesh& mesh, const std::vector<Eigen::Vector3d>& normal,
                              std::vector<int>& parent) {
   const int nf = static_cast<int>(mesh.triangles.size());
-  const double tol = 1e-5 * std::max(1e-9, bounds(mesh).size().norm());
+  const double tol = 1e-5 * std::max(1e-9, bounds(mesh).sizes().norm());
   for (bool changed = true; changed;) {
     changed = false;
     std::map<int, std::vector<int>> groups;  // root -> faces

@@ -68,21 +68,21 @@ TriangleBvh::TriangleBvh(TriangleMesh mesh) : mesh_(std::move(mesh)) {
 int TriangleBvh::build(int begin, int end, std::vector<Eigen::Vector3d>& centroids) {
   const int index = static_cast<int>(nodes_.size());
   nodes_.emplace_back();
-  Bounds box, cbox;
+  Eigen::AlignedBox3d box, cbox;
   for (int i = begin; i < end; ++i) {
     const auto& f = mesh_.triangles[order_[i]];
-    for (int k = 0; k < 3; ++k) box.add(mesh_.vertices[f[k]]);
-    cbox.add(centroids[order_[i]]);
+    for (int k = 0; k < 3; ++k) box.extend(mesh_.vertices[f[k]]);
+    cbox.extend(centroids[order_[i]]);
   }
-  nodes_[index].lo = box.lo;
-  nodes_[index].hi = box.hi;
+  nodes_[index].lo = box.min();
+  nodes_[index].hi = box.max();
   if (end - begin <= kLeafSize) {
     nodes_[index].first = begin;
     nodes_[index].count = end - begin;
     return index;
   }
   int axis = 0;
-  const Eigen::Vector3d ext = cbox.size();
+  const Eigen::Vector3d ext = cbox.sizes();
   if (ext.y() > ext[axis]) axis = 1;
   if (ext.z() > ext[axis]) axis = 2;
   const int mid = (begin + end) / 2;
@@ -139,15 +139,15 @@ bool TriangleBvh::intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d
                             Hit* hit) const {
   int best = -1;
   double best_t = t_max;
-  traverse(origin, dir, t_max, [&](int face, double t, double) {
-    best = face;
+  traverse(origin, dir, t_max, [&](int triangle, double t, double) {
+    best = triangle;
     best_t = t;
     return t;  // shrink the search to nearer hits
   });
   if (best < 0) return false;
   if (hit != nullptr) {
     hit->t = best_t;
-    hit->face = best;
+    hit->triangle = best;
     const Tri& t = tris_[best];
     hit->normal = t.e1.cross(t.e2).normalized();
   }
@@ -177,28 +177,27 @@ bool TriangleBvh::contains(const Eigen::Vector3d& p) const {
   return votes >= 2;
 }
 
-void TriangleBvh::triangles_overlapping(const Bounds& box, std::vector<int>* faces) const {
-  faces->clear();
+void TriangleBvh::triangles_overlapping(const Eigen::AlignedBox3d& box, std::vector<int>* triangles) const {
+  triangles->clear();
   if (nodes_.empty()) return;
   std::vector<int> stack{0};
   while (!stack.empty()) {
     const Node& node = nodes_[stack.back()];
     stack.pop_back();
-    if ((node.hi.array() < box.lo.array()).any() || (node.lo.array() > box.hi.array()).any()) continue;
+    if ((node.hi.array() < box.min().array()).any() || (node.lo.array() > box.max().array()).any()) continue;
     if (node.count > 0) {
       for (int i = node.first; i < node.first + node.count; ++i) {
         const auto& f = mesh_.triangles[order_[i]];
-        Bounds fb;
-        for (int k = 0; k < 3; ++k) fb.add(mesh_.vertices[f[k]]);
-        if ((fb.hi.array() >= box.lo.array()).all() && (fb.lo.array() <= box.hi.array()).all())
-          faces->push_back(order_[i]);
+        Eigen::AlignedBox3d triangle_box;
+        for (int k = 0; k < 3; ++k) triangle_box.extend(mesh_.vertices[f[k]]);
+        if (triangle_box.intersects(box)) triangles->push_back(order_[i]);
       }
     } else {
       stack.push_back(node.right);
       stack.push_back(node.first);
     }
   }
-  std::sort(faces->begin(), faces->end());
+  std::sort(triangles->begin(), triangles->end());
 }
 
 }  // namespace gengrasp

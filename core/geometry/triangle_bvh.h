@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <vector>
 
 #include "core/geometry/triangle_mesh.h"
@@ -17,12 +18,12 @@ class TriangleBvh {
 
   struct Hit {
     double t = 0.0;                                  // distance along the (unit) direction
-    int face = -1;                                   // index into mesh().triangles
-    Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit geometric normal of the face
+    int triangle = -1;                               // index into mesh().triangles
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit geometric normal of that triangle
   };
 
   // Nearest hit with 0 < t < t_max along origin + t * dir; false when none.
-  // Both faces of a triangle are hit (no culling).
+  // A triangle is hit from either side (no culling).
   bool intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double t_max,
                  Hit* hit) const;
 
@@ -34,8 +35,8 @@ class TriangleBvh {
   // oblique directions, majority vote.
   bool contains(const Eigen::Vector3d& p) const;
 
-  // Faces whose bounds overlap the box.
-  void triangles_overlapping(const Bounds& box, std::vector<int>* faces) const;
+  // The triangles whose bounds overlap the box (indices into mesh().triangles).
+  void triangles_overlapping(const Eigen::AlignedBox3d& box, std::vector<int>* triangles) const;
 
   const TriangleMesh& mesh() const { return mesh_; }
 
@@ -55,7 +56,7 @@ class TriangleBvh {
                 Visit&& visit) const;
 
   TriangleMesh mesh_;
-  std::vector<Tri> tris_;    // in mesh_ face order
+  std::vector<Tri> tris_;    // in mesh_'s triangle order
   std::vector<int> order_;   // leaf triangle indices
   std::vector<Node> nodes_;
 };

@@ -5,19 +5,13 @@
 
 namespace gengrasp {
 
-Bounds bounds(const std::vector<Eigen::Vector3d>& points) {
-  Bounds b;
-  for (const Eigen::Vector3d& p : points) b.add(p);
-  return b;
-}
-
-Bounds bounds(const TriangleMesh& mesh) { return bounds(mesh.vertices); }
-
-Eigen::AlignedBox3d mesh_bounds(const TriangleMesh& mesh) {
+Eigen::AlignedBox3d bounds(const std::vector<Eigen::Vector3d>& points) {
   Eigen::AlignedBox3d box;
-  for (const Eigen::Vector3d& v : mesh.vertices) box.extend(v);
+  for (const Eigen::Vector3d& p : points) box.extend(p);
   return box;
 }
+
+Eigen::AlignedBox3d bounds(const TriangleMesh& mesh) { return bounds(mesh.vertices); }
 
 double mesh_area(const TriangleMesh& mesh) {
   double area = 0.0;
@@ -26,13 +20,6 @@ double mesh_area(const TriangleMesh& mesh) {
     area += 0.5 * (mesh.vertices[t[1]] - a).cross(mesh.vertices[t[2]] - a).norm();
   }
   return area;
-}
-
-double mesh_volume(const TriangleMesh& mesh) {
-  double six_v = 0.0;
-  for (const Eigen::Vector3i& t : mesh.triangles)
-    six_v += mesh.vertices[t[0]].dot(mesh.vertices[t[1]].cross(mesh.vertices[t[2]]));
-  return six_v / 6.0;
 }
 
 TriangleMesh transform_mesh(const Pose& X_AB, const TriangleMesh& mesh_B) {

@@ -20,30 +20,12 @@ struct TriangleMesh {
   bool empty() const { return triangles.empty(); }
 };
 
-// Axis-aligned bounds of points, grown one point at a time (invalid until one is added).
-struct Bounds {
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300);
-  Eigen::Vector3d hi = Eigen::Vector3d::Constant(-1e300);
-  void add(const Eigen::Vector3d& p) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  bool valid() const { return (hi.array() >= lo.array()).all(); }
-  Eigen::Vector3d size() const { return hi - lo; }
-  Eigen::Vector3d center() const { return 0.5 * (lo + hi); }
-};
-
-Bounds bounds(const TriangleMesh& mesh);
-Bounds bounds(const std::vector<Eigen::Vector3d>& points);
-
-// The same bounds as Eigen's box (an empty box for an empty mesh), for the hand's queries.
-Eigen::AlignedBox3d mesh_bounds(const TriangleMesh& mesh);
+// Axis-aligned bounds of the vertices (or points): Eigen's box, empty when there are none.
+Eigen::AlignedBox3d bounds(const TriangleMesh& mesh);
+Eigen::AlignedBox3d bounds(const std::vector<Eigen::Vector3d>& points);
 
 // Total triangle area [m^2].
 double mesh_area(const TriangleMesh& mesh);
-
-// Signed enclosed volume [m^3]; positive for a closed mesh with outward triangles.
-double mesh_volume(const TriangleMesh& mesh);
 
 // X_AB * mesh_B: the mesh's vertices moved from frame B into frame A (a mirroring X_AB also
 // reverses the winding, so triangles keep facing out).

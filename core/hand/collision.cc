@@ -58,7 +58,7 @@ struct CollisionMesh::Impl {
 
 CollisionMesh::CollisionMesh(const TriangleMesh& mesh_M) : impl_(std::make_unique<Impl>()) {
   impl_->bvh = make_bvh(mesh_M);
-  impl_->bounds = mesh_bounds(mesh_M);
+  impl_->bounds = gengrasp::bounds(mesh_M);
   if (!impl_->bounds.isEmpty()) {
     impl_->center = impl_->bounds.center();
     for (const Eigen::Vector3d& v : mesh_M.vertices)

@@ -75,7 +75,7 @@ MeshSurface::MeshSurface(TriangleMesh mesh, bool distance_grid) : mesh_(std::mov
   const auto& V = mesh_.vertices;
   const auto& T = mesh_.triangles;
   const int nt = static_cast<int>(T.size());
-  bounds_ = mesh_bounds(mesh_);
+  bounds_ = gengrasp::bounds(mesh_);
   area_ = mesh_area(mesh_);
   closed_ = is_closed(mesh_);
 

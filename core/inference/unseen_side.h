@@ -28,7 +28,7 @@ std::vector<Eigen::Vector3d> mirror_unseen_side(const std::vector<Eigen::Vector3
 namespace gengrasp {
 
 // A vertical axis (along `up`) the object is guessed to turn symmetrically
-// about, for a stand-in's back (hardware/sim/view_proxy.h); a point on it.
+// about, for a stand-in's back (hardware/sim/trial/view_proxy.h); a point on it.
 // Along the horizontal viewing direction: when the view shows the object's
 // top (its highest band of `top_band` metres reaches over 1 cm deep, or lies
 // over 1 cm behind the front-most point), the middle of that band (a box's top

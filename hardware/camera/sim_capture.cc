@@ -1,7 +1,7 @@
 #include "hardware/camera/sim_capture.h"
 
 #include "core/common/error.h"
-#include "hardware/sim/procedural_object.h"
+#include "hardware/sim/objects/procedural_object.h"
 
 namespace gengrasp::hardware {
 
@@ -9,8 +9,8 @@ TriangleMesh scene_surface(const sim::Scene& scene, const sim::ObjectModel& obje
   TriangleMesh surface = transform_mesh(X_WO, object.visual);
   const sim::TableSpec& t = scene.table;
   const TriangleMesh table = make_box_mesh(Eigen::Vector3d(t.size.x(), t.size.y(), t.thickness));
-  append_mesh(surface, transform_mesh(make_pose(t.center.x(), t.center.y(), -0.5 * t.thickness,
-                                                                1, 0, 0, 0), table));
+  const Pose X_WT = make_pose(t.center.x(), t.center.y(), -0.5 * t.thickness, 1, 0, 0, 0);
+  append_mesh(surface, transform_mesh(X_WT, table));
   return surface;
 }
 

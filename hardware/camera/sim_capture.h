@@ -4,10 +4,10 @@
 
 #include "core/cloud/point_cloud.h"
 #include "hardware/camera/depth_camera.h"
-#include "hardware/sim/mjcf.h"
-#include "hardware/sim/object_model.h"
-#include "hardware/sim/scene.h"
-#include "hardware/sim/settle.h"
+#include "hardware/sim/mujoco/mjcf.h"
+#include "hardware/sim/objects/object_model.h"
+#include "hardware/sim/objects/scene.h"
+#include "hardware/sim/trial/settle.h"
 
 namespace gengrasp::hardware {
 

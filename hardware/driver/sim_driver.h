@@ -1,5 +1,5 @@
 // The MuJoCo simulation as a hand driver: the simulated trial
-// (hardware/sim/grasp_trial.h) of the gate-checked grasp, moved with the
+// (hardware/sim/trial/grasp_trial.h) of the gate-checked grasp, moved with the
 // approval's timing, in a scene given at execution. Its result is the trial's
 // outcome JSON (sim::outcome_json) plus the scene and seed.
 #pragma once
@@ -10,10 +10,10 @@
 
 #include "hardware/driver/hand_driver.h"
 #include "hardware/driver/view_binding.h"
-#include "hardware/sim/grasp_trial.h"
-#include "hardware/sim/object_model.h"
-#include "hardware/sim/scene.h"
-#include "hardware/sim/settle.h"
+#include "hardware/sim/objects/object_model.h"
+#include "hardware/sim/objects/scene.h"
+#include "hardware/sim/trial/grasp_trial.h"
+#include "hardware/sim/trial/settle.h"
 
 namespace gengrasp::hardware {
 

@@ -8,8 +8,8 @@
 #pragma once
 
 #include "core/cloud/point_cloud.h"
-#include "hardware/sim/object_model.h"
-#include "hardware/sim/scene.h"
+#include "hardware/sim/objects/object_model.h"
+#include "hardware/sim/objects/scene.h"
 
 namespace gengrasp::hardware {
 

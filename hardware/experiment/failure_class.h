@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "hardware/sim/grasp_trial.h"
+#include "hardware/sim/trial/grasp_trial.h"
 
 namespace gengrasp::sim {
 

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "hardware/sim/scene.h"
+#include "hardware/sim/objects/scene.h"
 
 namespace gengrasp::sim {
 

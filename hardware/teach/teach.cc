@@ -14,11 +14,11 @@
 #include "core/hand/hand_model.h"
 #include "core/learning/learner.h"
 #include "hardware/camera/sim_capture.h"
-#include "hardware/sim/grasp_trial.h"
-#include "hardware/sim/object_model.h"
-#include "hardware/sim/physics_close.h"
-#include "hardware/sim/scene.h"
-#include "hardware/sim/settle.h"
+#include "hardware/sim/objects/object_model.h"
+#include "hardware/sim/objects/scene.h"
+#include "hardware/sim/trial/grasp_trial.h"
+#include "hardware/sim/trial/physics_close.h"
+#include "hardware/sim/trial/settle.h"
 #include "hardware/teach/close_to_contact.h"
 
 namespace gengrasp::hardware {

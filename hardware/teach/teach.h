@@ -20,7 +20,7 @@
 //     "close": "physics"                  // how h^g is found (below)
 //   }
 //
-// "close": "physics" (default) closes the fingers in MuJoCo (hardware/sim/physics_close.h): the
+// "close": "physics" (default) closes the fingers in MuJoCo (hardware/sim/trial/physics_close.h): the
 // wrist moved in along the approach and held at the grasp pose, the object free on the table, each
 // finger stopping when one of its links touches the object with a small force (the object's
 // motion and the forces are reported). Any other value is an InputError naming the spec. "kinematic" closes the hand model against
@@ -33,8 +33,8 @@
 #include <vector>
 
 #include "core/learning/demonstration.h"
-#include "hardware/sim/grasp_trial.h"
-#include "hardware/sim/physics_close.h"
+#include "hardware/sim/trial/grasp_trial.h"
+#include "hardware/sim/trial/physics_close.h"
 
 namespace gengrasp::hardware {
 

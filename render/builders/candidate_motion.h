@@ -13,7 +13,7 @@
 
 namespace gengrasp::render {
 
-// Durations of the phases, the trial protocol's defaults (hardware/sim/grasp_trial.h).
+// Durations of the phases, the trial protocol's defaults (hardware/sim/trial/grasp_trial.h).
 struct MotionTiming {
   double reach_speed = 0.15;    // m/s along the wrist path (0.1 m per rad of turning counts too)
   double min_reach_time = 0.5;  // s

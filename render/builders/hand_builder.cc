@@ -39,7 +39,7 @@ TriangleMesh shape_mesh(const Shape& shape, const Color& color, const Tessellati
       m_S = from_core_mesh(shape.mesh->mesh(), color);
       break;
   }
-  return transformed(m_S, shape.X_LS);
+  return transform_mesh(shape.X_LS, m_S);
 }
 
 Node make_hand_node(const HandModel& model, const HandWorkspace& ws, const Pose& X_WH,

@@ -134,12 +134,12 @@ TriangleMesh make_arrow_mesh(const Arrow& arrow, const Tessellation& t) {
   X_AS.translation() = Eigen::Vector3d(0, 0, 0.5 * shaft_length);
   Pose X_AC = Pose::Identity();  // cone base at the end of the shaft
   X_AC.translation() = Eigen::Vector3d(0, 0, shaft_length);
-  TriangleMesh local = transformed(make_cylinder(rs, shaft_length, arrow.color, t), X_AS);
-  append_mesh(local, transformed(make_cone(head_radius, head_length, arrow.color, t), X_AC));
+  TriangleMesh local = transform_mesh(X_AS, make_cylinder(rs, shaft_length, arrow.color, t));
+  append_mesh(local, transform_mesh(X_AC, make_cone(head_radius, head_length, arrow.color, t)));
   Pose X_NA = Pose::Identity();  // arrow frame (z along the arrow) in the node
   X_NA.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d).toRotationMatrix();
   X_NA.translation() = arrow.tail;
-  m = transformed(local, X_NA);
+  m = transform_mesh(X_NA, local);
   m.color = arrow.color;
   m.opacity = arrow.opacity;
   return m;
@@ -161,7 +161,7 @@ TriangleMesh make_frame_mesh(const CoordinateFrame& frame, const Tessellation& t
   return m;
 }
 
-TriangleMesh transformed(const TriangleMesh& mesh_B, const Pose& X_AB) {
+TriangleMesh transform_mesh(const Pose& X_AB, const TriangleMesh& mesh_B) {
   TriangleMesh m = mesh_B;
   const Eigen::Matrix3f R = X_AB.linear().cast<float>();
   const Eigen::Vector3f p = X_AB.translation().cast<float>();

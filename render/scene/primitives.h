@@ -35,7 +35,8 @@ TriangleMesh make_arrow_mesh(const Arrow& arrow, const Tessellation& t = {});
 // A coordinate frame's three arrows (x red, y green, z blue) with vertex colours.
 TriangleMesh make_frame_mesh(const CoordinateFrame& frame, const Tessellation& t = {});
 
-// The mesh with vertices and normals moved by X_AB (mesh given in B, result in A).
-TriangleMesh transformed(const TriangleMesh& mesh_B, const Pose& X_AB);
+// The mesh with vertices and normals moved by X_AB (mesh given in B, result in A); the
+// arguments in the order of core's transform_mesh(X, mesh) (core/geometry/triangle_mesh.h).
+TriangleMesh transform_mesh(const Pose& X_AB, const TriangleMesh& mesh_B);
 
 }  // namespace gengrasp::render

@@ -7,58 +7,8 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 unset DISPLAY WAYLAND_DISPLAY
 . "$src/tests/e2e/lib/common.sh"  # fail, run, check_json: one copy for every script
 
-# png.py: PNG info / comparison in plain Python (no imaging modules here).
-cat > "$tmp/png.py" <<'PY'
-import struct, sys, zlib
-
-def read(path):
-    data = open(path, 'rb').read()
-    if data[:8] != b'\x89PNG\r\n\x1a\n':
-        raise SystemExit(path + ': not a PNG')
-    pos, idat, w, h, ctype = 8, b'', 0, 0, 0
-    while pos < len(data):
-        n, kind = struct.unpack('>I4s', data[pos:pos + 8])
-        body = data[pos + 8:pos + 8 + n]
-        if kind == b'IHDR':
-            w, h, depth, ctype = struct.unpack('>IIBB', body[:10])
-            if depth != 8 or ctype not in (2, 6):
-                raise SystemExit(path + ': only 8-bit RGB/RGBA handled')
-        elif kind == b'IDAT':
-            idat += body
-        pos += 12 + n
-    bpp = 3 if ctype == 2 else 4
-    raw, stride, rows, prev = zlib.decompress(idat), w * bpp, [], bytearray(w * bpp)
-    for y in range(h):
-        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-        for i in range(stride):
-            a = line[i - bpp] if i >= bpp else 0
-            b, c = prev[i], (prev[i - bpp] if i >= bpp else 0)
-            if f == 1: line[i] = (line[i] + a) & 255
-            elif f == 2: line[i] = (line[i] + b) & 255
-            elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
-            elif f == 4:
-                p = a + b - c
-                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        rows.append([tuple(line[x * bpp:x * bpp + 3]) for x in range(w)])
-        prev = line
-    return w, h, rows
-
-cmd = sys.argv[1]
-w, h, rows = read(sys.argv[2])
-if cmd == 'info':  # "W H FRACTION_NOT_BACKGROUND"
-    bg = rows[0][0]
-    other = sum(1 for r in rows for p in r if p != bg)
-    print(w, h, '%.4f' % (other / float(w * h)))
-elif cmd == 'compare':  # fraction of pixels within 16 per channel of the golden
-    gw, gh, grows = read(sys.argv[3])
-    if (gw, gh) != (w, h):
-        print('0.0 size'); sys.exit(0)
-    ok = sum(1 for y in range(h) for x in range(w)
-             if max(abs(a - b) for a, b in zip(rows[y][x], grows[y][x])) <= 16)
-    print('%.4f' % (ok / float(w * h)))
-PY
-info() { python3 "$tmp/png.py" info "$1"; }
+png="$src/tests/e2e/lib/png.py"  # PNG size, coverage, comparison: one copy for every script
+info() { python3 "$png" info "$1"; }
 
 # The program must not link libOSMesa or libGL: libOSMesa is dlopen'ed.
 if ldd "$exe" | grep -E 'libOSMesa|libGL\.so'; then fail "gengrasp links the libraries above"; fi
@@ -68,7 +18,7 @@ if ldd "$exe" | grep -E 'libOSMesa|libGL\.so'; then fail "gengrasp links the lib
 read -r w h frac < <(info "$tmp/a.png")
 [ "$w" = 320 ] && [ "$h" = 240 ] || fail "scene-test size ${w}x${h}, want 320x240"
 python3 -c "import sys; sys.exit(0 if $frac > 0.1 else 1)" || fail "scene-test image is blank ($frac)"
-match=$(python3 "$tmp/png.py" compare "$tmp/a.png" "$src/screenshots/scene_test.png")
+match=$(python3 "$png" compare "$tmp/a.png" "$src/screenshots/scene_test.png")
 python3 -c "import sys; sys.exit(0 if ${match% *} >= 0.995 else 1)" ||
   fail "scene-test matches screenshots/scene_test.png on only $match of pixels"
 

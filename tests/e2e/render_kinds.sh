@@ -79,38 +79,8 @@ json.dump({'format': 'gengrasp-grasps', 'version': 1, 'candidates': cands,
 PY
 [ -f "$tmp/GRASPS.json" ] || { echo "FAIL: could not make the world"; exit 1; }
 
-# PNG size and fraction of pixels that are not the background, in plain Python.
-info() {
-  python3 - "$1" <<'PY'
-import struct, sys, zlib
-data = open(sys.argv[1], 'rb').read()
-assert data[:8] == b'\x89PNG\r\n\x1a\n'
-pos, idat = 8, b''
-while pos < len(data):
-    n, kind = struct.unpack('>I4s', data[pos:pos + 8])
-    body = data[pos + 8:pos + 8 + n]
-    if kind == b'IHDR': w, h, depth, ctype = struct.unpack('>IIBB', body[:10])
-    elif kind == b'IDAT': idat += body
-    pos += 12 + n
-bpp = 3 if ctype == 2 else 4
-raw, stride, prev, rows = zlib.decompress(idat), w * bpp, bytearray(w * bpp), []
-for y in range(h):
-    f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-    for i in range(stride):
-        a = line[i - bpp] if i >= bpp else 0
-        b, c = prev[i], (prev[i - bpp] if i >= bpp else 0)
-        if f == 1: line[i] = (line[i] + a) & 255
-        elif f == 2: line[i] = (line[i] + b) & 255
-        elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
-        elif f == 4:
-            p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-            line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-    rows.append(bytes(line)); prev = line
-bg = rows[0][:3]
-other = sum(1 for r in rows for x in range(w) if r[x * bpp:x * bpp + 3] != bg)
-print(w, h, '%.4f' % (other / float(w * h)))
-PY
-}
+# PNG size and fraction of pixels that are not the background (tests/e2e/lib/png.py).
+info() { python3 "$src/tests/e2e/lib/png.py" info "$1"; }
 # render KIND ARGS... : writes $tmp/KIND.png at 320x240 and checks it is not blank.
 check() {
   local kind=$1; shift

@@ -27,57 +27,7 @@ for _ in $(seq 100); do [ -s "$tmp/display" ] && break; sleep 0.1; done
 [ -s "$tmp/display" ] || { echo "FAIL: Xvfb did not start: $(cat "$tmp/xvfb.log")"; exit 1; }
 export DISPLAY=":$(head -n1 "$tmp/display")"
 
-# png_xwd.py: decode PNG (zlib) and XWD files and compare pictures loosely, in plain Python.
-cat >"$tmp/pictures.py" <<'PY'
-import struct, sys, zlib
-def png(path):
-    data = open(path, 'rb').read()
-    assert data[:8] == b'\x89PNG\r\n\x1a\n', path
-    pos, idat = 8, b''
-    while pos < len(data):
-        n, kind = struct.unpack('>I4s', data[pos:pos + 8])
-        body = data[pos + 8:pos + 8 + n]
-        if kind == b'IHDR': w, h, _, ctype = struct.unpack('>IIBB', body[:10])
-        elif kind == b'IDAT': idat += body
-        pos += 12 + n
-    bpp = 3 if ctype == 2 else 4
-    raw, stride, prev, px = zlib.decompress(idat), w * bpp, bytearray(w * bpp), []
-    for y in range(h):
-        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-        for i in range(stride):
-            a = line[i - bpp] if i >= bpp else 0
-            b, c = prev[i], (prev[i - bpp] if i >= bpp else 0)
-            if f == 1: line[i] = (line[i] + a) & 255
-            elif f == 2: line[i] = (line[i] + b) & 255
-            elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
-            elif f == 4:
-                p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        px.append([tuple(line[x * bpp:x * bpp + 3]) for x in range(w)]); prev = line
-    return px
-def xwd(path, w, h):  # the top-left w x h of an Xvfb screen (32 bits per pixel, LSB first)
-    d = open(path, 'rb').read()
-    head = struct.unpack('>25I', d[:100])
-    start, stride = head[0] + 12 * head[19], head[12]
-    return [[(d[start + y * stride + 4 * x + 2], d[start + y * stride + 4 * x + 1], d[start + y * stride + 4 * x])
-             for x in range(w)] for y in range(h)]
-def mask(px):
-    bg = px[0][0]
-    return [[max(abs(a - b) for a, b in zip(p, bg)) > 24 for p in row] for row in px]
-def fg(px):
-    m = mask(px); return sum(map(sum, m)) / float(len(m) * len(m[0]))
-def iou(a, b):
-    ma, mb = mask(a), mask(b)
-    both = sum(x and y for ra, rb in zip(ma, mb) for x, y in zip(ra, rb))
-    either = sum(x or y for ra, rb in zip(ma, mb) for x, y in zip(ra, rb))
-    return both / float(max(either, 1))
-kind = sys.argv[1]
-if kind == 'fg': print('%.4f' % fg(png(sys.argv[2])))
-elif kind == 'size': p = png(sys.argv[2]); print(len(p[0]), len(p))
-elif kind == 'iou': print('%.4f' % iou(png(sys.argv[2]), png(sys.argv[3])))
-elif kind == 'iou-xwd': print('%.4f' % iou(xwd(sys.argv[2], 320, 240), png(sys.argv[3])))
-PY
-pic() { python3 "$tmp/pictures.py" "$@"; }
+pic() { python3 "$src/tests/e2e/lib/png.py" "$@"; }  # PNG and Xvfb screens, one copy for every script
 at_least() { python3 -c "import sys; sys.exit(0 if float('$1') >= $2 else 1)"; }
 
 # --- The test scene: the window's screenshot against the headless picture.

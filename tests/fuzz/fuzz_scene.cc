@@ -1,7 +1,7 @@
-// Scenes (hardware/sim/scene.h): parsed and bounded, not simulated.
+// Scenes (hardware/sim/objects/scene.h): parsed and bounded, not simulated.
 #include "core/common/error.h"
 #include "fuzz_util.h"
-#include "hardware/sim/scene.h"
+#include "hardware/sim/objects/scene.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "hardware/sim/mujoco_warnings.h"
+#include "hardware/sim/mujoco/mujoco_warnings.h"
 
 namespace gengrasp::mujoco_check {
 

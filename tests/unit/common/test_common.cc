@@ -7,6 +7,7 @@
 #include "../expect_error.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/number_list.h"
 #include "core/common/pose.h"
 #include "core/common/pose_json.h"
 
@@ -51,6 +52,19 @@ TEST(Rng, IndexInRange) {
   int counts[5] = {0, 0, 0, 0, 0};
   for (int i = 0; i < 50000; ++i) counts[rng.index(5)]++;
   for (int c : counts) EXPECT_NEAR(c, 10000, 500);
+}
+
+TEST(NumberList, CommaSeparatedFiniteNumbersWithSpacesAroundThem) {
+  EXPECT_EQ(parse_number_list("1, -2.5 ,3e-2", "--x"), (std::vector<double>{1, -2.5, 0.03}));
+  EXPECT_TRUE(parse_number_list("", "--x").empty());
+  EXPECT_THROW_MESSAGE(parse_number_list("1,,2", "--x"), InputError, "--x: '1,,2' has an empty item");
+  EXPECT_THROW_MESSAGE(parse_number_list("1,2,", "--x"), InputError, "has an empty item");
+  EXPECT_THROW_MESSAGE(parse_number_list(",1", "--x"), InputError, "has an empty item");
+  EXPECT_THROW_MESSAGE(parse_number_list(" ", "--x"), InputError, "has an empty item");
+  EXPECT_THROW_MESSAGE(parse_number_list("1,2x", "--x"), InputError, "'2x' is not a finite number (in '1,2x')");
+  EXPECT_THROW_MESSAGE(parse_number_list("nan", "--x"), InputError, "'nan' is not a finite number");
+  EXPECT_THROW_MESSAGE(parse_number_list("1e999", "--x"), InputError, "'1e999' is not a finite number");
+  EXPECT_THROW_MESSAGE(parse_number_list("1 2", "--x"), InputError, "'1 2' is not a finite number");
 }
 
 TEST(Pose, ParseAndRoundTrip) {

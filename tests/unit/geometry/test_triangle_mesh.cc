@@ -15,7 +15,7 @@ using namespace gengrasp;
 TEST(TriangleMesh, BoxMeshIsClosedWithPositiveVolume) {
   const TriangleMesh m = make_box_mesh(Eigen::Vector3d(1, 2, 3));
   EXPECT_TRUE(is_closed(m));
-  EXPECT_NEAR(mesh_volume(m), 6.0, 1e-12);
+  EXPECT_NEAR(mass_properties(m).volume, 6.0, 1e-12);
   EXPECT_NEAR(mesh_area(m), 22.0, 1e-12);
   TriangleMesh open = m;
   open.triangles.pop_back();
@@ -90,7 +90,7 @@ TEST(LoadMesh, MissingAndEmptyFilesAreInputErrors) {
   test_files::write_obj(dir + "/box.obj", make_box_mesh({1, 2, 3}));
   const TriangleMesh m = load_triangle_mesh(dir + "/box.obj", Eigen::Vector3d::Constant(0.5));
   EXPECT_EQ(m.vertices.size(), 8u);
-  EXPECT_NEAR(bounds(m).size().z(), 1.5, 1e-9);
+  EXPECT_NEAR(bounds(m).sizes().z(), 1.5, 1e-9);
 }
 
 TEST(TriangleBvh, NearestHitAndInsideTest) {
@@ -145,15 +145,15 @@ TEST(TriangleMesh, RemovingDegenerateTrianglesDropsZeroAreaOnesAndUnusedVertices
   EXPECT_EQ(clean.triangles.size(), 12u);
   EXPECT_EQ(clean.vertices.size(), 8u);
   EXPECT_TRUE(is_closed(clean));
-  EXPECT_NEAR(mesh_volume(clean), 6.0, 1e-12);
+  EXPECT_NEAR(mass_properties(clean).volume, 6.0, 1e-12);
 }
 
 TEST(TriangleMesh, AMirroringTransformKeepsTrianglesFacingOut) {
   Pose X_mirror = Pose::Identity();
   X_mirror.linear() = Eigen::Vector3d(-1, 1, 1).asDiagonal();
   const TriangleMesh mirrored = transform_mesh(X_mirror, make_box_mesh({1, 2, 3}));
-  EXPECT_NEAR(mesh_volume(mirrored), 6.0, 1e-12);
   EXPECT_NEAR(mass_properties(mirrored).volume, 6.0, 1e-12);
+  EXPECT_EQ(check_edges(mirrored).misoriented_edges, 0);
 }
 
 TEST(LoadMesh, AClosedMeshWithASliverStaysClosedAndTheHandsCleanupDropsTheSliver) {

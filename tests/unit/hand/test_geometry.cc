@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/common/random.h"
+#include "core/geometry/mass_properties.h"
 #include "core/geometry/mesh_topology.h"
 #include "core/hand/mesh_surface.h"
 #include "core/hand/primitive_distance.h"
@@ -198,7 +199,7 @@ TEST(MeshSurface, BoxMeshMatchesBoxPrimitive) {
 TEST(MeshSurface, TorusMatchesBruteForceAndParity) {
   const TriangleMesh torus = make_torus(0.05, 0.02, 48, 24);
   ASSERT_TRUE(is_closed(torus));
-  ASSERT_GT(mesh_volume(torus), 0.0);
+  ASSERT_GT(mass_properties(torus).volume, 0.0);
   const MeshSurface mesh(torus);
   Rng rng(16);
   for (int n = 0; n < 2000; ++n) {

@@ -7,6 +7,7 @@
 #include "../common/shared_data.h"
 #include "core/common/atomic_file.h"
 #include "core/common/random.h"
+#include "core/geometry/mass_properties.h"
 #include "core/geometry/mesh_io.h"
 #include "core/hand/hand_model.h"
 #include "core/hand/kinematics.h"
@@ -162,7 +163,7 @@ TEST(Meshes, MirroringScaleKeepsOutwardTriangles) {
   dir.write("cube.obj", test::cube_obj());
   const std::string path = dir.write("hand.urdf", robot(mesh_link("a", "cube.obj", "-0.01 0.01 0.01")));
   const HandModel m = load_hand(path);
-  EXPECT_GT(mesh_volume(m.surface(0).shapes()[0].mesh->mesh()), 0.0);
+  EXPECT_GT(mass_properties(m.surface(0).shapes()[0].mesh->mesh()).volume, 0.0);
   EXPECT_LT(m.surface(0).signed_distance(Eigen::Vector3d::Zero()), 0.0);
 }
 
@@ -227,7 +228,7 @@ TEST(Meshes, ColladaUpAxisAndUnits) {
   const std::string y_up = dir.write("y_up.dae", dae("Y_UP", "0 0 0 10 0 0 0 20 0"));
   for (const std::string& file : {z_up, y_up}) {
     const TriangleMesh m = load_triangle_mesh(file);
-    const Eigen::AlignedBox3d b = mesh_bounds(m);
+    const Eigen::AlignedBox3d b = bounds(m);
     EXPECT_NEAR(b.max().z(), 0.02, 1e-8) << file;  // up is +z in the link frame
     EXPECT_NEAR(b.max().x(), 0.01, 1e-8) << file;
     EXPECT_NEAR(b.sizes().y(), 0.0, 1e-8) << file;

@@ -9,7 +9,7 @@
 #include "gate_test_util.h"
 #include "hardware/gate/safety.h"
 #include "hardware/gate/timed_trajectory.h"
-#include "hardware/sim/grasp_trial.h"
+#include "hardware/sim/trial/grasp_trial.h"
 
 using namespace gengrasp;
 using namespace gengrasp::hardware;

@@ -6,13 +6,13 @@
 // links neither; the test is skipped where Xvfb or libGL is missing.
 #include <dlfcn.h>
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
 #include <string>
 
+#include "../test_files.h"
+#include "../xvfb.h"
 #include "render/builders/test_scenes.h"
 #include "render/osmesa/osmesa_renderer.h"
 
@@ -23,46 +23,6 @@
 using namespace gengrasp::render;
 
 namespace {
-
-// An Xvfb server of our own; -displayfd tells us its number once it is ready.
-class PrivateXServer {
- public:
-  PrivateXServer() {
-    int fds[2];
-    if (pipe(fds) != 0) return;
-    pid_ = fork();
-    if (pid_ == 0) {
-      close(fds[0]);
-      const std::string fd = std::to_string(fds[1]);
-      freopen("/dev/null", "w", stdout);
-      freopen("/dev/null", "w", stderr);
-      execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "64x64x24", "-nolisten",
-             "tcp", static_cast<char*>(nullptr));
-      _exit(127);
-    }
-    close(fds[1]);
-    // The number and its newline may come in separate writes; the server dies
-    // when it cannot write, so read up to the newline and keep the pipe open.
-    fd_ = fds[0];
-    std::string number;
-    char c = 0;
-    while (pid_ > 0 && read(fd_, &c, 1) == 1 && c != '\n') number += c;
-    if (!number.empty() && c == '\n') display_ = ":" + number;
-  }
-  ~PrivateXServer() {
-    if (fd_ >= 0) close(fd_);
-    if (pid_ > 0) {
-      kill(pid_, SIGTERM);
-      waitpid(pid_, nullptr, 0);
-    }
-  }
-  const std::string& display() const { return display_; }  // empty: no server
-
- private:
-  pid_t pid_ = -1;
-  int fd_ = -1;
-  std::string display_;
-};
 
 template <class F>
 F sym(void* handle, const char* name) {
@@ -115,7 +75,8 @@ TEST(OsmesaBesideGlx, BothContextsKeepDrawingInOneProcess) {
   if (access("/usr/bin/Xvfb", X_OK) != 0) GTEST_SKIP() << "no Xvfb";
   Glx glx;
   if (!glx.load()) GTEST_SKIP() << "no libGL.so.1 / libX11.so.6";
-  PrivateXServer server;
+  const gengrasp::test_files::TempDir screen("xvfb");
+  const gengrasp::testing::Xvfb server(screen.path(), 64, 64);  // tests/unit/xvfb.h
   if (server.display().empty()) GTEST_SKIP() << "Xvfb did not start";
   OsmesaRenderer renderer;
   const Image alone = renderer.render(make_test_scene(), test_scene_camera(160, 120));

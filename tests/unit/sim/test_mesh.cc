@@ -9,7 +9,7 @@
 #include "core/geometry/mass_properties.h"
 #include "core/geometry/mesh_io.h"
 #include "core/geometry/mesh_topology.h"
-#include "hardware/sim/procedural_object.h"
+#include "hardware/sim/objects/procedural_object.h"
 #include "sim_test_util.h"
 
 using namespace gengrasp;
@@ -73,8 +73,8 @@ TEST(Procedural, EveryObjectBuildsWithPieces) {
     EXPECT_GT(o.default_mass, 0.05);
     EXPECT_LT(o.default_mass, 1.5);
     // Base at z = 0, centred on the axis.
-    const Bounds b = bounds(o.visual);
-    EXPECT_NEAR(b.lo.z(), 0.0, 1e-9);
+    const Eigen::AlignedBox3d b = bounds(o.visual);
+    EXPECT_NEAR(b.min().z(), 0.0, 1e-9);
     for (const auto& p : o.pieces) {
       EXPECT_TRUE(check_edges(p).watertight());
       EXPECT_GT(mass_properties(p).volume, 0.0);

@@ -4,7 +4,7 @@
 #include "../expect_error.h"
 #include "core/common/error.h"
 #include "core/common/param_fields.h"
-#include "hardware/sim/physics_check.h"
+#include "hardware/sim/trial/physics_check.h"
 
 using namespace gengrasp;
 

@@ -1,4 +1,4 @@
-// Closing a taught hand in physics (hardware/sim/physics_close.h).
+// Closing a taught hand in physics (hardware/sim/trial/physics_close.h).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,10 +14,10 @@
 #include "core/hand/hand_model.h"
 #include "core/learning/learner.h"
 #include "hardware/motion/grasp.h"
-#include "hardware/sim/grasp_trial.h"
-#include "hardware/sim/physics_close.h"
-#include "hardware/sim/scene.h"
-#include "hardware/sim/settle.h"
+#include "hardware/sim/objects/scene.h"
+#include "hardware/sim/trial/grasp_trial.h"
+#include "hardware/sim/trial/physics_close.h"
+#include "hardware/sim/trial/settle.h"
 #include "sim_test_util.h"
 
 using namespace gengrasp;

@@ -1,4 +1,4 @@
-// Tests of the procedural object library (hardware/sim/procedural_object.h):
+// Tests of the procedural object library (hardware/sim/objects/procedural_object.h):
 // every kind is a closed outward surface with convex pieces inside its
 // bounds, the new household kinds keep their openings open, and bad
 // parameters are input errors that say what is wrong.
@@ -14,7 +14,7 @@
 #include "core/geometry/convex_hull.h"
 #include "core/geometry/mass_properties.h"
 #include "core/geometry/mesh_topology.h"
-#include "hardware/sim/procedural_object.h"
+#include "hardware/sim/objects/procedural_object.h"
 #include "sim_test_util.h"
 
 using namespace gengrasp;
@@ -64,15 +64,15 @@ TEST(ProceduralObjects, EveryKindIsClosedWithConvexPiecesInsideItsBounds) {
     EXPECT_TRUE(edges.watertight()) << edges.boundary_edges << " boundary, " << edges.nonmanifold_edges
                                     << " non-manifold, " << edges.misoriented_edges << " misoriented";
     EXPECT_GT(mass_properties(o.visual).volume, 0.0);
-    const Bounds b = bounds(o.visual);
-    EXPECT_NEAR(b.lo.z(), 0.0, 1e-9);  // base on z = 0
+    const Eigen::AlignedBox3d b = bounds(o.visual);
+    EXPECT_NEAR(b.min().z(), 0.0, 1e-9);  // base on z = 0
     ASSERT_FALSE(o.pieces.empty());
     for (const auto& piece : o.pieces) {
       EXPECT_TRUE(check_edges(piece).watertight());
       expect_convex(piece);
-      const Bounds pb = bounds(piece);
-      EXPECT_TRUE((pb.lo.array() >= b.lo.array() - 1e-6).all()) << pb.lo.transpose();
-      EXPECT_TRUE((pb.hi.array() <= b.hi.array() + 1e-6).all()) << pb.hi.transpose();
+      const Eigen::AlignedBox3d pb = bounds(piece);
+      EXPECT_TRUE((pb.min().array() >= b.min().array() - 1e-6).all()) << pb.min().transpose();
+      EXPECT_TRUE((pb.max().array() <= b.max().array() + 1e-6).all()) << pb.max().transpose();
     }
   }
 }
@@ -98,7 +98,7 @@ TEST(ProceduralObjects, HouseholdKindsBuildAtTheirDefaultMassesAndSizes) {
     SCOPED_TRACE(e.name);
     const ProceduralObject o = make_procedural(e.name, {}, "test");
     EXPECT_NEAR(o.default_mass, e.mass, 1e-9);
-    const Eigen::Vector3d size = bounds(o.visual).size();
+    const Eigen::Vector3d size = bounds(o.visual).sizes();
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(size[k], e.size[k], 0.0025) << "axis " << k;
   }
 }
@@ -125,11 +125,11 @@ TEST(ProceduralObjects, OpenKindsKeepTheirInsidesOpen) {
 TEST(ProceduralObjects, ParametersChangeSizeAndMassScalesWithVolume) {
   const ProceduralObject big = make_procedural("wedge", {{"width", 0.10}}, "test");
   EXPECT_NEAR(big.default_mass, 0.70, 1e-9);  // twice as wide, twice the mass
-  EXPECT_NEAR(bounds(big.visual).size().y(), 0.10, 1e-12);
+  EXPECT_NEAR(bounds(big.visual).sizes().y(), 0.10, 1e-12);
   const ProceduralObject tall = make_procedural("tube", {{"height", 0.5}}, "test");
   EXPECT_NEAR(tall.default_mass, 0.24, 1e-9);
   const ProceduralObject flat = make_procedural("box", {{"size_z", 0.04}}, "test");  // a flat box
-  EXPECT_NEAR(bounds(flat.visual).size().z(), 0.04, 1e-12);
+  EXPECT_NEAR(bounds(flat.visual).sizes().z(), 0.04, 1e-12);
 }
 
 TEST(ProceduralObjects, BadParametersAreInputErrorsThatSayWhy) {

@@ -4,8 +4,8 @@
 #include <filesystem>
 
 #include "core/common/error.h"
-#include "hardware/sim/procedural_object.h"
-#include "hardware/sim/scene.h"
+#include "hardware/sim/objects/procedural_object.h"
+#include "hardware/sim/objects/scene.h"
 #include "sim_test_util.h"
 
 using namespace gengrasp;

@@ -8,8 +8,8 @@
 
 #include "../expect_error.h"
 #include "core/common/error.h"
-#include "hardware/sim/scene.h"
-#include "hardware/sim/settle.h"
+#include "hardware/sim/objects/scene.h"
+#include "hardware/sim/trial/settle.h"
 #include "sim_test_util.h"
 
 using namespace gengrasp;

@@ -15,11 +15,11 @@
 #include "hardware/camera/sim_capture.h"
 #include "hardware/experiment/failure_class.h"
 #include "hardware/motion/grasp.h"
-#include "hardware/sim/grasp_trial.h"
-#include "hardware/sim/physics_check.h"
-#include "hardware/sim/scene.h"
-#include "hardware/sim/settle.h"
-#include "hardware/sim/view_proxy.h"
+#include "hardware/sim/objects/scene.h"
+#include "hardware/sim/trial/grasp_trial.h"
+#include "hardware/sim/trial/physics_check.h"
+#include "hardware/sim/trial/settle.h"
+#include "hardware/sim/trial/view_proxy.h"
 #include "sim_test_util.h"
 
 using namespace gengrasp;

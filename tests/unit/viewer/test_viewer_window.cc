@@ -21,7 +21,7 @@
 #include "render/image/png_io.h"
 #include "render/osmesa/osmesa_renderer.h"
 #include "render/viewer/viewer.h"
-#include "xvfb.h"
+#include "../xvfb.h"
 
 using namespace gengrasp;
 using namespace gengrasp::render;

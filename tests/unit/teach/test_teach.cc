@@ -8,12 +8,13 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 
+#include "../mujoco_warning_check.h"
+#include "../sim/sim_test_util.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/hand/hand_model.h"
 #include "core/learning/demonstration.h"
 #include "hardware/teach/teach.h"
-#include "sim_test_util.h"
 
 using namespace gengrasp;
 namespace fs = std::filesystem;

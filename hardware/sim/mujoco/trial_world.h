@@ -14,11 +14,11 @@
 #include "core/common/pose.h"
 #include "core/common/trial_record.h"
 #include "core/hand/hand_model.h"
-#include "hardware/sim/hand_mjcf.h"
-#include "hardware/sim/mjcf.h"
-#include "hardware/sim/mujoco_handle.h"
-#include "hardware/sim/object_model.h"
-#include "hardware/sim/scene.h"
+#include "hardware/sim/mujoco/hand_mjcf.h"
+#include "hardware/sim/mujoco/mjcf.h"
+#include "hardware/sim/mujoco/mujoco_handle.h"
+#include "hardware/sim/objects/object_model.h"
+#include "hardware/sim/objects/scene.h"
 
 namespace gengrasp::sim {
 

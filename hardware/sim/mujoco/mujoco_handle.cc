@@ -1,5 +1,5 @@
-#include "hardware/sim/mujoco_handle.h"
-#include "hardware/sim/mujoco_warnings.h"
+#include "hardware/sim/mujoco/mujoco_handle.h"
+#include "hardware/sim/mujoco/mujoco_warnings.h"
 
 #include <atomic>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "hardware/sim/scene.h"
+#include "hardware/sim/objects/scene.h"
 
 #include <cstdlib>
 #include <algorithm>
@@ -7,10 +7,10 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "core/common/json_input.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
-#include "hardware/sim/procedural_object.h"
+#include "core/common/json_input.h"
+#include "hardware/sim/objects/procedural_object.h"
 
 namespace gengrasp::sim {
 namespace {

@@ -4,9 +4,9 @@
 #pragma once
 
 #include "core/common/pose.h"
-#include "hardware/sim/mjcf.h"
-#include "hardware/sim/object_model.h"
-#include "hardware/sim/scene.h"
+#include "hardware/sim/mujoco/mjcf.h"
+#include "hardware/sim/objects/object_model.h"
+#include "hardware/sim/objects/scene.h"
 
 namespace gengrasp::sim {
 

@@ -8,10 +8,10 @@
 #include <string>
 
 #include "../expect_error.h"
+#include "../sim/sim_test_util.h"
 #include "core/common/error.h"
 #include "hardware/teach/teach.h"
 #include "hardware/teach/teach_session.h"
-#include "sim_test_util.h"
 
 namespace gengrasp::hardware {
 namespace {

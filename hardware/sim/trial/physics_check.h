@@ -14,8 +14,8 @@
 #include "core/common/param_fields.h"
 #include "core/hand/hand_model.h"
 #include "core/inference/planner.h"
-#include "hardware/sim/grasp_trial.h"
-#include "hardware/sim/view_proxy.h"
+#include "hardware/sim/trial/grasp_trial.h"
+#include "hardware/sim/trial/view_proxy.h"
 
 namespace gengrasp::sim {
 

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "core/hand/hand_model.h"
-#include "hardware/sim/mjcf.h"
+#include "hardware/sim/mujoco/mjcf.h"
 
 namespace gengrasp::sim {
 

@@ -28,9 +28,9 @@
 
 #include "core/cloud/primitive_fit.h"
 #include "core/common/pose.h"
-#include "hardware/sim/object_model.h"
-#include "hardware/sim/scene.h"
-#include "hardware/sim/settle.h"
+#include "hardware/sim/objects/object_model.h"
+#include "hardware/sim/objects/scene.h"
+#include "hardware/sim/trial/settle.h"
 
 namespace gengrasp::sim {
 

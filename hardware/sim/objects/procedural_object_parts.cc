@@ -1,4 +1,4 @@
-#include "hardware/sim/procedural_object_parts.h"
+#include "hardware/sim/objects/procedural_object_parts.h"
 
 #include <cmath>
 #include <utility>

@@ -1,4 +1,4 @@
-#include "hardware/sim/physics_close.h"
+#include "hardware/sim/trial/physics_close.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "core/common/error.h"
 #include "hardware/motion/motion.h"
-#include "hardware/sim/trial_world.h"
+#include "hardware/sim/mujoco/trial_world.h"
 
 namespace gengrasp::sim {
 namespace {

@@ -1,4 +1,4 @@
-#include "hardware/sim/grasp_trial.h"
+#include "hardware/sim/trial/grasp_trial.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include "core/common/pose_json.h"
 #include "core/common/random.h"
 #include "hardware/motion/motion.h"
-#include "hardware/sim/trial_world.h"
+#include "hardware/sim/mujoco/trial_world.h"
 
 namespace gengrasp::sim {
 namespace {

@@ -1,10 +1,10 @@
-#include "hardware/sim/settle.h"
+#include "hardware/sim/trial/settle.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/common/error.h"
-#include "hardware/sim/mujoco_handle.h"
+#include "hardware/sim/mujoco/mujoco_handle.h"
 
 namespace gengrasp::sim {
 

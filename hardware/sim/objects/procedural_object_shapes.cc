@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "core/geometry/convex_hull.h"
-#include "hardware/sim/procedural_object_parts.h"
+#include "hardware/sim/objects/procedural_object_parts.h"
 
 namespace gengrasp::sim::parts {
 namespace {

@@ -22,12 +22,12 @@
 #include "core/common/trial_record.h"
 #include "core/hand/hand_model.h"
 #include "hardware/motion/grasp.h"
-#include "hardware/sim/hand_mjcf.h"
-#include "hardware/sim/mjcf.h"
 #include "hardware/motion/motion.h"
-#include "hardware/sim/object_model.h"
-#include "hardware/sim/scene.h"
-#include "hardware/sim/settle.h"
+#include "hardware/sim/mujoco/hand_mjcf.h"
+#include "hardware/sim/mujoco/mjcf.h"
+#include "hardware/sim/objects/object_model.h"
+#include "hardware/sim/objects/scene.h"
+#include "hardware/sim/trial/settle.h"
 
 namespace gengrasp::sim {
 

@@ -1,4 +1,4 @@
-#include "hardware/sim/physics_check.h"
+#include "hardware/sim/trial/physics_check.h"
 
 #include <algorithm>
 #include <chrono>
@@ -7,11 +7,11 @@
 #include <set>
 #include <nlohmann/json.hpp>
 
-#include "core/common/stopwatch.h"
 #include "core/common/error.h"
 #include "core/common/random.h"
+#include "core/common/stopwatch.h"
 #include "hardware/motion/grasp.h"
-#include "hardware/sim/mujoco_handle.h"
+#include "hardware/sim/mujoco/mujoco_handle.h"
 
 namespace gengrasp::sim {
 

@@ -1,4 +1,4 @@
-#include "hardware/sim/hand_mjcf.h"
+#include "hardware/sim/mujoco/hand_mjcf.h"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>

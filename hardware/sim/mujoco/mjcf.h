@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "hardware/sim/object_model.h"
-#include "hardware/sim/scene.h"
+#include "hardware/sim/objects/object_model.h"
+#include "hardware/sim/objects/scene.h"
 
 namespace gengrasp::sim {
 

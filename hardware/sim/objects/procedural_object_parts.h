@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "core/geometry/triangle_mesh.h"
-#include "hardware/sim/procedural_object.h"
+#include "hardware/sim/objects/procedural_object.h"
 
 namespace gengrasp::sim::parts {
 

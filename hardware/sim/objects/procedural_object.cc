@@ -1,4 +1,4 @@
-#include "hardware/sim/procedural_object.h"
+#include "hardware/sim/objects/procedural_object.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include "core/common/error.h"
 #include "core/geometry/convex_hull.h"
 #include "core/geometry/mass_properties.h"
-#include "hardware/sim/procedural_object_parts.h"
+#include "hardware/sim/objects/procedural_object_parts.h"
 
 namespace gengrasp::sim {
 namespace {

@@ -1,4 +1,4 @@
-#include "hardware/sim/view_proxy.h"
+#include "hardware/sim/trial/view_proxy.h"
 
 #include <algorithm>
 #include <cmath>
@@ -123,13 +123,13 @@ ViewProxy finish_proxy(ViewProxy proxy, std::vector<TriangleMesh> pieces, int fr
   o.com = mp.com;
   o.inertia = mp.inertia * (o.mass / mp.volume);
 
-  Bounds b = bounds(o.visual);
+  const Eigen::AlignedBox3d b = bounds(o.visual);
   proxy.scene.table.size = Eigen::Vector2d(2.0, 2.0);
   proxy.scene.table.center = b.center().head<2>();
   proxy.scene.object.name = o.name;
   proxy.settled.X_WO = Pose::Identity();
   proxy.settled.at_rest = true;
-  proxy.settled.lowest_z = b.lo.z();
+  proxy.settled.lowest_z = b.min().z();
   return proxy;
 }
 

@@ -1,4 +1,4 @@
-#include "hardware/sim/mjcf.h"
+#include "hardware/sim/mujoco/mjcf.h"
 
 #include <array>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "hardware/sim/object_model.h"
+#include "hardware/sim/objects/object_model.h"
 
 #include <cmath>
 #include <filesystem>
@@ -8,7 +8,7 @@
 #include "core/geometry/mass_properties.h"
 #include "core/geometry/mesh_io.h"
 #include "core/geometry/mesh_topology.h"
-#include "hardware/sim/procedural_object.h"
+#include "hardware/sim/objects/procedural_object.h"
 
 namespace gengrasp::sim {
 namespace {

@@ -40,7 +40,7 @@
 #include <vector>
 
 #include "core/common/pose.h"
-#include "hardware/sim/object_model.h"
+#include "hardware/sim/objects/object_model.h"
 
 namespace gengrasp::sim {
 

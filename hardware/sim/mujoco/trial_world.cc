@@ -1,4 +1,4 @@
-#include "hardware/sim/trial_world.h"
+#include "hardware/sim/mujoco/trial_world.h"
 
 #include <algorithm>
 #include <cmath>

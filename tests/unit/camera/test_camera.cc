@@ -5,12 +5,13 @@
 #include <cstring>
 
 #include "../expect_error.h"
+#include "../mujoco_warning_check.h"
+#include "../sim/sim_test_util.h"
 #include "core/cloud/cloud_io.h"
 #include "core/common/error.h"
 #include "hardware/camera/depth_camera.h"
 #include "hardware/camera/sim_capture.h"
-#include "hardware/sim/procedural_object.h"
-#include "sim_test_util.h"
+#include "hardware/sim/objects/procedural_object.h"
 
 using namespace gengrasp;
 using namespace gengrasp::hardware;
@@ -116,12 +117,12 @@ TEST(SimCapture, CloudOfABoxHasItsSizeAndSitsWhereItIs) {
   ASSERT_EQ(c.cloud.height, 480u);
   EXPECT_NEAR((c.cloud.X_WC.translation() - Eigen::Vector3d(0.45, 0.35, 0.55)).norm(), 0, 1e-9);
   // Points above the table belong to the box: their extent is the box's.
-  Bounds b;
+  Eigen::AlignedBox3d b;
   int n = 0, table = 0;
   for (const auto& p : c.cloud.points) {
     if (!is_finite_point(p)) continue;
     if (p.z() > 0.01) {
-      b.add(p.cast<double>());
+      b.extend(p.cast<double>());
       ++n;
     } else if (std::abs(p.z()) < 0.006) {
       ++table;
@@ -129,11 +130,11 @@ TEST(SimCapture, CloudOfABoxHasItsSizeAndSitsWhereItIs) {
   }
   ASSERT_GT(n, 3000);
   EXPECT_GT(table, 50000);
-  EXPECT_NEAR(b.hi.z(), 0.18, 0.006);
-  EXPECT_NEAR(b.lo.x(), 0.05 - 0.04, 0.008);
-  EXPECT_NEAR(b.hi.x(), 0.05 + 0.04, 0.008);
-  EXPECT_NEAR(b.lo.y(), 0.02 - 0.06, 0.008);
-  EXPECT_NEAR(b.hi.y(), 0.02 + 0.06, 0.008);
+  EXPECT_NEAR(b.max().z(), 0.18, 0.006);
+  EXPECT_NEAR(b.min().x(), 0.05 - 0.04, 0.008);
+  EXPECT_NEAR(b.max().x(), 0.05 + 0.04, 0.008);
+  EXPECT_NEAR(b.min().y(), 0.02 - 0.06, 0.008);
+  EXPECT_NEAR(b.max().y(), 0.02 + 0.06, 0.008);
 }
 
 TEST(SimCapture, DeterministicAndCameraIndexChecked) {
