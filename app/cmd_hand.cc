@@ -17,6 +17,7 @@
 #include "app/commands.h"
 #include "app/common_flags.h"
 #include "core/common/error.h"
+#include "core/common/number_list.h"
 #include "core/common/pose.h"
 #include "core/hand/hand_model.h"
 #include "core/hand/hand_structure.h"
@@ -221,19 +222,9 @@ void run_info(const HandArgs& a) {
 }
 
 double parse_number(const std::string& text, const std::string& what) {
-  try {
-    size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used == text.size() && std::isfinite(v)) return v;
-  } catch (const std::logic_error&) {
-  }
+  double v = 0.0;
+  if (parse_finite(text, &v)) return v;
   throw InputError("--joints", what + ": '" + text + "' is not a finite number");
-}
-
-std::string trim(const std::string& s) {
-  const size_t b = s.find_first_not_of(" \t");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t") - b + 1);
 }
 
 // "NAME=VALUE,..." -> q (unnamed dofs at 0).
@@ -243,11 +234,11 @@ Eigen::VectorXd parse_joints(const HandModel& m, const std::string& text) {
   std::stringstream ss(text);
   std::string item;
   while (std::getline(ss, item, ',')) {
-    item = trim(item);
+    item = trim_blanks(item);
     if (item.empty()) continue;
     const size_t eq = item.find('=');
     if (eq == std::string::npos) throw InputError("--joints", "'" + item + "' is not NAME=VALUE");
-    const std::string name = trim(item.substr(0, eq));
+    const std::string name = trim_blanks(item.substr(0, eq));
     const int j = m.joint_index(name);
     if (j < 0) {
       std::string names;
@@ -261,7 +252,7 @@ Eigen::VectorXd parse_joints(const HandModel& m, const std::string& text) {
                                        m.joint(joint.mimic.joint).name + "' (mimic); set that one");
     if (set[joint.dof]) throw InputError("--joints", "joint '" + name + "' given twice");
     set[joint.dof] = true;
-    q[joint.dof] = parse_number(trim(item.substr(eq + 1)), "joint '" + name + "'");
+    q[joint.dof] = parse_number(trim_blanks(item.substr(eq + 1)), "joint '" + name + "'");
     if (!m.dof_wraps()[joint.dof] &&
         (q[joint.dof] < joint.lower - 1e-12 || q[joint.dof] > joint.upper + 1e-12))
       std::cerr << "gengrasp: warning: joint '" << name << "' = " << q[joint.dof]

@@ -9,6 +9,7 @@
 
 #include "core/cloud/cloud_io.h"
 #include "core/common/error.h"
+#include "core/common/number_list.h"
 #include "core/common/pose.h"
 #include "core/hand/hand_model.h"
 #include "core/hand/hand_structure.h"
@@ -42,12 +43,6 @@ Camera choose_camera(const Scene& scene, const SceneArgs& a, render::FitCameraPa
   return c;
 }
 
-std::string trim(const std::string& s) {
-  const std::size_t b = s.find_first_not_of(" \t");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t") - b + 1);
-}
-
 // "NAME=VALUE,..." -> q; joints not named are at their reference value (0
 // clamped into the limits), so the picture shows a configuration the hand can take.
 Eigen::VectorXd joint_values(const HandModel& m, const std::string& text) {
@@ -55,26 +50,21 @@ Eigen::VectorXd joint_values(const HandModel& m, const std::string& text) {
   std::stringstream ss(text);
   std::string item;
   while (std::getline(ss, item, ',')) {
-    item = trim(item);
+    item = trim_blanks(item);
     if (item.empty()) continue;
     const std::size_t eq = item.find('=');
     if (eq == std::string::npos) throw InputError("--joints", "'" + item + "' is not NAME=VALUE");
-    const std::string name = trim(item.substr(0, eq));
+    const std::string name = trim_blanks(item.substr(0, eq));
     const int dof = m.dof_index(name);
     if (dof < 0) {
       std::string names;
       for (const std::string& n : m.dof_names()) names += (names.empty() ? "" : ", ") + n;
       throw InputError("--joints", "'" + name + "' is not an actuated joint (actuated: " + names + ")");
     }
-    const std::string value = trim(item.substr(eq + 1));
+    const std::string value = trim_blanks(item.substr(eq + 1));
     double v = 0.0;
-    try {
-      std::size_t used = 0;
-      v = std::stod(value, &used);
-      if (used != value.size() || !std::isfinite(v)) throw std::invalid_argument(value);
-    } catch (const std::logic_error&) {
+    if (!parse_finite(value, &v))
       throw InputError("--joints", "joint '" + name + "': '" + value + "' is not a finite number");
-    }
     q[dof] = v;
     if (!m.dof_wraps()[dof] && (v < m.lower_limits()[dof] - 1e-12 || v > m.upper_limits()[dof] + 1e-12))
       std::cerr << "gengrasp: warning: joint '" << name << "' = " << v << " is outside its limits ["

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdlib>
-#include <sstream>
 
 #include "core/cloud/spatial_grid.h"
 #include "core/common/error.h"

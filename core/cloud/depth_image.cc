@@ -8,7 +8,6 @@
 #include <csetjmp>
 #include <cstring>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"

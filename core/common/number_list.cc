@@ -1,5 +1,6 @@
 #include "core/common/number_list.h"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 
@@ -7,27 +8,37 @@
 
 namespace gengrasp {
 
+std::string trim_blanks(const std::string& text) {
+  const std::size_t first = text.find_first_not_of(" \t");
+  if (first == std::string::npos) return "";
+  return text.substr(first, text.find_last_not_of(" \t") - first + 1);
+}
+
+bool parse_finite(const std::string& text, double* value) {
+  if (text.empty()) return false;
+  char* stop = nullptr;
+  errno = 0;
+  const double x = std::strtod(text.c_str(), &stop);
+  if (stop != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(x)) return false;
+  *value = x;
+  return true;
+}
+
 std::vector<double> parse_number_list(const std::string& text, const std::string& what) {
   std::vector<double> numbers;
   if (text.empty()) return numbers;
-  std::size_t begin = 0;
-  while (true) {
+  for (std::size_t begin = 0;;) {
     const std::size_t comma = text.find(',', begin);
     const std::size_t end = comma == std::string::npos ? text.size() : comma;
-    const std::size_t first = text.find_first_not_of(" \t", begin);
-    const std::size_t last = text.find_last_not_of(" \t", end == 0 ? 0 : end - 1);
-    if (first == std::string::npos || first >= end || last == std::string::npos || last < first)
+    const std::string item = trim_blanks(text.substr(begin, end - begin));
+    if (item.empty())
       throw InputError(what, "'" + text + "' has an empty item (a doubled, leading or trailing comma)");
-    const std::string item = text.substr(first, last + 1 - first);
-    char* stop = nullptr;
-    const double x = std::strtod(item.c_str(), &stop);
-    if (stop != item.c_str() + item.size() || !std::isfinite(x))
-      throw InputError(what, "'" + item + "' is not a finite number (in '" + text + "')");
+    double x = 0.0;
+    if (!parse_finite(item, &x)) throw InputError(what, "'" + item + "' is not a finite number (in '" + text + "')");
     numbers.push_back(x);
-    if (comma == std::string::npos) break;
+    if (comma == std::string::npos) return numbers;
     begin = comma + 1;
   }
-  return numbers;
 }
 
 }  // namespace gengrasp

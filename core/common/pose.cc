@@ -1,7 +1,6 @@
 #include "core/common/pose.h"
 
 #include <cmath>
-#include <sstream>
 #include <vector>
 
 #include "core/common/error.h"

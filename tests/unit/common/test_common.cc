@@ -65,6 +65,15 @@ TEST(NumberList, CommaSeparatedFiniteNumbersWithSpacesAroundThem) {
   EXPECT_THROW_MESSAGE(parse_number_list("nan", "--x"), InputError, "'nan' is not a finite number");
   EXPECT_THROW_MESSAGE(parse_number_list("1e999", "--x"), InputError, "'1e999' is not a finite number");
   EXPECT_THROW_MESSAGE(parse_number_list("1 2", "--x"), InputError, "'1 2' is not a finite number");
+  EXPECT_THROW_MESSAGE(parse_number_list("1e-400", "--x"), InputError, "'1e-400' is not a finite number");
+  double v = 0.0;
+  EXPECT_TRUE(parse_finite("-0.25", &v));
+  EXPECT_EQ(v, -0.25);
+  EXPECT_FALSE(parse_finite("", &v));
+  EXPECT_FALSE(parse_finite("0.5 ", &v));  // callers trim first
+  EXPECT_FALSE(parse_finite("inf", &v));
+  EXPECT_EQ(trim_blanks(" \t a b\t "), "a b");
+  EXPECT_EQ(trim_blanks(" \t "), "");
 }
 
 TEST(Pose, ParseAndRoundTrip) {
