@@ -19,7 +19,8 @@ set(GENGRASP_TEST_DEFS
   GENGRASP_SOURCE_DIR="${GENGRASP_SOURCE_ROOT}"
   GENGRASP_SHARED_DIR="${GENGRASP_SHARED_DIR}")
 
-# One unit-test program per folder of tests/unit (common, hand, cloud, ...). The folders that
+# One unit-test program per folder of tests/unit (common, hand, cloud, ...), its subfolders
+# mirroring the source's (hardware/gate, hardware/bridge, ...). The folders that
 # test core (as core's folders are named) link core alone, so they cannot lean on MuJoCo, VTK or
 # GL, as core cannot; the others link what they test.
 set(GENGRASP_CORE_TEST_AREAS cloud common density experiment geometry hand inference learning)
@@ -27,7 +28,7 @@ file(GLOB _unit_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)
 foreach(_dir IN LISTS _unit_dirs)
   if(IS_DIRECTORY ${_dir})
     get_filename_component(_area ${_dir} NAME)
-    file(GLOB _srcs CONFIGURE_DEPENDS ${_dir}/*.cc)
+    file(GLOB_RECURSE _srcs CONFIGURE_DEPENDS ${_dir}/*.cc)
     if(_srcs)
       add_executable(gengrasp_${_area}_tests ${_srcs})
       if(_area IN_LIST GENGRASP_CORE_TEST_AREAS)

@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -19,6 +18,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/json_input.h"
+#include "core/common/stopwatch.h"
 #include "core/common/trial_record.h"
 #include "core/hand/hand_model.h"
 #include "core/inference/grasp_io.h"
@@ -41,8 +41,6 @@ using nlohmann::json;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // The cases' plan-seed mix: FNV-1a's step with an offset basis that lacks the standard one's
 // last digit (14695981039346656037, content_hash in core/common/atomic_file.h). Kept as it is:
@@ -217,9 +215,9 @@ class Study {
       lp.variant = variant_preset(j.variant);
       lp.threads = o_.threads;
       LearnReport report;
-      const auto t0 = Clock::now();
+      const Stopwatch clock;
       t.model = std::make_unique<GraspModel>(learn_grasp_model(*hand_, demos, lp, {}, &report));
-      const double secs = since(t0);
+      const double secs = clock.seconds();
       fs::create_directories(dir);
       save_grasp_model(file.string(), *t.model);
       int kept = 0;
@@ -302,14 +300,14 @@ class Study {
     PlanParams pp = o_.plan;
     pp.seed = plan_seed(j);
     pp.threads = o_.threads;
-    const auto t0 = Clock::now();
+    const Stopwatch clock;
     PlanResult plan;
     try {
       plan = plan_grasps(*m.model, *hand_, w.view, pp);
     } catch (const InputError& e) {
       r["plan_error"] = e.what();
     }
-    const double plan_s = since(t0);
+    const double plan_s = clock.seconds();
     r["timing"] = {{"plan_s", plan_s},
                    {"query_densities_s", plan.timing.query_densities},
                    {"generation_s", plan.timing.generation},
@@ -334,10 +332,10 @@ class Study {
     r["rank1"]["rank"] = chosen + 1;
     sim::TrialParams tp = o_.trial;
     tp.record_snapshots = o_.records != TrialRecords::kNone;
-    const auto t1 = Clock::now();
+    const Stopwatch trial_clock;
     const sim::TrialOutcome out = sim::run_trial(tc.scene, w.object, w.settled, *hand_,
                                                  motion::grasp_from_ranked(g, case_id(j) + " rank 1"), tc.scene.seed, tp);
-    r["timing"]["trial_s"] = since(t1);
+    r["timing"]["trial_s"] = trial_clock.seconds();
     r["outcome"] = sim::outcome_json(out);
     r["lift_success"] = out.lift_success;
     r["robust_success"] = out.robust_success;

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -137,6 +138,7 @@ PcdHeader parse_header(const std::string& bytes, const std::string& name) {
   PcdHeader h;
   std::size_t pos = 0;
   bool have_data = false;
+  std::set<std::string> seen;
   while (!have_data) {
     if (pos >= bytes.size())
       throw InputError(name, bytes.empty() ? "file is empty"
@@ -150,6 +152,8 @@ PcdHeader parse_header(const std::string& bytes, const std::string& name) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     const std::vector<std::string> w = split_words(line);
     if (w.empty() || w[0][0] == '#') continue;
+    // A keyword given twice (two HEIGHTs) would let the later one silently win.
+    if (!seen.insert(w[0]).second) throw InputError(name, "PCD header gives " + w[0] + " twice");
     if (w[0] == "DATA") {
       if (w.size() != 2) throw InputError(name, "DATA needs one value");
       if (w[1] == "ascii") h.encoding = PcdEncoding::kAscii;
@@ -346,9 +350,15 @@ PointCloud parse_pcd(const std::string& bytes, const std::string& name) {
   if (h.encoding == PcdEncoding::kAscii && h.points * 2 * h.tokens_per_point > avail + 1)
     throw InputError(name, "ASCII data of " + std::to_string(avail) + " bytes cannot hold POINTS " +
                                std::to_string(h.points) + " (truncated)");
-  if (h.encoding == PcdEncoding::kBinaryCompressed && avail >= 8) {
+  if (h.encoding == PcdEncoding::kBinaryCompressed) {
+    if (avail < 8) throw InputError(name, "binary_compressed data is missing its size words");
     std::uint32_t sizes[2];
     std::memcpy(sizes, bytes.data() + h.data_offset, 8);
+    // The compressed size is the file's claim: bound it by what the file holds first (a fuzzer's
+    // header of 196 million points claiming 4 GB of compressed data made this allocate 2.4 GB).
+    if (sizes[0] > avail - 8)
+      throw InputError(name, "binary_compressed data holds " + std::to_string(avail - 8) + " of " +
+                                 std::to_string(sizes[0]) + " bytes (truncated)");
     // LZF expands at most ~264/2 per input byte: a bound against absurd headers.
     if (static_cast<std::uint64_t>(h.points) * h.point_size > 140ull * sizes[0] + 64)
       throw InputError(name, "binary_compressed data is too short for POINTS " +

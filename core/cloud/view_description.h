@@ -2,6 +2,7 @@
 // and planning to the test view, so that both see the object the same way.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "core/cloud/features.h"
@@ -19,5 +20,11 @@ struct DescribedView {
 // model's variant) on `threads` workers (0: all), from the cloud's viewpoint.
 DescribedView describe_view(const PointCloud& cloud, ViewPrepParams prep, FeatureParams features,
                             DescriptorKind descriptor, std::uint64_t seed, int threads);
+
+// The fewest surface features a test view must yield to build query densities from it.
+constexpr std::size_t kMinQueryFeatures = 50;
+
+// Throws InputError naming the view when it has fewer than kMinQueryFeatures features.
+void require_query_features(const SurfaceFeatures& features, const PointCloud& view);
 
 }  // namespace gengrasp

@@ -29,7 +29,8 @@ inline int worker_count(int requested, std::size_t work) {
   return std::max(1, std::min<int>(t, static_cast<int>(std::max<std::size_t>(work, 1))));
 }
 
-// Calls f(begin, end) on `threads` threads over contiguous chunks covering [0, n).
+// Calls f(begin, end) on `threads` threads over contiguous chunks covering [0, n). The first
+// exception a chunk throws (in chunk order) is rethrown here once every thread has finished.
 template <class F>
 void for_chunks(std::size_t n, int threads, F&& f) {
   if (threads <= 1 || n < 2) {
@@ -38,11 +39,22 @@ void for_chunks(std::size_t n, int threads, F&& f) {
   }
   std::vector<std::thread> pool;
   const std::size_t chunk = (n + threads - 1) / threads;
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(threads));
   for (int t = 0; t < threads; ++t) {
     const std::size_t b = std::min(n, t * chunk), e = std::min(n, b + chunk);
-    if (b < e) pool.emplace_back([&f, b, e] { f(b, e); });
+    std::exception_ptr* error = &errors[static_cast<std::size_t>(t)];
+    if (b < e)
+      pool.emplace_back([&f, b, e, error] {
+        try {
+          f(b, e);
+        } catch (...) {
+          *error = std::current_exception();
+        }
+      });
   }
   for (auto& th : pool) th.join();
+  for (const std::exception_ptr& error : errors)
+    if (error) std::rethrow_exception(error);
 }
 
 // Calls f(i, t) for every i in [0, n) on up to `threads` threads (t in [0, threads): the

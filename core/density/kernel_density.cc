@@ -1,7 +1,8 @@
 #include "core/density/kernel_density.h"
 
+#include "core/common/check.h"
+
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -101,9 +102,8 @@ void KernelDensity::finalize(const KernelBandwidth& bw, const DensityCutoffs& cu
   permute(weights_, order);
   permute(source_, order);
   grid_.build(positions_, cell);
-#ifndef NDEBUG
-  for (std::size_t k = 0; k < grid_.order().size(); ++k) assert(grid_.order()[k] == static_cast<int>(k));
-#endif
+  for (std::size_t k = 0; k < grid_.order().size(); ++k)
+    GENGRASP_CHECK(grid_.order()[k] == static_cast<int>(k), "the kernels are not in the grid's cell order");
 
   cumulative_.resize(weights_.size());
   double acc = 0;

@@ -1,5 +1,7 @@
 #include "core/geometry/triangle_bvh.h"
 
+#include "core/common/check.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -8,6 +10,8 @@ namespace gengrasp {
 namespace {
 
 constexpr int kLeafSize = 4;
+// Traversal stacks hold at most one pending sibling per level (plus the node in hand).
+constexpr int kMaxStack = 128;
 
 // Moller-Trumbore ray/triangle test; returns t or a negative value.
 inline double ray_triangle(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
@@ -45,6 +49,13 @@ inline double ray_box(const Eigen::Vector3d& o, const Eigen::Vector3d& inv_d, co
   return t0;
 }
 
+// Squared distance from p to the box [lo, hi] (0 inside).
+inline double box_distance_squared(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                                   const Eigen::Vector3d& p) {
+  const Eigen::Vector3d d = (lo - p).cwiseMax(p - hi).cwiseMax(0.0);
+  return d.squaredNorm();
+}
+
 }  // namespace
 
 TriangleBvh::TriangleBvh(TriangleMesh mesh) : mesh_(std::move(mesh)) {
@@ -62,10 +73,12 @@ TriangleBvh::TriangleBvh(TriangleMesh mesh) : mesh_(std::move(mesh)) {
   order_.resize(n);
   std::iota(order_.begin(), order_.end(), 0);
   nodes_.reserve(2 * n / kLeafSize + 2);
-  if (n > 0) build(0, n, centroids);
+  if (n > 0) build(0, n, centroids, 1);
 }
 
-int TriangleBvh::build(int begin, int end, std::vector<Eigen::Vector3d>& centroids) {
+int TriangleBvh::build(int begin, int end, std::vector<Eigen::Vector3d>& centroids, int depth) {
+  // Median splits halve the count: the depth is about log2(n / 4), far below the stack.
+  GENGRASP_CHECK(depth + 2 < kMaxStack, "the mesh hierarchy is deeper than the search stack");
   const int index = static_cast<int>(nodes_.size());
   nodes_.emplace_back();
   Eigen::AlignedBox3d box, cbox;
@@ -92,8 +105,8 @@ int TriangleBvh::build(int begin, int end, std::vector<Eigen::Vector3d>& centroi
                        return centroids[a][axis] < centroids[b][axis];
                      return a < b;
                    });
-  const int left = build(begin, mid, centroids);
-  const int right = build(mid, end, centroids);
+  const int left = build(begin, mid, centroids, depth + 1);
+  const int right = build(mid, end, centroids, depth + 1);
   nodes_[index].first = left;
   nodes_[index].count = 0;
   nodes_[index].right = right;
@@ -105,7 +118,7 @@ void TriangleBvh::traverse(const Eigen::Vector3d& origin, const Eigen::Vector3d&
                            Visit&& visit) const {
   if (nodes_.empty()) return;
   const Eigen::Vector3d inv_d = dir.cwiseInverse();
-  int stack[128];
+  int stack[kMaxStack];
   int top = 0;
   stack[top++] = 0;
   double limit = t_max;
@@ -175,6 +188,54 @@ bool TriangleBvh::contains(const Eigen::Vector3d& p) const {
     votes += static_cast<int>(ts.size() % 2);
   }
   return votes >= 2;
+}
+
+TriangleBvh::Closest TriangleBvh::closest(const Eigen::Vector3d& p, int seed) const {
+  Closest best;
+  if (nodes_.empty()) return best;
+  const auto& V = mesh_.vertices;
+  const auto consider = [&](int ti) {
+    const Eigen::Vector3i& t = mesh_.triangles[ti];
+    TriangleFeature f;
+    const Eigen::Vector3d q = closest_on_triangle(p, V[t[0]], V[t[1]], V[t[2]], &f);
+    const double d2 = (p - q).squaredNorm();
+    if (d2 < best.distance_squared || (d2 == best.distance_squared && ti < best.triangle)) {
+      best.distance_squared = d2;
+      best.triangle = ti;
+      best.feature = f;
+      best.point = q;
+    }
+  };
+  if (seed >= 0 && seed < static_cast<int>(mesh_.triangles.size())) consider(seed);
+
+  // Depth-first, nearer child first, pruning boxes farther than the best so far (boxes at the
+  // same distance are explored: the lowest index must win).
+  int stack[kMaxStack];
+  double stack_d2[kMaxStack];
+  int top = 0;
+  stack[top] = 0;
+  stack_d2[top++] = box_distance_squared(nodes_[0].lo, nodes_[0].hi, p);
+  while (top > 0) {
+    --top;
+    if (stack_d2[top] > best.distance_squared) continue;
+    const Node& node = nodes_[stack[top]];
+    if (node.count > 0) {
+      for (int i = node.first; i < node.first + node.count; ++i) consider(order_[i]);
+      continue;
+    }
+    const Node& l = nodes_[node.first];
+    const Node& r = nodes_[node.right];
+    const double dl = box_distance_squared(l.lo, l.hi, p);
+    const double dr = box_distance_squared(r.lo, r.hi, p);
+    GENGRASP_CHECK(top + 2 <= kMaxStack, "closest-point search stack overflow");
+    // Push the farther first so the nearer is visited next.
+    const bool left_nearer = dl <= dr;
+    stack[top] = left_nearer ? node.right : node.first;
+    stack_d2[top++] = left_nearer ? dr : dl;
+    stack[top] = left_nearer ? node.first : node.right;
+    stack_d2[top++] = left_nearer ? dl : dr;
+  }
+  return best;
 }
 
 void TriangleBvh::triangles_overlapping(const Eigen::AlignedBox3d& box, std::vector<int>* triangles) const {

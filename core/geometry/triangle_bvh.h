@@ -1,11 +1,14 @@
 // Bounding-volume hierarchy over a triangle mesh: nearest ray hits (the depth
-// camera), crossings counts (inside tests) and box queries (decomposition).
+// camera), crossings counts (inside tests), box queries (decomposition) and closest points
+// (the hand's and the objects' signed distances, MeshSurface). The one hierarchy of the project.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <limits>
 #include <vector>
 
+#include "core/geometry/closest_point.h"
 #include "core/geometry/triangle_mesh.h"
 
 namespace gengrasp {
@@ -38,6 +41,18 @@ class TriangleBvh {
   // The triangles whose bounds overlap the box (indices into mesh().triangles).
   void triangles_overlapping(const Eigen::AlignedBox3d& box, std::vector<int>* triangles) const;
 
+  struct Closest {
+    int triangle = -1;                                 // index into mesh().triangles; -1: empty mesh
+    TriangleFeature feature = TriangleFeature::kFace;  // where on that triangle
+    Eigen::Vector3d point = Eigen::Vector3d::Zero();   // the closest surface point
+    double distance_squared = std::numeric_limits<double>::infinity();
+  };
+
+  // Closest point of the mesh to p. Among triangles at the same distance the lowest index wins,
+  // so the answer does not depend on how the hierarchy split the mesh. `seed` (a triangle index,
+  // -1 for none), when near p, prunes the search early. Allocates nothing.
+  Closest closest(const Eigen::Vector3d& p, int seed = -1) const;
+
   const TriangleMesh& mesh() const { return mesh_; }
 
  private:
@@ -50,7 +65,7 @@ class TriangleBvh {
   struct Tri {
     Eigen::Vector3d v0, e1, e2;
   };
-  int build(int begin, int end, std::vector<Eigen::Vector3d>& centroids);
+  int build(int begin, int end, std::vector<Eigen::Vector3d>& centroids, int depth);
   template <typename Visit>
   void traverse(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double t_max,
                 Visit&& visit) const;

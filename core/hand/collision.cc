@@ -9,7 +9,6 @@
 #include <fcl/narrowphase/collision.h>
 
 #include <algorithm>
-#include <cassert>
 
 namespace gengrasp {
 namespace {

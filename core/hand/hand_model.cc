@@ -4,7 +4,6 @@
 #include "core/common/error.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <cstdio>
 

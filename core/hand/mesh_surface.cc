@@ -4,7 +4,6 @@
 #include "core/geometry/mesh_topology.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -12,15 +11,6 @@
 
 namespace gengrasp {
 namespace {
-
-constexpr int kLeafSize = 4;
-constexpr int kMaxStack = 128;
-
-double box_distance_squared(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
-                            const Eigen::Vector3d& p) {
-  const Eigen::Vector3d d = (lo - p).cwiseMax(p - hi).cwiseMax(0.0);
-  return d.squaredNorm();
-}
 
 // Interior angle of the triangle at vertex a.
 double angle_at(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
@@ -30,54 +20,14 @@ double angle_at(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen:
 
 }  // namespace
 
-// reference: Ericson, Real-Time Collision Detection (2005), Sec. 5.1.5 (Voronoi regions).
-Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                                    const Eigen::Vector3d& b, const Eigen::Vector3d& c,
-                                    TriangleFeature* feature) {
-  TriangleFeature f = TriangleFeature::kFace;
-  Eigen::Vector3d out;
-  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  const Eigen::Vector3d bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  const Eigen::Vector3d cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  const double vc = d1 * d4 - d3 * d2;
-  const double vb = d5 * d2 - d1 * d6;
-  const double va = d3 * d6 - d5 * d4;
-  if (d1 <= 0.0 && d2 <= 0.0) {
-    f = TriangleFeature::kVertexA;
-    out = a;
-  } else if (d3 >= 0.0 && d4 <= d3) {
-    f = TriangleFeature::kVertexB;
-    out = b;
-  } else if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {
-    f = TriangleFeature::kEdgeAB;
-    out = a + (d1 / (d1 - d3)) * ab;
-  } else if (d6 >= 0.0 && d5 <= d6) {
-    f = TriangleFeature::kVertexC;
-    out = c;
-  } else if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {
-    f = TriangleFeature::kEdgeCA;
-    out = a + (d2 / (d2 - d6)) * ac;
-  } else if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
-    f = TriangleFeature::kEdgeBC;
-    out = b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
-  } else {
-    const double denom = 1.0 / (va + vb + vc);
-    out = a + ab * (vb * denom) + ac * (vc * denom);
-  }
-  if (feature) *feature = f;
-  return out;
-}
-
-MeshSurface::MeshSurface(TriangleMesh mesh, bool distance_grid) : mesh_(std::move(mesh)) {
-  const auto& V = mesh_.vertices;
-  const auto& T = mesh_.triangles;
+MeshSurface::MeshSurface(TriangleMesh mesh, bool distance_grid) : bvh_(std::move(mesh)) {
+  const TriangleMesh& m = bvh_.mesh();
+  const auto& V = m.vertices;
+  const auto& T = m.triangles;
   const int nt = static_cast<int>(T.size());
-  bounds_ = gengrasp::bounds(mesh_);
-  area_ = mesh_area(mesh_);
-  closed_ = is_closed(mesh_);
+  bounds_ = gengrasp::bounds(m);
+  area_ = mesh_area(m);
+  closed_ = is_closed(m);
 
   // Face, edge and vertex pseudo-normals.
   face_normals_.resize(nt);
@@ -114,17 +64,6 @@ MeshSurface::MeshSurface(TriangleMesh mesh, bool distance_grid) : mesh_(std::mov
       edge_normals_[3 * i + e] = len > 0.0 ? Eigen::Vector3d(s / len) : face_normals_[i];
     }
 
-  // Hierarchy over triangle centroids.
-  std::vector<Eigen::Vector3d> centroids(nt);
-  for (int i = 0; i < nt; ++i) centroids[i] = (V[T[i][0]] + V[T[i][1]] + V[T[i][2]]) / 3.0;
-  order_.resize(nt);
-  for (int i = 0; i < nt; ++i) order_[i] = i;
-  nodes_.reserve(2 * static_cast<size_t>(nt / kLeafSize + 1));
-  if (nt > 0) {
-    nodes_.emplace_back();
-    build(0, 0, nt, centroids, 1);
-  }
-  GENGRASP_CHECK(max_depth_ < kMaxStack, "the mesh hierarchy is deeper than the search stack");
   if (distance_grid && nt > 0) build_grid();
 }
 
@@ -154,33 +93,6 @@ void MeshSurface::build_grid() {
       }
 }
 
-void MeshSurface::build(int node, int begin, int end,
-                        const std::vector<Eigen::Vector3d>& centroids, int depth) {
-  max_depth_ = std::max(max_depth_, depth);
-  Eigen::AlignedBox3d box, cbox;
-  for (int i = begin; i < end; ++i) {
-    const Eigen::Vector3i& t = mesh_.triangles[order_[i]];
-    for (int k = 0; k < 3; ++k) box.extend(mesh_.vertices[t[k]]);
-    cbox.extend(centroids[order_[i]]);
-  }
-  nodes_[node].lo = box.min();
-  nodes_[node].hi = box.max();
-  nodes_[node].begin = begin;
-  nodes_[node].end = end;
-  if (end - begin <= kLeafSize) return;
-  int axis = 0;
-  cbox.sizes().maxCoeff(&axis);
-  const int mid = begin + (end - begin) / 2;
-  std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
-                   [&](int x, int y) { return centroids[x][axis] < centroids[y][axis]; });
-  const int child = static_cast<int>(nodes_.size());
-  nodes_[node].child = child;
-  nodes_.emplace_back();
-  nodes_.emplace_back();
-  build(child, begin, mid, centroids, depth + 1);
-  build(child + 1, mid, end, centroids, depth + 1);
-}
-
 int MeshSurface::nearest_node(const Eigen::Vector3d& p, bool clamp,
                               Eigen::Vector3d* node_position) const {
   if (grid_sd_.empty()) return -1;
@@ -202,7 +114,7 @@ SurfacePoint MeshSurface::closest(const Eigen::Vector3d& p) const {
 }
 
 double MeshSurface::penetration_depth(const Eigen::Vector3d& p, double known_depth) const {
-  if (nodes_.empty()) return 0.0;
+  if (bvh_.mesh().triangles.empty()) return 0.0;
   if (!grid_sd_.empty() && closed_) {
     Eigen::Vector3d g;
     const int node = nearest_node(p, false, &g);
@@ -222,67 +134,14 @@ double MeshSurface::penetration_depth(const Eigen::Vector3d& p, double known_dep
 
 SurfacePoint MeshSurface::search(const Eigen::Vector3d& p, int seed, int* triangle) const {
   SurfacePoint out;
-  if (nodes_.empty()) return out;
-  double best_d2 = std::numeric_limits<double>::infinity();
-  int best_tri = -1;
-  TriangleFeature best_feature = TriangleFeature::kFace;
-  Eigen::Vector3d best_point = Eigen::Vector3d::Zero();
-  if (seed >= 0) {
-    const Eigen::Vector3i& t = mesh_.triangles[seed];
-    best_point = closest_on_triangle(p, mesh_.vertices[t[0]], mesh_.vertices[t[1]],
-                                     mesh_.vertices[t[2]], &best_feature);
-    best_d2 = (p - best_point).squaredNorm();
-    best_tri = seed;
-  }
+  const TriangleBvh::Closest c = bvh_.closest(p, seed);
+  if (c.triangle < 0) return out;
+  const int best_tri = c.triangle;
+  const double best_d2 = c.distance_squared;
+  const Eigen::Vector3d& best_point = c.point;
+  const TriangleFeature best_feature = c.feature;
 
-  // Depth-first, nearer child first, pruning boxes farther than the best so far.
-  int stack[kMaxStack];
-  double stack_d2[kMaxStack];
-  int top = 0;
-  stack[top] = 0;
-  stack_d2[top++] = box_distance_squared(nodes_[0].lo, nodes_[0].hi, p);
-  while (top > 0) {
-    --top;
-    if (stack_d2[top] > best_d2) continue;  // ties explored: the lowest index wins
-    const Node& node = nodes_[stack[top]];
-    if (node.child < 0) {
-      for (int i = node.begin; i < node.end; ++i) {
-        const int ti = order_[i];
-        const Eigen::Vector3i& t = mesh_.triangles[ti];
-        TriangleFeature f;
-        const Eigen::Vector3d q =
-            closest_on_triangle(p, mesh_.vertices[t[0]], mesh_.vertices[t[1]], mesh_.vertices[t[2]], &f);
-        const double d2 = (p - q).squaredNorm();
-        if (d2 < best_d2 || (d2 == best_d2 && ti < best_tri)) {
-          best_d2 = d2;
-          best_tri = ti;
-          best_feature = f;
-          best_point = q;
-        }
-      }
-      continue;
-    }
-    const Node& l = nodes_[node.child];
-    const Node& r = nodes_[node.child + 1];
-    const double dl = box_distance_squared(l.lo, l.hi, p);
-    const double dr = box_distance_squared(r.lo, r.hi, p);
-    GENGRASP_CHECK(top + 2 <= kMaxStack, "search stack overflow");
-    // Push the farther first so the nearer is visited next.
-    if (dl <= dr) {
-      stack[top] = node.child + 1;
-      stack_d2[top++] = dr;
-      stack[top] = node.child;
-      stack_d2[top++] = dl;
-    } else {
-      stack[top] = node.child;
-      stack_d2[top++] = dl;
-      stack[top] = node.child + 1;
-      stack_d2[top++] = dr;
-    }
-  }
-  assert(best_tri >= 0);
-
-  const Eigen::Vector3i& t = mesh_.triangles[best_tri];
+  const Eigen::Vector3i& t = bvh_.mesh().triangles[best_tri];
   Eigen::Vector3d pseudo = face_normals_[best_tri];
   switch (best_feature) {
     case TriangleFeature::kFace: break;

@@ -1,28 +1,22 @@
 // A triangle mesh prepared for closest-point and signed-distance queries.
 //
-// A bounding-volume hierarchy (axis-aligned boxes, median splits) finds the closest
-// triangle; the sign comes from angle-weighted pseudo-normals (Baerentzen & Aanaes, "Signed
-// distance computation using the angle weighted pseudonormal", IEEE TVCG 2005), which is
-// exact for closed, consistently oriented meshes. For open meshes (`closed()` false) the
-// sign is the side of the nearest feature and only meaningful near the surface.
+// The mesh's bounding-volume hierarchy (TriangleBvh) finds the closest triangle; the sign
+// comes from angle-weighted pseudo-normals (Baerentzen & Aanaes, "Signed distance computation
+// using the angle weighted pseudonormal", IEEE TVCG 2005), which is exact for closed,
+// consistently oriented meshes. For open meshes (`closed()` false) the sign is the side of the
+// nearest feature and only meaningful near the surface.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "core/geometry/closest_point.h"
+#include "core/geometry/triangle_bvh.h"
 #include "core/geometry/triangle_mesh.h"
 #include "core/hand/surface_point.h"
 
 namespace gengrasp {
-
-// Which feature of a triangle a closest point lies on.
-enum class TriangleFeature { kFace, kVertexA, kVertexB, kVertexC, kEdgeAB, kEdgeBC, kEdgeCA };
-
-// Closest point of triangle (a, b, c) to p, and the feature it lies on (Voronoi regions).
-Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                                    const Eigen::Vector3d& b, const Eigen::Vector3d& c,
-                                    TriangleFeature* feature = nullptr);
 
 class MeshSurface {
  public:
@@ -34,7 +28,7 @@ class MeshSurface {
   // distance of a closed mesh is 1-Lipschitz). Costs about 36,000 queries to build.
   explicit MeshSurface(TriangleMesh mesh, bool distance_grid = false);
 
-  const TriangleMesh& mesh() const { return mesh_; }
+  const TriangleMesh& mesh() const { return bvh_.mesh(); }
   bool closed() const { return closed_; }
   const Eigen::AlignedBox3d& bounds() const { return bounds_; }
   double area() const { return area_; }
@@ -54,13 +48,6 @@ class MeshSurface {
   const Eigen::Vector3d& face_normal(int i) const { return face_normals_[i]; }
 
  private:
-  struct Node {
-    Eigen::Vector3d lo, hi;
-    int begin = 0, end = 0;  // triangle range in order_ (leaves)
-    int child = -1;          // first of two children at child, child + 1; -1 for a leaf
-  };
-  void build(int node, int begin, int end, const std::vector<Eigen::Vector3d>& centroids,
-             int depth);
   void build_grid();
   // Closest point search starting from triangle `seed` (-1: none); the triangle found goes
   // to *triangle when given.
@@ -69,16 +56,13 @@ class MeshSurface {
   // border node. -1 without a grid.
   int nearest_node(const Eigen::Vector3d& p, bool clamp, Eigen::Vector3d* node_position) const;
 
-  TriangleMesh mesh_;
-  std::vector<Node> nodes_;
-  std::vector<int> order_;
+  TriangleBvh bvh_;  // the mesh and its hierarchy
   std::vector<Eigen::Vector3d> face_normals_;
   std::vector<Eigen::Vector3d> edge_normals_;    // 3 per triangle: AB, BC, CA
   std::vector<Eigen::Vector3d> vertex_normals_;  // angle-weighted, per vertex
   Eigen::AlignedBox3d bounds_;
   double area_ = 0.0;
   bool closed_ = false;
-  int max_depth_ = 0;
   // Distance grid: node (i, j, k) at grid_origin_ + cell * (i, j, k), x fastest.
   Eigen::Vector3d grid_origin_ = Eigen::Vector3d::Zero();
   double grid_cell_ = 0.0;

@@ -87,9 +87,14 @@ struct GraspRecord {
   bool reserve = false;  // from a reserve grasp-view pair (PlanParams::reserve_max_contacts)
 };
 
-// The file itself: read, and checked to be a GRASPS.json of version 1 with a "candidates" list.
-// Throws InputError naming `path`.
+// The file itself: read, and checked to be a GRASPS.json of version 1 with a "candidates" list
+// (check_grasps_document). Throws InputError naming `path`.
 nlohmann::json read_grasps_file(const std::string& path);
+void check_grasps_document(const nlohmann::json& grasps, const std::string& path);
+
+// The candidate of rank `rank` (1 = the first) of a checked GRASPS.json; throws InputError naming
+// `path` when there is none.
+const nlohmann::json& grasps_candidate(const nlohmann::json& grasps, int rank, const std::string& path);
 
 // The part of a candidate that moves the hand ({"wrist", "joints", "trajectory"}), what an
 // approval binds. Every joint of `hand` must be named, finite and within kJointLimitSlack of its

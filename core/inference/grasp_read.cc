@@ -129,6 +129,11 @@ void read_reasons(const json& c, const HandModel& hand, const std::string& at, G
 json read_grasps_file(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw InputError(path, "grasps file not found");
   const json j = read_json_file(path);
+  check_grasps_document(j, path);
+  return j;
+}
+
+void check_grasps_document(const json& j, const std::string& path) {
   // Checked by type before reading: json::value would throw a type error that names no key.
   if (!j.is_object() || !j.contains("format") || !j["format"].is_string() || j["format"] != "gengrasp-grasps")
     throw InputError(path, "is not a GRASPS.json (format 'gengrasp-grasps')");
@@ -136,7 +141,15 @@ json read_grasps_file(const std::string& path) {
     throw InputError(path, "\"version\" is missing or not an integer");
   if (j["version"] != 1) throw InputError(path, "is a grasps file of a version other than 1");
   if (!j.contains("candidates") || !j["candidates"].is_array()) throw InputError(path, "has no 'candidates' list");
-  return j;
+}
+
+const json& grasps_candidate(const json& grasps, int rank, const std::string& path) {
+  const json& list = json_member(grasps, "candidates", path);
+  if (!list.is_array()) throw InputError(path, "'candidates' must be a list");
+  for (const json& c : list)
+    if (c.is_object() && c.contains("rank") && c["rank"].is_number_integer() && c["rank"] == rank) return c;
+  throw InputError(path, "has no candidate of rank " + std::to_string(rank) + " (it holds " +
+                             std::to_string(list.size()) + ", ranked from 1)");
 }
 
 GraspMotionRecord read_grasp_motion(const json& c, const HandModel& hand, const std::string& where) {

@@ -1,6 +1,5 @@
 // Selection by Eq. 36 and the description of a ranked grasp (optimiser.h).
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <map>
 #include <numeric>

@@ -1,12 +1,12 @@
 // Generation (Sec. 6.2), simulated annealing (Eq. 34) and the optimiser's driver (optimiser.h).
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <map>
 #include <numeric>
 
 #include <time.h>
 
+#include "core/common/check.h"
 #include "core/common/error.h"
 #include "core/inference/optimiser.h"
 
@@ -75,7 +75,7 @@ bool Optimiser::proposal_objective(Chain& c, const Pose& X, const Eigen::VectorX
   forward_kinematics_of(hand_, gv_joints_[static_cast<std::size_t>(c.gv)], X, q, w.ws);
   *log_c = model_.hand_configs[static_cast<std::size_t>(gv.grasp)].log_density(q);
   const std::size_t n = gv.links.size();
-  assert(n <= w.term.size());
+  GENGRASP_CHECK(n <= w.term.size(), "a grasp view has more links than the workspace holds");
   const double floor = p_.experts.log_query_floor;
   double rest = 0.0;  // sum of the bounds of the terms not yet evaluated
   for (std::size_t k = 0; k < n; ++k) {

@@ -1,6 +1,5 @@
 // The collision expert over the reach-to-grasp motion (Eq. 35) and the table check (optimiser.h).
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <map>
 #include <numeric>

@@ -67,9 +67,7 @@ PlanResult plan_grasps(const GraspModel& model, const HandModel& hand, const Poi
   result.stats.view_points = view.size();
   result.stats.object_points = pv.object.size();
   result.stats.features = features.size();
-  if (features.size() < 50)
-    throw InputError(view.name(), "only " + std::to_string(features.size()) +
-                                      " surface features on the object: too few points to plan a grasp");
+  require_query_features(features, view);
   const SurfaceLookup lookup(features, params.distance, params.query.lookup);
   const ObjectViewModel test = build_object_view_model(std::move(features));
   result.timing.preparation = seconds_since(t0);

@@ -1,7 +1,8 @@
 #include "core/inference/query_index.h"
 
+#include "core/common/check.h"
+
 #include <algorithm>
-#include <cassert>
 #include <array>
 #include <cstring>
 #include <cmath>
@@ -405,7 +406,7 @@ double QueryDensityIndex::evaluate(const Eigen::Vector3d& p_W, const Eigen::Quat
       const int x0 = std::max(row->xlo, cell_floor_x(p.x() - half));
       const int x1 = std::min(row->xhi, cell_floor_x(p.x() + half));
       if (x0 > x1) continue;
-      assert(runs < kMaxRuns);
+      GENGRASP_CHECK(runs < kMaxRuns, "more rows in the query ball than the run buffer holds");
       const std::uint32_t* starts = start_.data() + row->off - row->xlo;
       run_b[runs] = starts[x0], run_e[runs] = starts[x1 + 1];
       if (kStats) ++stats->rows, stats->visited += run_e[runs] - run_b[runs];

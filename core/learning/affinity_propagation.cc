@@ -3,7 +3,6 @@
 #include "core/common/check.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <limits>
 

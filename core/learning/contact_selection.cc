@@ -2,7 +2,6 @@
 
 #include "core/common/check.h"
 
-#include <cassert>
 #include <algorithm>
 #include <cstddef>
 #include <map>

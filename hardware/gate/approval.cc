@@ -63,7 +63,7 @@ json make_record(const ApprovalRequest& req, const ApprovalKey& key) {
     if (!problem.empty()) throw GateRefusal("bad_input", req.out_path, "--controller " + problem);
   }
   const json grasps = read_grasps_file(req.grasps_path);
-  const json content = motion::grasp_content(motion::grasps_candidate(grasps, req.rank, req.grasps_path));
+  const json content = motion::grasp_content(grasps_candidate(grasps, req.rank, req.grasps_path));
   const std::string where = req.grasps_path + " (rank " + std::to_string(req.rank) + ")";
   if (!fs::is_regular_file(req.view_path)) throw InputError(req.view_path, "view file not found");
   const std::string view_hash = file_hash(req.view_path);

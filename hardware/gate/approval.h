@@ -72,7 +72,7 @@ std::string approval_record_hash(const nlohmann::json& record);
 std::string approval_record_mac(const nlohmann::json& record, const ApprovalKey& key);
 
 // Reading and checking a GRASPS.json: read_grasps_file (core/inference/grasp_io.h).
-// Its candidates: motion::grasps_candidate and motion::grasp_content (hardware/motion/grasp.h).
+// Its candidates: grasps_candidate (there too) and motion::grasp_content (hardware/motion/grasp.h).
 
 // The table plane of a GRASPS.json or an approval record: table_plane_of (core/inference/grasp_io.h).
 // Loads the hand a record or GRASPS.json names (collision geometry only).

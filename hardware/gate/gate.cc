@@ -100,7 +100,7 @@ GateTicket Gate::check_unlogged(const std::string& approval_path, const std::str
                       grasps_path + " changed since the approval (hash " + grasps_hash + ", approved " +
                           record["grasps"]["hash"].get<std::string>() + "): its grasps are not approved");
   const json grasps = read_grasps_file(grasps_path);
-  const json content = motion::grasp_content(motion::grasps_candidate(grasps, rank, grasps_path));
+  const json content = motion::grasp_content(grasps_candidate(grasps, rank, grasps_path));
   const std::string grasp_hash = content_hash(content.dump());
   if (grasp_hash != record["grasp_hash"].get<std::string>() || content != record["grasp"])
     throw GateRefusal("unapproved", approval_path,

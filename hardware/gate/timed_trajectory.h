@@ -2,7 +2,7 @@
 // what both hand drivers carry out, so the simulation and a real controller
 // move the hand the same way.
 //
-// Timing (the simulated trial's, hardware/sim/trial/grasp_trial.h, by construction):
+// Timing (the simulated trial's by construction: hardware/motion/motion.h, ReachTiming):
 //   pregrasp  [0, T0]        at rest at the pre-grasp (first wrist pose, pre-shape)
 //   reach     [T0, T0 + Tr]  wrist along its path, fingers pre-shape -> grasp
 //   close     [.., + Tc]     wrist at the grasp pose, fingers grasp -> squeeze

@@ -117,15 +117,6 @@ Grasp grasp_from_candidate(const json& content, const HandModel& hand, const std
   return g;
 }
 
-const json& grasps_candidate(const json& grasps, int rank, const std::string& path) {
-  const json& list = grasps["candidates"];
-  if (!list.is_array()) throw InputError(path, "'candidates' must be a list");
-  for (const json& c : list)
-    if (c.is_object() && c.value("rank", -1) == rank) return c;
-  throw InputError(path, "has no candidate of rank " + std::to_string(rank) + " (it holds " +
-                             std::to_string(list.size()) + ", ranked from 1)");
-}
-
 json grasp_content(const json& candidate) {
   json c = json::object();
   for (const char* key : {"wrist", "joints", "trajectory"})
@@ -133,18 +124,13 @@ json grasp_content(const json& candidate) {
   return c;
 }
 
-int count_grasps(const std::string& path) {
-  const json j = read_json(path);
-  if (j.is_object() && j.contains("candidates")) return j["candidates"].is_array() ? static_cast<int>(j["candidates"].size()) : 0;
-  if (j.is_object() && j.contains("grasps")) return j["grasps"].is_array() ? static_cast<int>(j["grasps"].size()) : 0;
-  return 1;
-}
-
 Grasp load_grasp(const std::string& path, const HandModel& hand, int rank) {
   const json j = read_json(path);
-  if (j.is_object() && j.contains("candidates"))
+  if (j.is_object() && (j.contains("candidates") || j.contains("format"))) {
+    check_grasps_document(j, path);
     return grasp_from_candidate(grasp_content(grasps_candidate(j, rank, path)), hand,
                                 path + " (rank " + std::to_string(rank) + ")");
+  }
   if (j.is_object() && j.contains("grasps")) {
     const json& list = j["grasps"];
     if (!list.is_array() || list.empty()) throw InputError(path, "'grasps' must be a non-empty list");

@@ -41,19 +41,14 @@ struct Grasp {
   Eigen::VectorXd squeeze;
 };
 
-// Number of grasps in a grasp file (1 for a single grasp).
-int count_grasps(const std::string& path);
-
-// Reads grasp `rank` (1 = the first) of a grasp file for `hand`. Throws
+// Reads grasp `rank` (1 = the first) of a grasp file for `hand`: a GRASPS.json (checked as
+// read_grasps_file checks it, its candidate as read_grasp_motion reads it: core/inference/
+// grasp_io.h), a hand-written {"grasps": [...]} list or one hand-written grasp. Throws
 // InputError naming the file for a missing file, bad JSON, a rank out of
 // range, a grasp for another hand (name or joint names), joint values
 // outside the limits (beyond 1e-6) or of the wrong count, an empty or
 // non-rigid wrist path.
 Grasp load_grasp(const std::string& path, const HandModel& hand, int rank = 1);
-
-// The candidate of rank `rank` of a GRASPS.json's "candidates"; throws
-// InputError naming `path` when there is none.
-const nlohmann::json& grasps_candidate(const nlohmann::json& grasps, int rank, const std::string& path);
 
 // The part of a GRASPS.json candidate that moves the hand: wrist, joints, trajectory.
 nlohmann::json grasp_content(const nlohmann::json& candidate);

@@ -38,11 +38,13 @@ struct TeachSessionParams {
   double start_clearance = 0.02;   // m between the object's side and the palm's middle at the start
   double start_wrap_back = 0.4;    // the palm moved back against the fingers by this fraction of their reach
   double closed_fraction = 0.8;    // the starting closed posture: this far towards the upper limit (flexing dofs)
-  double approach_distance = 0.10;  // m the wrist backs off along -palm normal (the spec's approach)
-  int views = 7;                   // the spec's views, view_distance, squeeze and crop_radius (teach.h)
-  double view_distance = 0.7;
-  double squeeze = 0.3;
-  double crop_radius = 0.3;
+  // m the wrist backs off along -palm normal (the spec's approach); the spec's views,
+  // view_distance, squeeze and crop_radius: TeachSpec's defaults (teach.h), stated once there.
+  double approach_distance = TeachSpec{}.approach_distance;
+  int views = TeachSpec{}.views;
+  double view_distance = TeachSpec{}.view_distance;
+  double squeeze = TeachSpec{}.squeeze;
+  double crop_radius = TeachSpec{}.crop_radius;
 };
 
 // Which frame wrist moves are in.

@@ -5,8 +5,7 @@
 #include <cstdio>
 #include <numeric>
 
-#include "core/cloud/features.h"
-#include "core/cloud/view_prep.h"
+#include "core/cloud/view_description.h"
 #include "core/common/error.h"
 #include "core/density/object_view_model.h"
 #include "core/inference/surface_lookup.h"
@@ -26,16 +25,10 @@ PlanParams query_picture_params() {
 std::vector<QueryDensity> compute_query_densities(const GraspModel& model, const PointCloud& view,
                                                   const PlanParams& params) {
   // The sequence of plan_grasps, steps 1 and 2.
-  ViewPrepParams prep = params.prep;
-  prep.seed = params.seed;
-  const PreparedView pv = prepare_view(view, prep);
-  FeatureParams fp = params.features;
-  fp.descriptor = model.variant.descriptor;
-  fp.threads = params.threads;
-  SurfaceFeatures features = compute_features(pv.object, view.viewpoint(), fp);
-  if (features.size() < 50)
-    throw InputError(view.name(), "only " + std::to_string(features.size()) +
-                                      " surface features on the object: too few points for a query density");
+  DescribedView described =
+      describe_view(view, params.prep, params.features, model.variant.descriptor, params.seed, params.threads);
+  SurfaceFeatures& features = described.features;
+  require_query_features(features, view);
   const SurfaceLookup lookup(features, params.distance, params.query.lookup);
   const ObjectViewModel test = build_object_view_model(std::move(features));
   return build_query_densities(model, test, lookup, params);

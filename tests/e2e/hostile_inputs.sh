@@ -51,6 +51,21 @@ open(sys.argv[1], "wb").write(png)
 PY
 expect2 "huge.png: cannot read PNG: the image claims 30000 x 30000 pixels" cloud inspect "$tmp/huge.png" --intrinsics 500,500,320,240
 
+# PCD headers whose binary_compressed data claims more than the file holds (the fuzzer's find: a
+# second HEIGHT made 196 million points, and a compressed size of 4 GB let 2.4 GB be allocated).
+python3 - "$tmp" <<'PY'
+import struct, sys
+head = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+def write(name, dims, data):
+    open(sys.argv[1] + "/" + name, "wb").write((head + dims + "DATA binary_compressed\n").encode() + data)
+write("twice.pcd", "WIDTH 640\nHEIGHT 480\nHEIGHT 307200\n", struct.pack("<II", 0xFFFFFFF0, 640 * 307200 * 12) + b"\0" * 64)
+write("claims.pcd", "WIDTH 400000000\nHEIGHT 1\n", struct.pack("<II", 0xFFFFFFF0, 0) + b"\0" * 64)  # 4.8 GB of points
+write("nosizes.pcd", "WIDTH 4000000000\nHEIGHT 1\n", b"\0\0\0")
+PY
+expect2 "twice.pcd: PCD header gives HEIGHT twice" cloud inspect "$tmp/twice.pcd"
+expect2 "claims.pcd: binary_compressed data holds 64 of 4294967280 bytes (truncated)" cloud inspect "$tmp/claims.pcd"
+expect2 "nosizes.pcd: binary_compressed data is missing its size words" cloud inspect "$tmp/nosizes.pcd"
+
 # Timings that ran for ever or allocated without end: refused at approval.
 expect2 "timing.sample_period must be in" approve "$tmp/GRASPS.json" --view "$tmp/view.pcd" -o "$tmp/a.json" --operator e2e --timing sample_period=1e-8
 expect2 "timing.pregrasp_time must be in" approve "$tmp/GRASPS.json" --view "$tmp/view.pcd" -o "$tmp/a.json" --operator e2e --timing pregrasp_time=1e9

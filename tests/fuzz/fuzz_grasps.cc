@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const nlohmann::json g = gengrasp::read_grasps_file(path);
     for (int rank = 1; rank <= 2; ++rank) {
-      const nlohmann::json content = gengrasp::motion::grasp_content(gengrasp::motion::grasps_candidate(g, rank, path));
+      const nlohmann::json content = gengrasp::motion::grasp_content(gengrasp::grasps_candidate(g, rank, path));
       gengrasp::motion::grasp_from_candidate(content, hand, path);
     }
     gengrasp::read_grasps(g, hand, path);

@@ -48,6 +48,23 @@ TEST(Parallel, AnItemsExceptionReachesTheCaller) {
   EXPECT_LT(done.load(), 500);
 }
 
+TEST(Parallel, AChunksExceptionReachesTheCallerAfterEveryChunkRan) {
+  // Thrown on a worker thread, it used to end the program (std::terminate).
+  for (int threads : {1, 2, 3}) {
+    std::atomic<std::size_t> covered{0};
+    try {
+      parallel::for_chunks(300, threads, [&](std::size_t b, std::size_t e) {
+        covered += e - b;
+        if (b <= 250 && 250 < e) throw std::runtime_error("chunk with 250 failed");
+      });
+      FAIL() << "no exception with " << threads << " threads";
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "chunk with 250 failed");
+    }
+    EXPECT_EQ(covered.load(), 300u) << threads << " threads";
+  }
+}
+
 TEST(Parallel, WorkerCountIsBetweenOneAndTheItems) {
   EXPECT_EQ(parallel::worker_count(4, 2), 2);
   EXPECT_EQ(parallel::worker_count(4, 0), 1);

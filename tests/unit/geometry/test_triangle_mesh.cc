@@ -1,10 +1,14 @@
 // The geometry layer every mesh goes through (the hand's links, the simulator's objects, the
-// depth camera's world): one mesh type, its topology, mass properties, the loader and the ray BVH.
+// depth camera's world): one mesh type, its topology, mass properties, the loader and the one BVH
+// (rays, inside tests, boxes and closest points).
 #include <gtest/gtest.h>
 
 #include "../expect_error.h"
 #include "../test_files.h"
 #include "core/common/error.h"
+#include "core/common/random.h"
+#include "core/geometry/closest_point.h"
+#include "core/geometry/convex_hull.h"
 #include "core/geometry/mass_properties.h"
 #include "core/geometry/mesh_io.h"
 #include "core/geometry/mesh_topology.h"
@@ -103,6 +107,46 @@ TEST(TriangleBvh, NearestHitAndInsideTest) {
   EXPECT_FALSE(bvh.intersect({0.1, 0.2, 5}, {0, 0, -1}, 4.0, &hit));  // beyond t_max
   EXPECT_TRUE(bvh.contains({0.1, -0.3, 0.4}));
   EXPECT_FALSE(bvh.contains({0.1, -0.3, 0.6}));
+}
+
+// The closest point by brute force, the lowest triangle index winning ties.
+static TriangleBvh::Closest closest_by_brute_force(const TriangleMesh& mesh, const Eigen::Vector3d& p) {
+  TriangleBvh::Closest best;
+  for (int i = 0; i < static_cast<int>(mesh.triangles.size()); ++i) {
+    const Eigen::Vector3i& t = mesh.triangles[i];
+    TriangleFeature f;
+    const Eigen::Vector3d q = closest_on_triangle(p, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]], &f);
+    const double d2 = (p - q).squaredNorm();
+    if (d2 < best.distance_squared) best = {i, f, q, d2};
+  }
+  return best;
+}
+
+TEST(TriangleBvh, ClosestIsTheBruteForceAnswerWhateverTheSeed) {
+  // A hull of 400 random points (hundreds of triangles, many leaves) and a box, whose corners and
+  // edges give exact ties between triangles: the answer must be the same triangle, point and
+  // distance as the brute force, so the hierarchy's layout can never show in a result.
+  Rng rng(31);
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 400; ++i) points.emplace_back(0.05 * rng.normal(), 0.03 * rng.normal(), 0.08 * rng.normal());
+  for (const TriangleMesh& mesh : {convex_hull(points), make_box_mesh({0.04, 0.06, 0.1})}) {
+    const TriangleBvh bvh(mesh);
+    const int n = static_cast<int>(mesh.triangles.size());
+    ASSERT_GT(n, 8);
+    for (int k = 0; k < 3000; ++k) {
+      Eigen::Vector3d p(0.12 * rng.normal(), 0.12 * rng.normal(), 0.12 * rng.normal());
+      if (k % 3 == 0) p = mesh.vertices[k % mesh.vertices.size()] * (1.0 + 0.5 * rng.uniform());  // beyond a corner
+      const TriangleBvh::Closest want = closest_by_brute_force(mesh, p);
+      for (int seed : {-1, static_cast<int>(rng.uniform() * n), n + 5}) {
+        const TriangleBvh::Closest got = bvh.closest(p, seed);
+        ASSERT_EQ(got.triangle, want.triangle) << p.transpose() << " seed " << seed;
+        ASSERT_EQ(got.distance_squared, want.distance_squared);
+        ASSERT_EQ(got.point, want.point);
+        ASSERT_EQ(got.feature, want.feature);
+      }
+    }
+  }
+  EXPECT_EQ(TriangleBvh(TriangleMesh{}).closest({0, 0, 0}).triangle, -1);
 }
 
 TEST(TriangleMesh, EmptyMeshIsNotClosedThoughItHasNoBadEdge) {

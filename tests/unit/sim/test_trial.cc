@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "../expect_error.h"
@@ -96,6 +97,16 @@ TEST(Grasp, BadGraspsAreInputErrors) {
   EXPECT_THROW_MESSAGE(motion::parse_grasp(R"({"wrist_path": [{"p": [0,0,0]}], "grasp": {"index_mcp": 3.0}})", "g", hand),
                        InputError, "joint 'index_mcp' = 3 is far outside its limits");
   EXPECT_THROW_MESSAGE(motion::load_grasp("/nonexistent/g.json", hand), InputError, "/nonexistent/g.json");
+  // A GRASPS.json is held to the rules every reader of it applies (read_grasps_file).
+  const std::string path = (std::filesystem::temp_directory_path() / "gengrasp_test_grasps_v2.json").string();
+  for (const auto& [text, says] : std::vector<std::pair<std::string, std::string>>{
+           {R"({"format": "gengrasp-grasps", "version": 2, "candidates": []})", "a version other than 1"},
+           {R"({"candidates": []})", "is not a GRASPS.json"},
+           {R"({"format": "gengrasp-grasps", "version": 1, "candidates": [{"rank": "1"}]})", "has no candidate of rank 1"}}) {
+    std::ofstream(path) << text;
+    EXPECT_THROW_MESSAGE(motion::load_grasp(path, hand), InputError, says);
+  }
+  std::filesystem::remove(path);
 }
 
 TEST(Trial, PowerGraspLiftsTheBoxAndSurvivesThePushes) {

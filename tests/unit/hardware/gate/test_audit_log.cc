@@ -4,9 +4,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "../expect_error.h"
+#include "../../expect_error.h"
 #include "core/common/error.h"
-#include "gate_test_util.h"
+#include "../gate_test_util.h"
 #include "hardware/gate/audit_log.h"
 
 using gengrasp::hardware::AuditLog;

@@ -7,8 +7,8 @@
 #include <sys/stat.h>
 #include <type_traits>
 
-#include "../expect_error.h"
-#include "gate_test_util.h"
+#include "../../expect_error.h"
+#include "../gate_test_util.h"
 #include "hardware/driver/hand_driver.h"
 #include "hardware/gate/approval.h"
 #include "hardware/gate/approval_key.h"

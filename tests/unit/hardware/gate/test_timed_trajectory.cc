@@ -2,11 +2,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "../expect_error.h"
-#include "../mujoco_warning_check.h"
+#include "../../expect_error.h"
+#include "../../mujoco_warning_check.h"
 #include "core/common/error.h"
 #include "core/hand/collision.h"
-#include "gate_test_util.h"
+#include "../gate_test_util.h"
 #include "hardware/gate/safety.h"
 #include "hardware/gate/timed_trajectory.h"
 #include "hardware/sim/trial/grasp_trial.h"

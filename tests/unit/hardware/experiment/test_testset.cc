@@ -5,11 +5,11 @@
 #include <fstream>
 #include <unistd.h>
 
-#include "../expect_error.h"
+#include "../../expect_error.h"
 #include "core/common/error.h"
 #include "hardware/experiment/failure_class.h"
 #include "hardware/experiment/testset.h"
-#include "../common/shared_data.h"
+#include "../../common/shared_data.h"
 
 namespace gengrasp::sim {
 namespace {

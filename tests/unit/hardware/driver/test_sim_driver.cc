@@ -3,8 +3,8 @@
 #include <chrono>
 #include <nlohmann/json.hpp>
 
-#include "../expect_error.h"
-#include "gate_test_util.h"
+#include "../../expect_error.h"
+#include "../gate_test_util.h"
 #include "hardware/driver/sim_driver.h"
 #include "hardware/gate/approval.h"
 #include "hardware/gate/gate.h"

@@ -7,9 +7,9 @@
 #include <utility>
 #include <vector>
 
-#include "../expect_error.h"
+#include "../../expect_error.h"
 #include "core/common/constant_time.h"
-#include "gate_test_util.h"
+#include "../gate_test_util.h"
 #include "hardware/bridge/bridge_client.h"
 #include "hardware/bridge/endpoint.h"
 #include "hardware/bridge/fake_controller.h"
