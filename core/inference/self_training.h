@@ -6,7 +6,7 @@
 #include <string>
 
 #include "core/hand/hand_model.h"
-#include "core/inference/planner.h"
+#include "core/inference/ranked_grasp.h"
 #include "core/learning/demonstration.h"
 
 namespace gengrasp {

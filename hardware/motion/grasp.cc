@@ -8,7 +8,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/inference/grasp_io.h"
-#include "core/inference/planner.h"
+#include "core/inference/ranked_grasp.h"
 
 namespace gengrasp::motion {
 namespace {
