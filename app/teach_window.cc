@@ -21,7 +21,7 @@ const render::Color kSelected{0.25f, 0.7f, 0.3f};   // the finger the Up / Down 
 
 void paint(render::Node& node, const render::Color& c) {
   for (render::Geometry& g : node.geometry)
-    if (auto* m = std::get_if<render::TriangleMesh>(&g)) {
+    if (auto* m = std::get_if<render::DisplayMesh>(&g)) {
       m->color = c;
       m->vertex_colors.clear();
     }

@@ -95,7 +95,7 @@ int add_table_and_object(Picture& pic, const PointCloud& cloud, const Eigen::Vec
   }
   pic.scene.root.add_child(Node("cloud", Pose::Identity(), "cloud")).add(std::move(points));
   if (lo_a < hi_a && lo_b < hi_b) {
-    TriangleMesh quad;
+    DisplayMesh quad;
     const Eigen::Vector3d o = -plane[3] * n;  // the plane's point nearest the origin
     for (const auto& [u, v] : {std::pair{lo_a, lo_b}, {hi_a, lo_b}, {hi_a, hi_b}, {lo_a, hi_b}})
       quad.vertices.push_back((o + (u - a.dot(o)) * a + (v - b.dot(o)) * b - 0.001 * n).cast<float>());

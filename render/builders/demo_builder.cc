@@ -110,7 +110,7 @@ Contacts find_contacts(const DemoInputs& in, const ReceptiveFieldParams& field) 
 
 void recolour(Node& node, const Color& color) {
   for (Geometry& g : node.geometry)
-    if (auto* m = std::get_if<TriangleMesh>(&g)) m->color = color;
+    if (auto* m = std::get_if<DisplayMesh>(&g)) m->color = color;
 }
 
 std::string view_title(const DemoInputs& in) {

@@ -6,8 +6,8 @@ namespace gengrasp::render {
 namespace {
 
 // A core mesh (double vertices, int triangles) as a render mesh.
-TriangleMesh from_core_mesh(const gengrasp::TriangleMesh& m, const Color& color) {
-  TriangleMesh out;
+DisplayMesh from_core_mesh(const gengrasp::TriangleMesh& m, const Color& color) {
+  DisplayMesh out;
   out.color = color;
   out.vertices.reserve(m.vertices.size());
   for (const auto& v : m.vertices) out.vertices.push_back(v.cast<float>());
@@ -22,8 +22,8 @@ TriangleMesh from_core_mesh(const gengrasp::TriangleMesh& m, const Color& color)
 
 }  // namespace
 
-TriangleMesh shape_mesh(const Shape& shape, const Color& color, const Tessellation& t) {
-  TriangleMesh m_S;
+DisplayMesh shape_mesh(const Shape& shape, const Color& color, const Tessellation& t) {
+  DisplayMesh m_S;
   switch (shape.type) {
     case ShapeType::kBox:
       m_S = make_box(shape.box_size, color);
@@ -35,7 +35,7 @@ TriangleMesh shape_mesh(const Shape& shape, const Color& color, const Tessellati
       m_S = make_sphere(shape.radius, color, t);
       break;
     case ShapeType::kMesh:
-      if (!shape.mesh) return TriangleMesh{};
+      if (!shape.mesh) return DisplayMesh{};
       m_S = from_core_mesh(shape.mesh->mesh(), color);
       break;
   }
@@ -54,7 +54,7 @@ Node make_hand_node(const HandModel& model, const HandWorkspace& ws, const Pose&
     for (const Shape& s : link.visual) has_visual = has_visual || s.has_geometry();
     const auto& shapes = style.prefer_visual && has_visual ? link.visual : link.collision;
     for (const Shape& s : shapes) {
-      TriangleMesh m = shape_mesh(s, color, style.tessellation);
+      DisplayMesh m = shape_mesh(s, color, style.tessellation);
       if (m.triangles.empty()) continue;
       m.opacity = style.opacity;
       node.add(std::move(m));

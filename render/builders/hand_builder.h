@@ -37,6 +37,6 @@ Node make_hand_structure_node(const HandModel& model, const HandWorkspace& ws, c
                               const HandStructure& structure, double reach);
 
 // One URDF shape as a render mesh in its link's frame (empty for a missing mesh).
-TriangleMesh shape_mesh(const Shape& shape, const Color& color, const Tessellation& t = {});
+DisplayMesh shape_mesh(const Shape& shape, const Color& color, const Tessellation& t = {});
 
 }  // namespace gengrasp::render

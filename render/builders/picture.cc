@@ -139,7 +139,7 @@ Node make_link_node(const HandModel& hand, int link, const Pose& X_PL, const Col
   bool has_visual = false;
   for (const Shape& s : l.visual) has_visual = has_visual || s.has_geometry();
   for (const Shape& s : has_visual ? l.visual : l.collision) {
-    TriangleMesh m = shape_mesh(s, color, Tessellation{24, 12});
+    DisplayMesh m = shape_mesh(s, color, Tessellation{24, 12});
     if (m.triangles.empty()) continue;
     m.opacity = opacity;
     node.add(std::move(m));

@@ -76,10 +76,10 @@ Scene make_translucency_scene() {
   Node& root = scene.root;
   root.add_child(Node("back_box", pose_at(-0.06, -0.04, 0.06, 0.3)))
       .add(make_box({0.12, 0.12, 0.12}, colors::kRed));
-  TriangleMesh sphere = make_sphere(0.07, colors::kBlue);
+  DisplayMesh sphere = make_sphere(0.07, colors::kBlue);
   sphere.opacity = 0.4f;
   root.add_child(Node("glass_sphere", pose_at(0.05, 0.02, 0.07))).add(sphere);
-  TriangleMesh slab = make_box({0.3, 0.02, 0.1}, colors::kGreen);
+  DisplayMesh slab = make_box({0.3, 0.02, 0.1}, colors::kGreen);
   slab.opacity = 0.5f;
   root.add_child(Node("slab", pose_at(0.0, 0.12, 0.05))).add(slab);
   TextLabel label;

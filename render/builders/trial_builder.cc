@@ -22,7 +22,7 @@ constexpr double kCreaseDeg = 40.0;
 
 // The object's mesh with a vertex per face corner and normals averaged only
 // across faces within kCreaseDeg of each other, so boxes keep their edges.
-TriangleMesh object_mesh(const TrialRecord& r, const Color& color) {
+DisplayMesh object_mesh(const TrialRecord& r, const Color& color) {
   const std::size_t nv = r.object_vertices.size();
   std::vector<Eigen::Vector3d> face_normal;  // area-weighted (not unit)
   std::vector<std::vector<std::uint32_t>> faces_of(nv);
@@ -35,7 +35,7 @@ TriangleMesh object_mesh(const TrialRecord& r, const Color& color) {
     for (int k = 0; k < 3; ++k) faces_of[static_cast<std::size_t>(t[k])].push_back(static_cast<std::uint32_t>(f));
   }
   const double cos_crease = std::cos(kCreaseDeg * M_PI / 180.0);
-  TriangleMesh m;
+  DisplayMesh m;
   m.color = color;
   for (std::size_t f = 0; f < r.object_faces.size(); ++f) {
     const Eigen::Vector3d nf = face_normal[f].normalized();
@@ -125,7 +125,7 @@ Picture make_trial_picture(const TrialInputs& in, const TrialStyle& style) {
       make_pose(Eigen::Vector3d::Zero(),
                 Eigen::Quaterniond(Eigen::AngleAxisd(style.yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()))) *
       make_pose(Eigen::Vector3d(-start.x(), -start.y(), 0.0), Eigen::Quaterniond::Identity());
-  const TriangleMesh object = object_mesh(r, style.object_color);
+  const DisplayMesh object = object_mesh(r, style.object_color);
   std::vector<Node> contents;
   Eigen::AlignedBox3d box;  // of every panel's content, in panel coordinates
   for (const TrialSnapshot* s : moments) {
@@ -157,7 +157,7 @@ Picture make_trial_picture(const TrialInputs& in, const TrialStyle& style) {
     const TrialSnapshot& s = *moments[static_cast<std::size_t>(i)];
     const Eigen::Vector3d offset = right * pitch * (i - 0.5 * (n - 1));
     Node panel("moment_" + s.moment, make_pose(offset, Eigen::Quaterniond::Identity()));
-    TriangleMesh table = make_cylinder(radius, thickness, style.table_color, Tessellation{48, 2});
+    DisplayMesh table = make_cylinder(radius, thickness, style.table_color, Tessellation{48, 2});
     panel.add_child(Node("table", make_pose(Eigen::Vector3d(0, 0, -0.5 * thickness), Eigen::Quaterniond::Identity()),
                          "table"))
         .add(std::move(table));

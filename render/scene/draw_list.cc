@@ -12,7 +12,7 @@ struct Context {
   DrawList& out;
 };
 
-void add_mesh(const TriangleMesh& m, const Pose& X_WN, const std::string& path, DrawList& out) {
+void add_mesh(const DisplayMesh& m, const Pose& X_WN, const std::string& path, DrawList& out) {
   if (m.vertices.empty() || m.triangles.empty()) return;
   DrawMesh d;
   d.node = path;
@@ -78,7 +78,7 @@ void add_geometry(const Geometry& g, const Pose& X_WN, const std::string& path,
   std::visit(
       [&](const auto& item) {
         using T = std::decay_t<decltype(item)>;
-        if constexpr (std::is_same_v<T, TriangleMesh>) {
+        if constexpr (std::is_same_v<T, DisplayMesh>) {
           add_mesh(item, X_WN, path, ctx.out);
         } else if constexpr (std::is_same_v<T, PointSet>) {
           add_points(item, X_WN, path, ctx.out);

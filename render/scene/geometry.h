@@ -8,10 +8,10 @@
 #include "render/scene/line_set.h"
 #include "render/scene/point_set.h"
 #include "render/scene/text_label.h"
-#include "render/scene/triangle_mesh.h"
+#include "render/scene/display_mesh.h"
 
 namespace gengrasp::render {
 
-using Geometry = std::variant<PointSet, TriangleMesh, LineSet, Arrow, CoordinateFrame, TextLabel>;
+using Geometry = std::variant<PointSet, DisplayMesh, LineSet, Arrow, CoordinateFrame, TextLabel>;
 
 }  // namespace gengrasp::render

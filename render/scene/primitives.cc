@@ -17,9 +17,9 @@ struct Ring {
 
 // Sweeps rings (ordered from -z to +z) around the z axis. Consecutive rings at
 // the same position (a crease) are not joined; rings of radius 0 close a cap.
-TriangleMesh lathe(const std::vector<Ring>& rings, int slices, const Color& color) {
+DisplayMesh lathe(const std::vector<Ring>& rings, int slices, const Color& color) {
   slices = std::max(slices, 3);
-  TriangleMesh m;
+  DisplayMesh m;
   m.color = color;
   const int per_ring = slices + 1;  // the seam vertex is repeated
   for (const Ring& ring : rings) {
@@ -60,8 +60,8 @@ void sphere_rings(double radius, double theta0, double theta1, int steps, double
 
 }  // namespace
 
-TriangleMesh make_box(const Eigen::Vector3d& size, const Color& color) {
-  TriangleMesh m;
+DisplayMesh make_box(const Eigen::Vector3d& size, const Color& color) {
+  DisplayMesh m;
   m.color = color;
   const Eigen::Vector3f h = (0.5 * size).cast<float>();
   for (int axis = 0; axis < 3; ++axis) {
@@ -88,13 +88,13 @@ TriangleMesh make_box(const Eigen::Vector3d& size, const Color& color) {
   return m;
 }
 
-TriangleMesh make_sphere(double radius, const Color& color, const Tessellation& t) {
+DisplayMesh make_sphere(double radius, const Color& color, const Tessellation& t) {
   std::vector<Ring> rings;
   sphere_rings(radius, kPi, 0.0, std::max(t.stacks, 2), 0.0, rings);
   return lathe(rings, t.slices, color);
 }
 
-TriangleMesh make_cylinder(double radius, double length, const Color& color,
+DisplayMesh make_cylinder(double radius, double length, const Color& color,
                            const Tessellation& t) {
   const double h = 0.5 * length;
   const std::vector<Ring> rings{{0, -h, 0, -1}, {radius, -h, 0, -1}, {radius, -h, 1, 0},
@@ -102,7 +102,7 @@ TriangleMesh make_cylinder(double radius, double length, const Color& color,
   return lathe(rings, t.slices, color);
 }
 
-TriangleMesh make_capsule(double radius, double length, const Color& color,
+DisplayMesh make_capsule(double radius, double length, const Color& color,
                           const Tessellation& t) {
   const int half = std::max(t.stacks / 2, 1);
   std::vector<Ring> rings;
@@ -111,7 +111,7 @@ TriangleMesh make_capsule(double radius, double length, const Color& color,
   return lathe(rings, t.slices, color);
 }
 
-TriangleMesh make_cone(double radius, double length, const Color& color, const Tessellation& t) {
+DisplayMesh make_cone(double radius, double length, const Color& color, const Tessellation& t) {
   const double slant = std::hypot(radius, length);
   const double nr = length / slant, nz = radius / slant;
   const std::vector<Ring> rings{
@@ -119,10 +119,10 @@ TriangleMesh make_cone(double radius, double length, const Color& color, const T
   return lathe(rings, t.slices, color);
 }
 
-TriangleMesh make_arrow_mesh(const Arrow& arrow, const Tessellation& t) {
+DisplayMesh make_arrow_mesh(const Arrow& arrow, const Tessellation& t) {
   const Eigen::Vector3d d = arrow.head - arrow.tail;
   const double length = d.norm();
-  TriangleMesh m;
+  DisplayMesh m;
   m.color = arrow.color;
   m.opacity = arrow.opacity;
   if (!(length > 1e-12)) return m;
@@ -134,7 +134,7 @@ TriangleMesh make_arrow_mesh(const Arrow& arrow, const Tessellation& t) {
   X_AS.translation() = Eigen::Vector3d(0, 0, 0.5 * shaft_length);
   Pose X_AC = Pose::Identity();  // cone base at the end of the shaft
   X_AC.translation() = Eigen::Vector3d(0, 0, shaft_length);
-  TriangleMesh local = transform_mesh(X_AS, make_cylinder(rs, shaft_length, arrow.color, t));
+  DisplayMesh local = transform_mesh(X_AS, make_cylinder(rs, shaft_length, arrow.color, t));
   append_mesh(local, transform_mesh(X_AC, make_cone(head_radius, head_length, arrow.color, t)));
   Pose X_NA = Pose::Identity();  // arrow frame (z along the arrow) in the node
   X_NA.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d).toRotationMatrix();
@@ -145,15 +145,15 @@ TriangleMesh make_arrow_mesh(const Arrow& arrow, const Tessellation& t) {
   return m;
 }
 
-TriangleMesh make_frame_mesh(const CoordinateFrame& frame, const Tessellation& t) {
-  TriangleMesh m;
+DisplayMesh make_frame_mesh(const CoordinateFrame& frame, const Tessellation& t) {
+  DisplayMesh m;
   const Color axis_colors[3] = {colors::kRed, colors::kGreen, colors::kBlue};
   for (int i = 0; i < 3; ++i) {
     Arrow a;
     a.head = frame.axis_length * Eigen::Vector3d::Unit(i);
     a.shaft_radius = frame.shaft_radius > 0 ? frame.shaft_radius : 0.04 * frame.axis_length;
     a.color = axis_colors[i];
-    TriangleMesh axis = make_arrow_mesh(a, t);
+    DisplayMesh axis = make_arrow_mesh(a, t);
     axis.vertex_colors.assign(axis.vertices.size(), axis_colors[i]);
     append_mesh(m, axis);
   }
@@ -161,8 +161,8 @@ TriangleMesh make_frame_mesh(const CoordinateFrame& frame, const Tessellation& t
   return m;
 }
 
-TriangleMesh transform_mesh(const Pose& X_AB, const TriangleMesh& mesh_B) {
-  TriangleMesh m = mesh_B;
+DisplayMesh transform_mesh(const Pose& X_AB, const DisplayMesh& mesh_B) {
+  DisplayMesh m = mesh_B;
   const Eigen::Matrix3f R = X_AB.linear().cast<float>();
   const Eigen::Vector3f p = X_AB.translation().cast<float>();
   for (auto& v : m.vertices) v = R * v + p;

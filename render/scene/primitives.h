@@ -7,7 +7,7 @@
 #include "core/common/pose.h"
 #include "render/scene/arrow.h"
 #include "render/scene/coordinate_frame.h"
-#include "render/scene/triangle_mesh.h"
+#include "render/scene/display_mesh.h"
 
 namespace gengrasp::render {
 
@@ -17,26 +17,26 @@ struct Tessellation {
 };
 
 // Box of full side lengths `size`, flat normals.
-TriangleMesh make_box(const Eigen::Vector3d& size, const Color& color = colors::kGrey);
-TriangleMesh make_sphere(double radius, const Color& color = colors::kGrey,
+DisplayMesh make_box(const Eigen::Vector3d& size, const Color& color = colors::kGrey);
+DisplayMesh make_sphere(double radius, const Color& color = colors::kGrey,
                          const Tessellation& t = {});
 // Closed cylinder along z from -length/2 to +length/2.
-TriangleMesh make_cylinder(double radius, double length, const Color& color = colors::kGrey,
+DisplayMesh make_cylinder(double radius, double length, const Color& color = colors::kGrey,
                            const Tessellation& t = {});
 // Cylinder of `length` along z with hemispherical caps (total length + 2 radius).
-TriangleMesh make_capsule(double radius, double length, const Color& color = colors::kGrey,
+DisplayMesh make_capsule(double radius, double length, const Color& color = colors::kGrey,
                           const Tessellation& t = {});
 // Closed cone along z: base disc at z = 0, apex at z = length.
-TriangleMesh make_cone(double radius, double length, const Color& color = colors::kGrey,
+DisplayMesh make_cone(double radius, double length, const Color& color = colors::kGrey,
                        const Tessellation& t = {});
 
 // An arrow's shaft and head as one mesh.
-TriangleMesh make_arrow_mesh(const Arrow& arrow, const Tessellation& t = {});
+DisplayMesh make_arrow_mesh(const Arrow& arrow, const Tessellation& t = {});
 // A coordinate frame's three arrows (x red, y green, z blue) with vertex colours.
-TriangleMesh make_frame_mesh(const CoordinateFrame& frame, const Tessellation& t = {});
+DisplayMesh make_frame_mesh(const CoordinateFrame& frame, const Tessellation& t = {});
 
 // The mesh with vertices and normals moved by X_AB (mesh given in B, result in A); the
 // arguments in the order of core's transform_mesh(X, mesh) (core/geometry/triangle_mesh.h).
-TriangleMesh transform_mesh(const Pose& X_AB, const TriangleMesh& mesh_B);
+DisplayMesh transform_mesh(const Pose& X_AB, const DisplayMesh& mesh_B);
 
 }  // namespace gengrasp::render

@@ -8,14 +8,13 @@ unset DISPLAY WAYLAND_DISPLAY
 . "$src/tests/e2e/lib/common.sh"  # fail, run, check_json: one copy for every script
 
 png="$src/tests/e2e/lib/png.py"  # PNG size, coverage, comparison: one copy for every script
-info() { python3 "$png" info "$1"; }
 
 # The program must not link libOSMesa or libGL: libOSMesa is dlopen'ed.
 if ldd "$exe" | grep -E 'libOSMesa|libGL\.so'; then fail "gengrasp links the libraries above"; fi
 
 # Built-in scene: written, right size, not blank, the same as the snapshot golden.
 "$exe" render scene-test -o "$tmp/a.png" --size 320x240 > "$tmp/out.txt" 2>&1 || fail "scene-test: $(cat "$tmp/out.txt")"
-read -r w h frac < <(info "$tmp/a.png")
+read -r w h frac < <(png_info "$tmp/a.png")
 [ "$w" = 320 ] && [ "$h" = 240 ] || fail "scene-test size ${w}x${h}, want 320x240"
 python3 -c "import sys; sys.exit(0 if $frac > 0.1 else 1)" || fail "scene-test image is blank ($frac)"
 match=$(python3 "$png" compare "$tmp/a.png" "$src/screenshots/scene_test.png")
@@ -29,7 +28,7 @@ cmp -s "$tmp/a.png" "$tmp/b.png" || fail "two renders of the same scene differ"
 # --size and --camera are obeyed.
 "$exe" render scene-test -o "$tmp/c.png" --size 200x100 --camera 0,0.6,0.3,0,0,0.05 > /dev/null 2>&1 ||
   fail "scene-test with --camera failed"
-read -r w h frac < <(info "$tmp/c.png")
+read -r w h frac < <(png_info "$tmp/c.png")
 [ "$w" = 200 ] && [ "$h" = 100 ] || fail "--size 200x100 gave ${w}x${h}"
 
 # Bad options are input errors (exit 2) that name the option.
@@ -43,7 +42,7 @@ urdf="$shared/assets/hands/allegro_right/allegro_hand_right.urdf"
 if [ -f "$urdf" ]; then
   "$exe" render hand "$urdf" --joints joint_1.0=0.8,joint_2.0=0.8 -o "$tmp/hand.png" --size 320x240 \
     > "$tmp/out.txt" 2>&1 || fail "render hand: $(cat "$tmp/out.txt")"
-  read -r w h frac < <(info "$tmp/hand.png")
+  read -r w h frac < <(png_info "$tmp/hand.png")
   python3 -c "import sys; sys.exit(0 if $frac > 0.05 else 1)" || fail "hand image is blank ($frac)"
   "$exe" render hand "$urdf" --joints joint_1.0=0 -o "$tmp/hand0.png" --size 320x240 > /dev/null 2>&1
   cmp -s "$tmp/hand.png" "$tmp/hand0.png" && fail "the joint values do not change the hand picture"
@@ -60,7 +59,7 @@ scan="$shared/assets/scans/milk_cartoon_all_small_clorox.pcd"
 if [ -f "$scan" ]; then
   "$exe" render cloud "$scan" -o "$tmp/cloud.png" --size 320x240 > "$tmp/out.txt" 2>&1 ||
     fail "render cloud: $(cat "$tmp/out.txt")"
-  read -r w h frac < <(info "$tmp/cloud.png")
+  read -r w h frac < <(png_info "$tmp/cloud.png")
   python3 -c "import sys; sys.exit(0 if $frac > 0.1 else 1)" || fail "cloud image is blank ($frac)"
   # The scan has rgba: drawn in its colours by default, by height on request (another picture).
   "$exe" render cloud "$scan" -o "$tmp/cloud_h.png" --size 320x240 --colour height > "$tmp/out.txt" 2>&1 ||

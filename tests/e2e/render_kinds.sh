@@ -80,13 +80,12 @@ PY
 [ -f "$tmp/GRASPS.json" ] || { echo "FAIL: could not make the world"; exit 1; }
 
 # PNG size and fraction of pixels that are not the background (tests/e2e/lib/png.py).
-info() { python3 "$src/tests/e2e/lib/png.py" info "$1"; }
 # render KIND ARGS... : writes $tmp/KIND.png at 320x240 and checks it is not blank.
 check() {
   local kind=$1; shift
   "$exe" render "$kind" "$@" -o "$tmp/$kind.png" --size 320x240 > "$tmp/out.txt" 2>&1 ||
     { fail "render $kind: $(cat "$tmp/out.txt")"; return; }
-  read -r w h frac < <(info "$tmp/$kind.png")
+  read -r w h frac < <(png_info "$tmp/$kind.png")
   [ "$w" = 320 ] && [ "$h" = 240 ] || fail "render $kind: size ${w}x${h}"
   python3 -c "import sys; sys.exit(0 if $frac > 0.03 else 1)" || fail "render $kind: image is blank ($frac)"
 }

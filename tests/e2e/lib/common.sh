@@ -2,6 +2,7 @@
 # Each failure is counted, not fatal, so a script reports every one; it ends
 # with `exit $((fails > 0))` or its own summary.
 fails=0
+e2e_lib=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 
 # run CODE NEEDLE ARGS...: gengrasp ARGS exits CODE and says NEEDLE (stdout or stderr);
@@ -12,6 +13,9 @@ run() {
   [ "$rc" -eq "$code" ] || fail "gengrasp $* exited $rc, expected $code: $(head -c 600 "$tmp/err")"
   grep -q -F -- "$needle" "$tmp/out" "$tmp/err" || fail "gengrasp $* did not say '$needle': $(head -c 400 "$tmp/out" "$tmp/err")"
 }
+
+# png_info PNG: "WIDTH HEIGHT FOREGROUND_FRACTION" (lib/png.py).
+png_info() { python3 "$e2e_lib/png.py" info "$1"; }
 
 # check_json FILE EXPR: the Python expression EXPR holds of the JSON document j in FILE.
 check_json() {

@@ -54,8 +54,8 @@ TEST(ImageSimilarity, RefusesBlankMovedAndRecolouredPictures) {
   const Similarity moved = compare_loosely(a, shifted(a, 40));
   EXPECT_FALSE(moved.alike) << moved.summary;
   Scene recoloured = make_test_scene();
-  for (Geometry& g : recoloured.root.find("sphere")->geometry) std::get<TriangleMesh>(g).color = colors::kBlue;
-  for (Geometry& g : recoloured.root.find("box")->geometry) std::get<TriangleMesh>(g).color = colors::kRed;
+  for (Geometry& g : recoloured.root.find("sphere")->geometry) std::get<DisplayMesh>(g).color = colors::kBlue;
+  for (Geometry& g : recoloured.root.find("box")->geometry) std::get<DisplayMesh>(g).color = colors::kRed;
   const Similarity colour = compare_loosely(a, render(recoloured, camera));
   EXPECT_FALSE(colour.alike) << colour.summary;
   EXPECT_GT(colour.overlap, 0.9) << "same places: the colours alone must tell";

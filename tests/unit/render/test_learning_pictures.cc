@@ -280,7 +280,7 @@ TEST(Pictures, CandidatesBestOpaqueOthersTranslucent) {
   EXPECT_EQ(pic.scene.root.find("candidate_5"), nullptr);
   auto opacity = [&](const std::string& path) {
     const Node* n = pic.scene.root.find(path);
-    return n ? std::get<render::TriangleMesh>(n->geometry.at(0)).opacity : -1.0f;
+    return n ? std::get<render::DisplayMesh>(n->geometry.at(0)).opacity : -1.0f;
   };
   EXPECT_EQ(opacity("candidate_1/gripper/palm"), 1.0f);
   EXPECT_LT(opacity("candidate_2/gripper/palm"), 0.5f);

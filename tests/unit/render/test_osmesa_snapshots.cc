@@ -108,7 +108,7 @@ TEST(Snapshot, FailsWhenAColourOrAPoseChanges) {
   if (updating_goldens()) GTEST_SKIP() << "updating goldens";
   ASSERT_TRUE(fs::exists(golden_path("scene_test")));
   Scene recoloured = make_test_scene();
-  std::get<render::TriangleMesh>(recoloured.root.find("sphere")->geometry[0]).color = colors::kYellow;
+  std::get<render::DisplayMesh>(recoloured.root.find("sphere")->geometry[0]).color = colors::kYellow;
   const ImageCompareResult by_colour =
       compare_with_golden(render_headless(recoloured, test_scene_camera()), "scene_test", ".recoloured");
   EXPECT_TRUE(by_colour.loaded && by_colour.same_size);

@@ -25,7 +25,7 @@ Pose translation(double x, double y, double z) {
 
 // Signed volume of a closed mesh (divergence theorem): positive when the
 // triangles wind counter-clockwise seen from outside.
-double signed_volume(const TriangleMesh& m) {
+double signed_volume(const DisplayMesh& m) {
   double v = 0;
   for (const auto& t : m.triangles)
     v += m.vertices[t[0]].cast<double>().dot(
@@ -78,7 +78,7 @@ TEST(SceneGraph, EqualityNoticesColourAndPoseChanges) {
   const Scene a = make_test_scene();
   Scene b = make_test_scene();
   EXPECT_EQ(a, b);
-  std::get<TriangleMesh>(b.root.find("sphere")->geometry[0]).color = colors::kOrange;
+  std::get<DisplayMesh>(b.root.find("sphere")->geometry[0]).color = colors::kOrange;
   EXPECT_FALSE(a == b);
   Scene c = make_test_scene();
   c.root.find("box")->X_PN.translation().x() += 1e-3;
@@ -115,14 +115,14 @@ TEST(Primitives, ClosedShapesHaveOutwardWindingAndTheirVolume) {
   EXPECT_NEAR(signed_volume(make_capsule(0.5, 1.0, colors::kGrey, fine)),
               kPi * 0.25 * 1.0 + 4.0 / 3 * kPi * 0.125, 4e-3);
   EXPECT_NEAR(signed_volume(make_cone(0.5, 3.0, colors::kGrey, fine)), kPi * 0.25, 2e-3);
-  for (const TriangleMesh& m : {make_box({1, 1, 1}), make_sphere(1), make_capsule(1, 1)}) {
+  for (const DisplayMesh& m : {make_box({1, 1, 1}), make_sphere(1), make_capsule(1, 1)}) {
     ASSERT_EQ(m.normals.size(), m.vertices.size());
     for (const auto& n : m.normals) EXPECT_NEAR(n.norm(), 1.0f, 1e-5f);
   }
 }
 
 TEST(Primitives, ComputedNormalsPointOutwards) {
-  TriangleMesh box = make_box({1, 1, 1});
+  DisplayMesh box = make_box({1, 1, 1});
   box.normals.clear();
   const auto n = compute_vertex_normals(box);
   for (std::size_t i = 0; i < n.size(); ++i) EXPECT_GT(n[i].dot(box.vertices[i]), 0.0f);

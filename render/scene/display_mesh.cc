@@ -1,10 +1,10 @@
-#include "render/scene/triangle_mesh.h"
+#include "render/scene/display_mesh.h"
 
 #include <Eigen/Geometry>  // cross
 
 namespace gengrasp::render {
 
-void append_mesh(TriangleMesh& a, const TriangleMesh& b) {
+void append_mesh(DisplayMesh& a, const DisplayMesh& b) {
   const bool a_empty = a.vertices.empty();
   const auto offset = static_cast<std::uint32_t>(a.vertices.size());
   const bool keep_normals = a_empty ? !b.normals.empty() : (!a.normals.empty() && !b.normals.empty());
@@ -26,7 +26,7 @@ void append_mesh(TriangleMesh& a, const TriangleMesh& b) {
   }
 }
 
-std::vector<Eigen::Vector3f> compute_vertex_normals(const TriangleMesh& mesh) {
+std::vector<Eigen::Vector3f> compute_vertex_normals(const DisplayMesh& mesh) {
   std::vector<Eigen::Vector3f> n(mesh.vertices.size(), Eigen::Vector3f::Zero());
   const auto count = static_cast<std::uint32_t>(mesh.vertices.size());
   for (const auto& t : mesh.triangles) {

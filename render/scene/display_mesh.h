@@ -1,5 +1,7 @@
-// Triangle meshes: vertices, optional normals and per-vertex colours, one
-// colour and an opacity. Primitives (box, sphere, ...) are in primitives.h.
+// What the renderer draws of a surface: float vertices, optional normals and per-vertex colours,
+// one colour and an opacity. Not a geometry type: every mesh the hand, the simulator and the
+// camera compute with is core's gengrasp::TriangleMesh (core/geometry/triangle_mesh.h), which the
+// builders turn into display meshes (hand_builder.cc). Primitives (box, sphere, ...): primitives.h.
 #pragma once
 
 #include <Eigen/Core>
@@ -11,7 +13,7 @@
 
 namespace gengrasp::render {
 
-struct TriangleMesh {
+struct DisplayMesh {
   std::vector<Eigen::Vector3f> vertices;  // p_NV, in the owning node's frame
   // Unit normals, one per vertex; empty: flattening computes area-weighted
   // vertex normals (smooth where triangles share vertices).
@@ -21,7 +23,7 @@ struct TriangleMesh {
   Color color = colors::kGrey;
   float opacity = 1.0f;  // in [0, 1]; below 1 the mesh is drawn translucent
 
-  friend bool operator==(const TriangleMesh& a, const TriangleMesh& b) {
+  friend bool operator==(const DisplayMesh& a, const DisplayMesh& b) {
     return a.vertices == b.vertices && a.normals == b.normals && a.triangles == b.triangles &&
            a.vertex_colors == b.vertex_colors && a.color == b.color && a.opacity == b.opacity;
   }
@@ -29,10 +31,10 @@ struct TriangleMesh {
 
 // Appends `b` to `a` (indices of b are shifted). Normals and vertex colours are
 // kept only when both meshes have them, or when `a` is empty.
-void append_mesh(TriangleMesh& a, const TriangleMesh& b);
+void append_mesh(DisplayMesh& a, const DisplayMesh& b);
 
 // Area-weighted vertex normals (the sum of the face normals around each
 // vertex); unreferenced vertices get +z.
-std::vector<Eigen::Vector3f> compute_vertex_normals(const TriangleMesh& mesh);
+std::vector<Eigen::Vector3f> compute_vertex_normals(const DisplayMesh& mesh);
 
 }  // namespace gengrasp::render
