@@ -10,7 +10,6 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -231,14 +230,7 @@ double parse_number(const std::string& text, const std::string& what) {
 Eigen::VectorXd parse_joints(const HandModel& m, const std::string& text) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(m.num_dof());
   std::vector<bool> set(m.num_dof(), false);
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    item = trim_blanks(item);
-    if (item.empty()) continue;
-    const size_t eq = item.find('=');
-    if (eq == std::string::npos) throw InputError("--joints", "'" + item + "' is not NAME=VALUE");
-    const std::string name = trim_blanks(item.substr(0, eq));
+  for_each_assignment(text, "--joints", [&](const std::string& name, const std::string& value) {
     const int j = m.joint_index(name);
     if (j < 0) {
       std::string names;
@@ -252,12 +244,12 @@ Eigen::VectorXd parse_joints(const HandModel& m, const std::string& text) {
                                        m.joint(joint.mimic.joint).name + "' (mimic); set that one");
     if (set[joint.dof]) throw InputError("--joints", "joint '" + name + "' given twice");
     set[joint.dof] = true;
-    q[joint.dof] = parse_number(trim_blanks(item.substr(eq + 1)), "joint '" + name + "'");
+    q[joint.dof] = parse_number(value, "joint '" + name + "'");
     if (!m.dof_wraps()[joint.dof] &&
         (q[joint.dof] < joint.lower - 1e-12 || q[joint.dof] > joint.upper + 1e-12))
       std::cerr << "gengrasp: warning: joint '" << name << "' = " << q[joint.dof]
                 << " is outside its limits [" << joint.lower << ", " << joint.upper << "]\n";
-  }
+  });
   return q;
 }
 

@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "core/cloud/cloud_io.h"
 #include "core/common/error.h"
@@ -47,21 +46,13 @@ Camera choose_camera(const Scene& scene, const SceneArgs& a, render::FitCameraPa
 // clamped into the limits), so the picture shows a configuration the hand can take.
 Eigen::VectorXd joint_values(const HandModel& m, const std::string& text) {
   Eigen::VectorXd q = reference_configuration(m);
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    item = trim_blanks(item);
-    if (item.empty()) continue;
-    const std::size_t eq = item.find('=');
-    if (eq == std::string::npos) throw InputError("--joints", "'" + item + "' is not NAME=VALUE");
-    const std::string name = trim_blanks(item.substr(0, eq));
+  for_each_assignment(text, "--joints", [&](const std::string& name, const std::string& value) {
     const int dof = m.dof_index(name);
     if (dof < 0) {
       std::string names;
       for (const std::string& n : m.dof_names()) names += (names.empty() ? "" : ", ") + n;
       throw InputError("--joints", "'" + name + "' is not an actuated joint (actuated: " + names + ")");
     }
-    const std::string value = trim_blanks(item.substr(eq + 1));
     double v = 0.0;
     if (!parse_finite(value, &v))
       throw InputError("--joints", "joint '" + name + "': '" + value + "' is not a finite number");
@@ -69,7 +60,7 @@ Eigen::VectorXd joint_values(const HandModel& m, const std::string& text) {
     if (!m.dof_wraps()[dof] && (v < m.lower_limits()[dof] - 1e-12 || v > m.upper_limits()[dof] + 1e-12))
       std::cerr << "gengrasp: warning: joint '" << name << "' = " << v << " is outside its limits ["
                 << m.lower_limits()[dof] << ", " << m.upper_limits()[dof] << "]\n";
-  }
+  });
   return q;
 }
 

@@ -307,24 +307,39 @@ void read_ascii_values(const PcdHeader& h, const Wanted& w, const std::string& b
   }
 }
 
-void read_compressed(const PcdHeader& h, const Wanted& w, const std::string& bytes,
-                     const std::string& name, PointCloud& cloud) {
+// The two size words of binary_compressed data, checked against the file and the header before
+// anything is allocated for them.
+struct CompressedSizes {
+  std::size_t compressed = 0, uncompressed = 0;
+};
+CompressedSizes compressed_sizes(const PcdHeader& h, const std::string& bytes, const std::string& name) {
   const std::size_t avail = bytes.size() - h.data_offset;
   if (avail < 8) throw InputError(name, "binary_compressed data is missing its size words");
   std::uint32_t sizes[2];
   std::memcpy(sizes, bytes.data() + h.data_offset, 8);
-  const std::size_t compressed = sizes[0], uncompressed = sizes[1];
-  const std::size_t expected = static_cast<std::size_t>(h.points) * h.point_size;
-  if (uncompressed != expected)
-    throw InputError(name, "binary_compressed data unpacks to " + std::to_string(uncompressed) +
+  const CompressedSizes c{sizes[0], sizes[1]};
+  // The compressed size is the file's claim: bound it by what the file holds first (a fuzzer's
+  // header of 196 million points claiming 4 GB of compressed data made the reader allocate 2.4 GB).
+  if (c.compressed > avail - 8)
+    throw InputError(name, "binary_compressed data holds " + std::to_string(avail - 8) + " of " +
+                               std::to_string(c.compressed) + " bytes (truncated)");
+  // LZF expands at most ~264/2 per input byte: a bound against absurd headers.
+  const std::uint64_t expected = static_cast<std::uint64_t>(h.points) * h.point_size;
+  if (expected > 140ull * c.compressed + 64)
+    throw InputError(name, "binary_compressed data is too short for POINTS " +
+                               std::to_string(h.points) + " (truncated or corrupt)");
+  if (c.uncompressed != expected)
+    throw InputError(name, "binary_compressed data unpacks to " + std::to_string(c.uncompressed) +
                                " bytes but POINTS x point size is " + std::to_string(expected));
-  if (compressed > avail - 8)
-    throw InputError(name, "binary_compressed data holds " + std::to_string(avail - 8) +
-                               " of " + std::to_string(compressed) + " bytes (truncated)");
-  if (expected == 0) return;
-  std::vector<std::uint8_t> raw(expected);
+  return c;
+}
+
+void read_compressed(const PcdHeader& h, const Wanted& w, const std::string& bytes, const CompressedSizes& sizes,
+                     const std::string& name, PointCloud& cloud) {
+  if (sizes.uncompressed == 0) return;
+  std::vector<std::uint8_t> raw(sizes.uncompressed);
   const std::string why = lzf_decompress(
-      reinterpret_cast<const std::uint8_t*>(bytes.data() + h.data_offset + 8), compressed,
+      reinterpret_cast<const std::uint8_t*>(bytes.data() + h.data_offset + 8), sizes.compressed,
       raw.data(), raw.size());
   if (!why.empty()) throw InputError(name, "corrupt binary_compressed data: " + why);
   read_binary_values(h, w, raw.data(), true, cloud);
@@ -350,20 +365,8 @@ PointCloud parse_pcd(const std::string& bytes, const std::string& name) {
   if (h.encoding == PcdEncoding::kAscii && h.points * 2 * h.tokens_per_point > avail + 1)
     throw InputError(name, "ASCII data of " + std::to_string(avail) + " bytes cannot hold POINTS " +
                                std::to_string(h.points) + " (truncated)");
-  if (h.encoding == PcdEncoding::kBinaryCompressed) {
-    if (avail < 8) throw InputError(name, "binary_compressed data is missing its size words");
-    std::uint32_t sizes[2];
-    std::memcpy(sizes, bytes.data() + h.data_offset, 8);
-    // The compressed size is the file's claim: bound it by what the file holds first (a fuzzer's
-    // header of 196 million points claiming 4 GB of compressed data made this allocate 2.4 GB).
-    if (sizes[0] > avail - 8)
-      throw InputError(name, "binary_compressed data holds " + std::to_string(avail - 8) + " of " +
-                                 std::to_string(sizes[0]) + " bytes (truncated)");
-    // LZF expands at most ~264/2 per input byte: a bound against absurd headers.
-    if (static_cast<std::uint64_t>(h.points) * h.point_size > 140ull * sizes[0] + 64)
-      throw InputError(name, "binary_compressed data is too short for POINTS " +
-                                 std::to_string(h.points) + " (truncated or corrupt)");
-  }
+  const CompressedSizes sizes =
+      h.encoding == PcdEncoding::kBinaryCompressed ? compressed_sizes(h, bytes, name) : CompressedSizes{};
   PointCloud cloud;
   cloud.source = name;
   cloud.X_WC = h.viewpoint;
@@ -378,7 +381,7 @@ PointCloud parse_pcd(const std::string& bytes, const std::string& name) {
       read_binary_values(h, w, reinterpret_cast<const std::uint8_t*>(bytes.data() + h.data_offset),
                          false, cloud);
       break;
-    case PcdEncoding::kBinaryCompressed: read_compressed(h, w, bytes, name, cloud); break;
+    case PcdEncoding::kBinaryCompressed: read_compressed(h, w, bytes, sizes, name, cloud); break;
   }
   return cloud;
 }

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <sstream>
 
 #include "core/common/error.h"
 
@@ -38,6 +39,19 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
     numbers.push_back(x);
     if (comma == std::string::npos) return numbers;
     begin = comma + 1;
+  }
+}
+
+void for_each_assignment(const std::string& text, const std::string& what,
+                         const std::function<void(const std::string& name, const std::string& value)>& item) {
+  std::stringstream ss(text);
+  std::string part;
+  while (std::getline(ss, part, ',')) {
+    part = trim_blanks(part);
+    if (part.empty()) continue;
+    const std::size_t eq = part.find('=');
+    if (eq == std::string::npos) throw InputError(what, "'" + part + "' is not NAME=VALUE");
+    item(trim_blanks(part.substr(0, eq)), trim_blanks(part.substr(eq + 1)));
   }
 }
 

@@ -135,15 +135,12 @@ double MeshSurface::penetration_depth(const Eigen::Vector3d& p, double known_dep
 SurfacePoint MeshSurface::search(const Eigen::Vector3d& p, int seed, int* triangle) const {
   SurfacePoint out;
   const TriangleBvh::Closest c = bvh_.closest(p, seed);
-  if (c.triangle < 0) return out;
   const int best_tri = c.triangle;
-  const double best_d2 = c.distance_squared;
-  const Eigen::Vector3d& best_point = c.point;
-  const TriangleFeature best_feature = c.feature;
+  if (best_tri < 0) return out;
 
   const Eigen::Vector3i& t = bvh_.mesh().triangles[best_tri];
   Eigen::Vector3d pseudo = face_normals_[best_tri];
-  switch (best_feature) {
+  switch (c.feature) {
     case TriangleFeature::kFace: break;
     case TriangleFeature::kVertexA: pseudo = vertex_normals_[t[0]]; break;
     case TriangleFeature::kVertexB: pseudo = vertex_normals_[t[1]]; break;
@@ -152,10 +149,10 @@ SurfacePoint MeshSurface::search(const Eigen::Vector3d& p, int seed, int* triang
     case TriangleFeature::kEdgeBC: pseudo = edge_normals_[3 * best_tri + 1]; break;
     case TriangleFeature::kEdgeCA: pseudo = edge_normals_[3 * best_tri + 2]; break;
   }
-  const Eigen::Vector3d d = p - best_point;
-  const double dist = std::sqrt(best_d2);
+  const Eigen::Vector3d d = p - c.point;
+  const double dist = std::sqrt(c.distance_squared);
   const double sign = d.dot(pseudo) < 0.0 ? -1.0 : 1.0;
-  out.p = best_point;
+  out.p = c.point;
   out.signed_distance = sign * dist;
   out.n = dist > 1e-300 ? Eigen::Vector3d(sign * d / dist) : face_normals_[best_tri];
   if (triangle) *triangle = best_tri;

@@ -54,6 +54,16 @@ TEST(Rng, IndexInRange) {
   for (int c : counts) EXPECT_NEAR(c, 10000, 500);
 }
 
+TEST(NumberList, AssignmentsComeInOrderTrimmedAndAMissingEqualsIsAnError) {
+  std::vector<std::pair<std::string, std::string>> seen;
+  const auto keep = [&](const std::string& n, const std::string& v) { seen.emplace_back(n, v); };
+  for_each_assignment(" a = 1 ,, b=x=2 ,", "--joints", keep);
+  EXPECT_EQ(seen, (std::vector<std::pair<std::string, std::string>>{{"a", "1"}, {"b", "x=2"}}));
+  seen.clear();
+  EXPECT_THROW_MESSAGE(for_each_assignment("a=1, b", "--joints", keep), InputError, "--joints: 'b' is not NAME=VALUE");
+  EXPECT_EQ(seen.size(), 1u);  // the item before the bad one was seen first
+}
+
 TEST(NumberList, CommaSeparatedFiniteNumbersWithSpacesAroundThem) {
   EXPECT_EQ(parse_number_list("1, -2.5 ,3e-2", "--x"), (std::vector<double>{1, -2.5, 0.03}));
   EXPECT_TRUE(parse_number_list("", "--x").empty());
